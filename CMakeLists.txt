@@ -1,0 +1,112 @@
+cmake_minimum_required(VERSION 3.16)
+project(ffcore VERSION 0.1.0 LANGUAGES C)
+
+# ---------------------------------------------------------------------------
+# Options. Every option says what it does; bad values stop the configure step.
+# ---------------------------------------------------------------------------
+set(FF_REAL "double" CACHE STRING "Scalar type of the library: double or float")
+set_property(CACHE FF_REAL PROPERTY STRINGS double float)
+option(FF_BUILD_TESTS "Build the C unit tests (ctest)" ON)
+option(FF_BUILD_BENCH "Build the C benchmark executables" ON)
+option(FF_WERROR "Treat compiler warnings as errors" ON)
+set(FF_MAX_SOLVE_DIM "48" CACHE STRING "Largest dense system solved by ff_linsolve (6 x spacecraft)")
+set(FF_MAX_NODES "2048" CACHE STRING "Largest quadrature node count")
+set(FF_DEFAULT_NODES "64" CACHE STRING "Default quadrature node count")
+set(FF_MAX_SPAN_REV "20" CACHE STRING "Longest manoeuvre in revolutions")
+
+if(FF_REAL STREQUAL "double")
+  set(FF_REAL_IS_FLOAT 0)
+elseif(FF_REAL STREQUAL "float")
+  set(FF_REAL_IS_FLOAT 1)
+else()
+  message(FATAL_ERROR "FF_REAL must be 'double' or 'float', got '${FF_REAL}'")
+endif()
+
+foreach(_opt FF_MAX_SOLVE_DIM FF_MAX_NODES FF_DEFAULT_NODES FF_MAX_SPAN_REV)
+  if(NOT "${${_opt}}" MATCHES "^[1-9][0-9]*$")
+    message(FATAL_ERROR "${_opt} must be a positive integer, got '${${_opt}}'")
+  endif()
+endforeach()
+if(FF_DEFAULT_NODES GREATER FF_MAX_NODES)
+  message(FATAL_ERROR "FF_DEFAULT_NODES (${FF_DEFAULT_NODES}) exceeds FF_MAX_NODES (${FF_MAX_NODES})")
+endif()
+if(FF_MAX_SOLVE_DIM LESS 6)
+  message(FATAL_ERROR "FF_MAX_SOLVE_DIM must be at least 6, got ${FF_MAX_SOLVE_DIM}")
+endif()
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_C_STANDARD 99)
+set(CMAKE_C_STANDARD_REQUIRED ON)
+set(CMAKE_C_EXTENSIONS OFF)
+
+# Generated configuration header (no timestamps, reproducible).
+set(FF_GENERATED_INCLUDE "${CMAKE_CURRENT_BINARY_DIR}/generated/include")
+configure_file(c/include/ffcore/ff_config.h.in
+               "${FF_GENERATED_INCLUDE}/ffcore/ff_config.h" @ONLY)
+
+set(FF_WARNINGS -Wall -Wextra -Wpedantic -Wconversion -Wshadow -Wstrict-prototypes
+                -Wmissing-prototypes -Wdouble-promotion -Wundef)
+if(FF_REAL_IS_FLOAT)
+  # float builds: double literals are intended to be narrowed by casts in the source
+  list(REMOVE_ITEM FF_WARNINGS -Wdouble-promotion)
+endif()
+if(FF_WERROR)
+  list(APPEND FF_WARNINGS -Werror)
+endif()
+
+file(GLOB FF_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/c/src/*.c")
+add_library(ffcore STATIC ${FF_SOURCES})
+add_library(ffcore::ffcore ALIAS ffcore)
+target_include_directories(ffcore
+  PUBLIC
+    $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/c/include>
+    $<BUILD_INTERFACE:${FF_GENERATED_INCLUDE}>
+    $<INSTALL_INTERFACE:include>
+  PRIVATE
+    "${CMAKE_CURRENT_SOURCE_DIR}/c/src")
+target_compile_options(ffcore PRIVATE ${FF_WARNINGS})
+# libm only: the one library the core may use.
+find_library(FF_LIBM m)
+if(FF_LIBM)
+  target_link_libraries(ffcore PUBLIC ${FF_LIBM})
+  set(FF_PC_LIBS_PRIVATE "-lm")
+else()
+  set(FF_PC_LIBS_PRIVATE "")
+endif()
+
+# ---------------------------------------------------------------------------
+# Install: headers, static library, CMake package config, pkg-config file.
+# ---------------------------------------------------------------------------
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+install(TARGETS ffcore EXPORT ffcoreTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(DIRECTORY c/include/ffcore DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
+        FILES_MATCHING PATTERN "*.h")
+install(FILES "${FF_GENERATED_INCLUDE}/ffcore/ff_config.h"
+        DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/ffcore)
+install(EXPORT ffcoreTargets NAMESPACE ffcore::
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/ffcore)
+configure_package_config_file(cmake/ffcoreConfig.cmake.in
+  "${CMAKE_CURRENT_BINARY_DIR}/ffcoreConfig.cmake"
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/ffcore)
+write_basic_package_version_file("${CMAKE_CURRENT_BINARY_DIR}/ffcoreConfigVersion.cmake"
+  COMPATIBILITY SameMinorVersion)
+install(FILES "${CMAKE_CURRENT_BINARY_DIR}/ffcoreConfig.cmake"
+              "${CMAKE_CURRENT_BINARY_DIR}/ffcoreConfigVersion.cmake"
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/ffcore)
+configure_file(cmake/ffcore.pc.in "${CMAKE_CURRENT_BINARY_DIR}/ffcore.pc" @ONLY)
+install(FILES "${CMAKE_CURRENT_BINARY_DIR}/ffcore.pc"
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
+
+if(FF_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests/c)
+endif()
+if(FF_BUILD_BENCH)
+  add_subdirectory(benchmarks/c)
+endif()

@@ -1,0 +1,31 @@
+# C unit tests: every tests/c/test_*.c is one executable and one ctest test.
+# Each test prints "N passed, N failed" and exits non-zero on any failure.
+option(FF_TEST_WITH_LAPACKE "Compare ff_linsolve with LAPACKE dgesv (host test only)" ON)
+
+if(FF_TEST_WITH_LAPACKE)
+  find_path(FF_LAPACKE_INCLUDE lapacke.h PATH_SUFFIXES lapacke)
+  find_library(FF_LAPACKE_LIB lapacke)
+  find_library(FF_LAPACK_LIB lapack)
+  find_library(FF_BLAS_LIB blas)
+  if(NOT FF_LAPACKE_INCLUDE OR NOT FF_LAPACKE_LIB OR NOT FF_LAPACK_LIB)
+    message(FATAL_ERROR "LAPACKE not found: install Debian package liblapacke-dev "
+                        "(scripts/setup.sh does), or configure with -DFF_TEST_WITH_LAPACKE=OFF")
+  endif()
+endif()
+
+file(GLOB FF_TEST_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/test_*.c")
+foreach(_src ${FF_TEST_SOURCES})
+  get_filename_component(_name ${_src} NAME_WE)
+  add_executable(${_name} ${_src})
+  target_link_libraries(${_name} PRIVATE ffcore::ffcore)
+  target_include_directories(${_name} PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}"
+                                              "${PROJECT_SOURCE_DIR}/c/src")
+  target_compile_options(${_name} PRIVATE ${FF_WARNINGS})
+  add_test(NAME ${_name} COMMAND ${_name})
+endforeach()
+
+if(FF_TEST_WITH_LAPACKE AND TARGET test_linsolve)
+  target_compile_definitions(test_linsolve PRIVATE FF_TEST_HAVE_LAPACKE=1)
+  target_include_directories(test_linsolve PRIVATE ${FF_LAPACKE_INCLUDE})
+  target_link_libraries(test_linsolve PRIVATE ${FF_LAPACKE_LIB} ${FF_LAPACK_LIB} ${FF_BLAS_LIB})
+endif()
