@@ -1,0 +1,29 @@
+#!/usr/bin/env bash
+# Run every ffcore test: set-up (idempotent), the C suite under gcc and clang with
+# warnings as errors (ctest, including the installed-package consumer test), then the
+# Python suite (pytest). Extra arguments go to pytest (e.g. --runslow).
+set -euo pipefail
+here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+cd "$here"
+bash scripts/setup.sh
+
+jobs="$(nproc 2>/dev/null || echo 2)"
+for compiler in gcc clang; do
+  build="build/test-$compiler"
+  echo "== C tests ($compiler) =="
+  cmake -S . -B "$build" -G Ninja -DCMAKE_TOOLCHAIN_FILE="toolchains/host-$compiler.cmake" \
+        -DCMAKE_BUILD_TYPE=Release -DFF_BUILD_TESTS=ON -DFF_BUILD_BENCH=ON >/dev/null
+  cmake --build "$build" -j "$jobs"
+  ctest --test-dir "$build" --output-on-failure -j "$jobs"
+done
+
+echo "== Python tests =="
+set +e
+.venv/bin/python -m pytest tests/python -q "$@"
+rc=$?
+set -e
+if [ "$rc" -eq 5 ]; then
+  echo "test.sh: pytest collected no tests: treated as a failure" >&2
+  exit 1
+fi
+exit "$rc"
