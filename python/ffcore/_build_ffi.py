@@ -1,0 +1,264 @@
+"""CFFI builder of ``ffcore._ffcore_cffi`` (API mode, out-of-line).
+
+This file is the ONE place where the C API is declared to Python (the cdef).
+The declarations follow ``c/include/ffcore/*.h`` but leave every value the
+compiler knows to the compiler: enum values, integer constants (``#define X
+...``), real constants (``static const double X;``), array lengths (``[...]``)
+and struct layouts (``...;``), so the binding cannot drift from the headers.
+
+The extension compiles the C sources ``c/src/*.c`` itself (no separately
+installed library). ``ff_config.h`` is generated here from
+``c/include/ffcore/ff_config.h.in`` with the defaults of the
+``set(FF_... "N" CACHE STRING ...)`` lines of the top-level ``CMakeLists.txt``
+(the single source of truth for the configuration), into the build-private,
+git-ignored directory ``python/ffcore/_generated/include``.
+
+Used by ``setup.py`` (``cffi_modules``); ``python python/ffcore/_build_ffi.py``
+builds the extension in place for development.
+"""
+
+import glob
+import os
+import re
+
+from cffi import FFI
+
+_HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.dirname(os.path.dirname(_HERE))
+C_INCLUDE = os.path.join(ROOT, "c", "include")
+C_SRC = os.path.join(ROOT, "c", "src")
+GENERATED_INCLUDE = os.path.join(_HERE, "_generated", "include")
+
+# Option -> value substituted into ff_config.h.in. FF_REAL is the only string
+# option; it becomes FF_REAL_IS_FLOAT (as in CMakeLists.txt).
+_CACHE_RE = re.compile(r'^\s*set\(\s*(FF_[A-Z0-9_]+)\s+"([^"]*)"\s+CACHE\s+STRING\b', re.M)
+_INT_OPTIONS = ("FF_MAX_SOLVE_DIM", "FF_MAX_NODES", "FF_DEFAULT_NODES", "FF_MAX_SPAN_REV")
+
+
+def cmake_defaults(cmakelists=os.path.join(ROOT, "CMakeLists.txt")):
+    """Return {name: value} for the ``set(FF_X "v" CACHE STRING ...)`` lines of CMakeLists.txt.
+
+    Raises RuntimeError when an expected option is missing or malformed, with
+    the same rules as the CMake configure step (positive integers,
+    FF_DEFAULT_NODES <= FF_MAX_NODES, FF_MAX_SOLVE_DIM >= 6, FF_REAL double|float).
+    """
+    with open(cmakelists, encoding="utf-8") as handle:
+        text = handle.read()
+    found = dict(_CACHE_RE.findall(text))
+    missing = [name for name in ("FF_REAL",) + _INT_OPTIONS if name not in found]
+    if missing:
+        raise RuntimeError("CMakeLists.txt lacks CACHE STRING defaults for " + ", ".join(missing))
+    values = {}
+    if found["FF_REAL"] == "double":
+        values["FF_REAL_IS_FLOAT"] = "0"
+    elif found["FF_REAL"] == "float":
+        values["FF_REAL_IS_FLOAT"] = "1"
+    else:
+        raise RuntimeError("FF_REAL must be 'double' or 'float', got %r" % found["FF_REAL"])
+    for name in _INT_OPTIONS:
+        if not re.fullmatch(r"[1-9][0-9]*", found[name]):
+            raise RuntimeError("%s must be a positive integer, got %r" % (name, found[name]))
+        values[name] = found[name]
+    if int(values["FF_DEFAULT_NODES"]) > int(values["FF_MAX_NODES"]):
+        raise RuntimeError("FF_DEFAULT_NODES exceeds FF_MAX_NODES")
+    if int(values["FF_MAX_SOLVE_DIM"]) < 6:
+        raise RuntimeError("FF_MAX_SOLVE_DIM must be at least 6")
+    return values
+
+
+def write_config_header(out_dir=GENERATED_INCLUDE):
+    """Generate ``<out_dir>/ffcore/ff_config.h`` from ff_config.h.in (like CMake's @ONLY).
+
+    The output has no timestamp and is rewritten only when its content changes.
+    Returns the option values used.
+    """
+    values = cmake_defaults()
+    template_path = os.path.join(C_INCLUDE, "ffcore", "ff_config.h.in")
+    with open(template_path, encoding="utf-8") as handle:
+        text = handle.read()
+
+    def substitute(match):
+        name = match.group(1)
+        if name not in values:
+            raise RuntimeError("ff_config.h.in uses @%s@, which has no default in CMakeLists.txt" % name)
+        return values[name]
+
+    text = re.sub(r"@([A-Za-z0-9_]+)@", substitute, text)
+    target_dir = os.path.join(out_dir, "ffcore")
+    os.makedirs(target_dir, exist_ok=True)
+    target = os.path.join(target_dir, "ff_config.h")
+    old = None
+    if os.path.exists(target):
+        with open(target, encoding="utf-8") as handle:
+            old = handle.read()
+    if old != text:
+        with open(target, "w", encoding="utf-8") as handle:
+            handle.write(text)
+    return values
+
+
+CDEF = r"""
+/* ff_config.h */
+#define FF_REAL_IS_FLOAT ...
+#define FF_MAX_SOLVE_DIM ...
+#define FF_MAX_NODES ...
+#define FF_DEFAULT_NODES ...
+#define FF_MAX_SPAN_REV ...
+
+/* ff_types.h */
+typedef float... ff_real;
+typedef enum {
+    FF_OK,
+    FF_ERR_NULL_POINTER,
+    FF_ERR_NOT_FINITE,
+    FF_ERR_SMA_RANGE,
+    FF_ERR_ECC_RANGE,
+    FF_ERR_MU_RANGE,
+    FF_ERR_ANGLE_ORDER,
+    FF_ERR_SPAN_RANGE,
+    FF_ERR_NODES_RANGE,
+    FF_ERR_DIM_RANGE,
+    FF_ERR_SINGULAR,
+    FF_ERR_ILL_CONDITIONED,
+    FF_ERR_NO_CONVERGENCE,
+    FF_ERR_THRUST_LIMITS,
+    FF_ERR_NOT_INITIALISED,
+    FF_ERR_OUT_OF_RANGE,
+    FF_ERR_BAD_MODE,
+    FF_STATUS_COUNT,
+    ...
+} FfStatus;
+FfStatus ff_status_message(FfStatus status, const char **message);
+
+/* ff_orbit.h */
+static const double FF_MU_EARTH_M3S2;
+static const double FF_MAX_ABS_ANGLE_RAD;
+static const double FF_KEPLER_TOL_RAD;
+#define FF_KEPLER_MAX_ITER ...
+#define FF_ORBIT_VALID_MARKER ...
+typedef struct {
+    ff_real sma_m;
+    ff_real ecc;
+    ff_real mu_m3s2;
+    ff_real n_rad_s;
+    ff_real p_m;
+    ff_real h_m2_s;
+    ff_real gamma_s05;
+    ff_real eta;
+    unsigned int valid_marker;
+    ...;
+} FfOrbit;
+FfStatus ff_orbit_init(FfOrbit *orbit, ff_real sma_m, ff_real ecc, ff_real mu_m3s2);
+FfStatus ff_orbit_check(const FfOrbit *orbit);
+FfStatus ff_true_to_eccentric(ff_real ecc, ff_real theta_rad, ff_real *ecc_anom_rad);
+FfStatus ff_eccentric_to_true(ff_real ecc, ff_real ecc_anom_rad, ff_real *theta_rad);
+FfStatus ff_eccentric_to_mean(ff_real ecc, ff_real ecc_anom_rad, ff_real *mean_anom_rad);
+FfStatus ff_mean_to_eccentric(ff_real ecc, ff_real mean_anom_rad, ff_real *ecc_anom_rad,
+                              int *iterations);
+FfStatus ff_true_to_mean(ff_real ecc, ff_real theta_rad, ff_real *mean_anom_rad);
+FfStatus ff_mean_to_true(ff_real ecc, ff_real mean_anom_rad, ff_real *theta_rad);
+FfStatus ff_time_to_true(const FfOrbit *orbit, ff_real t_s, ff_real *theta_rad);
+FfStatus ff_true_to_time(const FfOrbit *orbit, ff_real theta_rad, ff_real *t_s);
+FfStatus ff_true_anomaly_rate(const FfOrbit *orbit, ff_real theta_rad, ff_real *theta_dot_rad_s);
+
+/* ff_th.h */
+#define FF_STATE_DIM ...
+#define FF_MAT6_LEN ...
+#define FF_GL_ORDER ...
+FfStatus ff_th_phi(const FfOrbit *orbit, ff_real theta_rad, ff_real theta0_rad, ff_real *phi);
+FfStatus ff_th_psi(const FfOrbit *orbit, ff_real theta_rad, ff_real theta0_rad, ff_real *psi);
+FfStatus ff_th_c(ff_real ecc, ff_real *c);
+FfStatus ff_th_c_inv(ff_real ecc, ff_real *c_inv);
+FfStatus ff_th_phi_inv(const FfOrbit *orbit, ff_real theta_rad, ff_real theta0_rad,
+                       ff_real *phi_inv);
+FfStatus ff_th_stm(const FfOrbit *orbit, ff_real theta_rad, ff_real theta0_rad, ff_real *stm);
+FfStatus ff_th_physical_to_pseudo(const FfOrbit *orbit, ff_real theta_rad,
+                                  const ff_real *state_rsw, ff_real *pseudo);
+FfStatus ff_th_pseudo_to_physical(const FfOrbit *orbit, ff_real theta_rad,
+                                  const ff_real *pseudo, ff_real *state_rsw);
+FfStatus ff_th_s_matrix(const FfOrbit *orbit, ff_real theta0_rad, ff_real theta_rad,
+                        int nodes, ff_real *s);
+
+/* ff_linsolve.h */
+static const double FF_PIVOT_REL_TOL;
+static const double FF_COND_MAX;
+typedef struct { ...; } FfLinsolveWork;
+FfStatus ff_linsolve(int n, const ff_real *a, const ff_real *b, ff_real *x,
+                     ff_real *cond_estimate, FfLinsolveWork *work);
+
+/* ff_eo.h */
+#define FF_EO_PLAN_VALID_MARKER ...
+typedef struct {
+    FfOrbit orbit;
+    ff_real theta0_rad;
+    ff_real thetaf_rad;
+    int nodes;
+    ff_real xi0_rsw[...];
+    ff_real xif_rsw[...];
+    ff_real k[...];
+    ff_real s_f[...];
+    ff_real lambda0[...];
+    ff_real a0[...];
+    ff_real cost_j;
+    ff_real cond_estimate;
+    unsigned int valid_marker;
+    ...;
+} FfEoPlan;
+typedef struct { ...; } FfEoWork;
+FfStatus ff_eo_plan(const FfOrbit *orbit, ff_real theta0_rad, ff_real thetaf_rad,
+                    const ff_real *xi0_rsw, const ff_real *xif_rsw,
+                    int nodes, FfEoPlan *plan, FfEoWork *work);
+FfStatus ff_eo_thrust(const FfEoPlan *plan, ff_real theta_rad, ff_real *thrust_rsw);
+FfStatus ff_eo_state(const FfEoPlan *plan, ff_real theta_rad, ff_real *state_rsw);
+FfStatus ff_eo_delta_v(const FfEoPlan *plan, int nodes, ff_real *delta_v_m_s);
+
+/* ff_clamp.h */
+typedef enum {
+    FF_CLAMP_PER_AXIS,
+    FF_CLAMP_NORM,
+    ...
+} FfClampMode;
+FfStatus ff_clamp_thrust(FfClampMode mode, const ff_real *u_in, ff_real u_min, ff_real u_max,
+                         ff_real *u_out, int *clamped);
+
+/* ffcore.h */
+#define FFCORE_VERSION_MAJOR ...
+#define FFCORE_VERSION_MINOR ...
+#define FFCORE_VERSION_PATCH ...
+"""
+
+COMPILE_ARGS = ["-std=c99", "-O2"]
+
+
+def _source_paths():
+    """c/src/*.c, relative to the project root when building from it (setuptools wants that)."""
+    sources = sorted(glob.glob(os.path.join(C_SRC, "*.c")))
+    if not sources:
+        raise RuntimeError("no C sources found in %s" % C_SRC)
+    if os.path.abspath(os.getcwd()) == ROOT:
+        sources = [os.path.relpath(path, ROOT) for path in sources]
+    return sources
+
+
+def make_builder():
+    """Generate ff_config.h and return the configured FFI builder."""
+    write_config_header()
+    builder = FFI()
+    builder.cdef(CDEF)
+    builder.set_source(
+        "ffcore._ffcore_cffi",
+        '#include "ffcore/ffcore.h"\n',
+        sources=_source_paths(),
+        include_dirs=[GENERATED_INCLUDE, C_INCLUDE, C_SRC],
+        extra_compile_args=COMPILE_ARGS,
+        libraries=["m"],
+    )
+    return builder
+
+
+ffibuilder = make_builder()
+
+if __name__ == "__main__":
+    os.chdir(ROOT)
+    ffibuilder = make_builder()
+    ffibuilder.compile(tmpdir=os.path.join(ROOT, "python"), verbose=True)
