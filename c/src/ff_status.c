@@ -1,0 +1,75 @@
+/**
+ * @file ff_status.c
+ * @brief ff_status_message(): the message table of ::FfStatus.
+ *
+ * The table is a 2-D char array (no pointers), so it lives entirely in
+ * read-only data even in position-independent code (an array of pointers
+ * would need relocations and land in writable .data.rel.ro). Its length is
+ * checked against FF_STATUS_COUNT at compile time; the row width bounds
+ * every message, and a message that does not fit fails the build.
+ */
+#include <stddef.h>
+
+#include "ffcore/ff_config.h"
+#include "ffcore/ff_types.h"
+
+/** Row width of the message table: longest message + NUL must fit. */
+#define FF_STATUS_MSG_LEN 72
+
+/* Stringify a configuration constant into a message. */
+#define FF_STATUS_STR2(x) #x
+#define FF_STATUS_STR(x) FF_STATUS_STR2(x)
+
+/** One message per status, in enum order (designated initialisers pin the mapping). */
+static const char ff_status_messages[][FF_STATUS_MSG_LEN] = {
+    [FF_OK] = "success",
+    [FF_ERR_NULL_POINTER] = "null pointer argument",
+    [FF_ERR_NOT_FINITE] = "non-finite value (nan or inf) in input or result",
+    [FF_ERR_SMA_RANGE] = "semi-major axis out of range: need a > 0",
+    [FF_ERR_ECC_RANGE] = "eccentricity out of range: need 0 <= e < 1",
+    [FF_ERR_MU_RANGE] = "gravitational parameter out of range: need mu > 0",
+    [FF_ERR_ANGLE_ORDER] = "true anomalies out of order: need final > initial",
+    [FF_ERR_SPAN_RANGE] = "manoeuvre too long: need at most " FF_STATUS_STR(FF_MAX_SPAN_REV)
+                          " revolutions",
+    [FF_ERR_NODES_RANGE] = "quadrature node count out of range: need at most "
+                           FF_STATUS_STR(FF_MAX_NODES),
+    [FF_ERR_DIM_RANGE] = "matrix dimension out of range: need 1 <= n <= "
+                         FF_STATUS_STR(FF_MAX_SOLVE_DIM),
+    [FF_ERR_SINGULAR] = "matrix singular to working precision (pivot below threshold)",
+    [FF_ERR_ILL_CONDITIONED] = "matrix ill-conditioned: condition estimate above limit",
+    [FF_ERR_NO_CONVERGENCE] = "iteration did not converge within its bound",
+    [FF_ERR_THRUST_LIMITS] = "thrust limits invalid: need 0 <= u_min <= u_max",
+    [FF_ERR_NOT_INITIALISED] = "object used before successful initialisation",
+    [FF_ERR_OUT_OF_RANGE] = "evaluation point outside the valid interval",
+    [FF_ERR_BAD_MODE] = "enumerated argument not one of its values",
+};
+
+/** Text for a value outside the enum. */
+static const char ff_status_unknown[] = "unknown status";
+
+/*
+ * Compile-time check (C99 has no _Static_assert): the array type has size -1,
+ * a constraint violation, when the table does not have exactly
+ * FF_STATUS_COUNT rows. A status appended to the enum without a message, or
+ * a message without a status, stops the build here.
+ */
+typedef char ff_status_table_matches_enum
+    [((sizeof(ff_status_messages) / sizeof(ff_status_messages[0])) ==
+      (size_t)FF_STATUS_COUNT) ? 1 : -1];
+
+FfStatus ff_status_message(FfStatus status, const char **message)
+{
+    FfStatus result;
+    int index = (int)status;
+
+    if (message == NULL) {
+        result = FF_ERR_NULL_POINTER;
+    } else if ((index >= 0) && (index < (int)FF_STATUS_COUNT)) {
+        *message = ff_status_messages[index];
+        result = FF_OK;
+    } else {
+        *message = ff_status_unknown;
+        result = FF_ERR_BAD_MODE;
+    }
+    return result;
+}
