@@ -1,0 +1,677 @@
+"""Typed, documented thin layer over the ffcore C core (CFFI, API mode).
+
+Every function here calls the same C code as the flight build. Conventions:
+
+* SI units: metres, seconds, radians, m/s, m/s^2, m^3/s^2.
+* Frame RSW: x radial (R), y along-track (S), z along the orbital angular
+  momentum (W). Physical relative states are ``[x, y, z, vx, vy, vz]`` in m and
+  m/s, velocities d/dt in the rotating frame. Pseudo states (Cho, Park & Choi
+  2008, eq. 2) are ``[x~, y~, z~, x~', y~', z~']`` with x~ = (rho/Gamma) x in
+  m s^-1/2 and ' = d/dtheta.
+* True anomalies are *unwrapped* (theta = 2 pi + 0.3 is on the second
+  revolution); time is measured from the perigee passage at theta = 0.
+* 6x6 matrices are returned as numpy arrays of shape (6, 6) (the C side uses
+  row-major arrays of 36 reals).
+* Every C call is followed by one status check: a non-zero status raises a
+  subclass of :class:`FfcoreError` that keeps the C status ``.code`` and the C
+  message ``.message``. Shape errors of Python inputs (which the C side cannot
+  see) raise ``ValueError``.
+"""
+
+from __future__ import annotations
+
+import math
+import operator
+from typing import Callable, Dict, Optional, Tuple, Type, Union
+
+import numpy as np
+import numpy.typing as npt
+
+from ._ffcore_cffi import ffi, lib
+
+__all__ = [
+    "MU_EARTH", "DEFAULT_NODES", "MAX_NODES", "GL_ORDER", "MAX_SPAN_REV", "MAX_SOLVE_DIM",
+    "STATE_DIM", "DELTA_V_NODE_FACTOR", "PIVOT_REL_TOL", "COND_MAX", "VERSION",
+    "FfcoreError", "NullPointerError", "NotFiniteError", "SemiMajorAxisRangeError",
+    "EccentricityRangeError", "GravParameterRangeError", "AngleOrderError", "SpanRangeError",
+    "NodesRangeError", "DimensionRangeError", "SingularMatrixError", "IllConditionedError",
+    "NoConvergenceError", "ThrustLimitsError", "NotInitialisedError", "OutOfRangeError",
+    "BadModeError", "error_for_status", "check_status", "status_message",
+    "Orbit", "phi", "psi", "phi_inverse", "stm", "c_matrix", "c_inverse", "s_matrix",
+    "physical_to_pseudo", "pseudo_to_physical", "linsolve", "clamp_thrust", "Plan", "plan",
+]
+
+Scalar = Union[float, int, np.floating, np.integer]
+
+# The binding is written for the double build (the CMake default, which the
+# package build reads). A float build would need a float32 binding: refuse it.
+if lib.FF_REAL_IS_FLOAT != 0 or ffi.sizeof("ff_real") != ffi.sizeof("double"):
+    raise ImportError("ffcore._ffcore_cffi was built with FF_REAL=float; the Python layer needs double")
+
+#: Earth's gravitational parameter [m^3/s^2] (FF_MU_EARTH_M3S2, Cho et al. 2008).
+MU_EARTH: float = float(lib.FF_MU_EARTH_M3S2)
+#: Default quadrature node count of the S~ integral (FF_DEFAULT_NODES).
+DEFAULT_NODES: int = int(lib.FF_DEFAULT_NODES)
+#: Largest quadrature node count (FF_MAX_NODES).
+MAX_NODES: int = int(lib.FF_MAX_NODES)
+#: Gauss-Legendre nodes per panel; node counts must be multiples of it (FF_GL_ORDER).
+GL_ORDER: int = int(lib.FF_GL_ORDER)
+#: Longest manoeuvre in revolutions (FF_MAX_SPAN_REV).
+MAX_SPAN_REV: int = int(lib.FF_MAX_SPAN_REV)
+#: Largest dimension accepted by :func:`linsolve` (FF_MAX_SOLVE_DIM).
+MAX_SOLVE_DIM: int = int(lib.FF_MAX_SOLVE_DIM)
+#: Dimension of a relative state (FF_STATE_DIM).
+STATE_DIM: int = int(lib.FF_STATE_DIM)
+#: Relative pivot threshold of :func:`linsolve` (FF_PIVOT_REL_TOL).
+PIVOT_REL_TOL: float = float(lib.FF_PIVOT_REL_TOL)
+#: Largest accepted condition estimate of :func:`linsolve` (FF_COND_MAX).
+COND_MAX: float = float(lib.FF_COND_MAX)
+#: Version of the C core, (major, minor, patch).
+VERSION: Tuple[int, int, int] = (int(lib.FFCORE_VERSION_MAJOR), int(lib.FFCORE_VERSION_MINOR),
+                                 int(lib.FFCORE_VERSION_PATCH))
+#: :attr:`Plan.delta_v` integrates |T| with this many times the plan's node
+#: count (capped at MAX_NODES): |T| has kinks where a component of T changes
+#: sign, so the quadrature converges more slowly than the smooth S~ integral.
+DELTA_V_NODE_FACTOR: int = 8
+
+_N6 = 6
+_MAT6 = 36
+
+
+# ---------------------------------------------------------------------------
+# Errors
+# ---------------------------------------------------------------------------
+class FfcoreError(Exception):
+    """A C function of ffcore returned a status other than FF_OK.
+
+    Attributes:
+        code: the C ``FfStatus`` value (int).
+        message: the C message of that status (``ff_status_message``).
+        detail: optional context added by the Python layer (argument values), or None.
+    """
+
+    #: C name of the status this class stands for (None for the base class).
+    status_name: Optional[str] = None
+
+    def __init__(self, code: int, message: str, detail: Optional[str] = None) -> None:
+        self.code = int(code)
+        self.message = str(message)
+        self.detail = detail
+        text = self.message if detail is None else "%s (%s)" % (self.message, detail)
+        super().__init__(text)
+
+
+class NullPointerError(FfcoreError):
+    """FF_ERR_NULL_POINTER: a required pointer was NULL (a binding bug if seen from Python)."""
+    status_name = "FF_ERR_NULL_POINTER"
+
+
+class NotFiniteError(FfcoreError):
+    """FF_ERR_NOT_FINITE: a real argument or array element was NaN or +-Inf."""
+    status_name = "FF_ERR_NOT_FINITE"
+
+
+class SemiMajorAxisRangeError(FfcoreError):
+    """FF_ERR_SMA_RANGE: semi-major axis a <= 0."""
+    status_name = "FF_ERR_SMA_RANGE"
+
+
+class EccentricityRangeError(FfcoreError):
+    """FF_ERR_ECC_RANGE: eccentricity e < 0 or e >= 1."""
+    status_name = "FF_ERR_ECC_RANGE"
+
+
+class GravParameterRangeError(FfcoreError):
+    """FF_ERR_MU_RANGE: gravitational parameter mu <= 0."""
+    status_name = "FF_ERR_MU_RANGE"
+
+
+class AngleOrderError(FfcoreError):
+    """FF_ERR_ANGLE_ORDER: final true anomaly not greater than the initial one."""
+    status_name = "FF_ERR_ANGLE_ORDER"
+
+
+class SpanRangeError(FfcoreError):
+    """FF_ERR_SPAN_RANGE: manoeuvre longer than MAX_SPAN_REV revolutions."""
+    status_name = "FF_ERR_SPAN_RANGE"
+
+
+class NodesRangeError(FfcoreError):
+    """FF_ERR_NODES_RANGE: node count not a multiple of GL_ORDER in [GL_ORDER, MAX_NODES]."""
+    status_name = "FF_ERR_NODES_RANGE"
+
+
+class DimensionRangeError(FfcoreError):
+    """FF_ERR_DIM_RANGE: matrix dimension outside [1, MAX_SOLVE_DIM]."""
+    status_name = "FF_ERR_DIM_RANGE"
+
+
+class SingularMatrixError(FfcoreError):
+    """FF_ERR_SINGULAR: a pivot fell below PIVOT_REL_TOL times the largest entry."""
+    status_name = "FF_ERR_SINGULAR"
+
+
+class IllConditionedError(FfcoreError):
+    """FF_ERR_ILL_CONDITIONED: condition estimate above COND_MAX.
+
+    ``cond_estimate`` holds the estimate when the raising function has it, else None.
+    """
+    status_name = "FF_ERR_ILL_CONDITIONED"
+    cond_estimate: Optional[float] = None
+
+
+class NoConvergenceError(FfcoreError):
+    """FF_ERR_NO_CONVERGENCE: a bounded iteration (Kepler solver) did not converge."""
+    status_name = "FF_ERR_NO_CONVERGENCE"
+
+
+class ThrustLimitsError(FfcoreError):
+    """FF_ERR_THRUST_LIMITS: thrust limits negative or u_min > u_max."""
+    status_name = "FF_ERR_THRUST_LIMITS"
+
+
+class NotInitialisedError(FfcoreError):
+    """FF_ERR_NOT_INITIALISED: an orbit or plan used before successful initialisation."""
+    status_name = "FF_ERR_NOT_INITIALISED"
+
+
+class OutOfRangeError(FfcoreError):
+    """FF_ERR_OUT_OF_RANGE: evaluation point outside the valid interval (or |angle| too large)."""
+    status_name = "FF_ERR_OUT_OF_RANGE"
+
+
+class BadModeError(FfcoreError):
+    """FF_ERR_BAD_MODE: an enumerated argument is not one of its values."""
+    status_name = "FF_ERR_BAD_MODE"
+
+
+_ERROR_CLASSES: Tuple[Type[FfcoreError], ...] = (
+    NullPointerError, NotFiniteError, SemiMajorAxisRangeError, EccentricityRangeError,
+    GravParameterRangeError, AngleOrderError, SpanRangeError, NodesRangeError,
+    DimensionRangeError, SingularMatrixError, IllConditionedError, NoConvergenceError,
+    ThrustLimitsError, NotInitialisedError, OutOfRangeError, BadModeError,
+)
+#: C status value -> exception class (values come from the compiled header).
+_CLASS_BY_CODE: Dict[int, Type[FfcoreError]] = {
+    int(getattr(lib, cls.status_name)): cls for cls in _ERROR_CLASSES
+}
+
+
+def status_message(code: int) -> str:
+    """C message of status ``code`` (``"unknown status"`` for a value outside the enum)."""
+    out = ffi.new("const char **")
+    # The only non-OK outcome with a valid pointer is FF_ERR_BAD_MODE for an
+    # unknown code, and the message is set then too.
+    lib.ff_status_message(int(code), out)
+    if out[0] == ffi.NULL:
+        return "unknown status"
+    return ffi.string(out[0]).decode("ascii", "replace")
+
+
+def error_for_status(code: int, detail: Optional[str] = None) -> FfcoreError:
+    """Exception instance for a non-OK C status (base class for a code this binding does not know)."""
+    cls = _CLASS_BY_CODE.get(int(code), FfcoreError)
+    return cls(int(code), status_message(code), detail)
+
+
+def check_status(code: int, detail: Optional[str] = None) -> None:
+    """Raise the :class:`FfcoreError` subclass of ``code`` unless it is FF_OK."""
+    if code != lib.FF_OK:
+        raise error_for_status(code, detail)
+
+
+# ---------------------------------------------------------------------------
+# Array helpers
+# ---------------------------------------------------------------------------
+def _array_in(x: npt.ArrayLike, shape: Tuple[int, ...], name: str):
+    """Contiguous float64 copy/view of ``x`` with ``shape`` and its C buffer."""
+    arr = np.ascontiguousarray(x, dtype=np.float64)
+    if arr.shape != shape:
+        raise ValueError("%s must have shape %s, got %s" % (name, shape, arr.shape))
+    return arr, ffi.from_buffer("double[]", arr)
+
+
+def _array_out(shape: Tuple[int, ...]):
+    arr = np.zeros(shape, dtype=np.float64)
+    return arr, ffi.from_buffer("double[]", arr, require_writable=True)
+
+
+def _scalar(x: Scalar, name: str) -> float:
+    """A Python float from a real scalar (0-d arrays allowed)."""
+    arr = np.asarray(x, dtype=np.float64)
+    if arr.ndim != 0:
+        raise ValueError("%s must be a scalar, got shape %s" % (name, arr.shape))
+    return float(arr)
+
+
+def _elementwise(fn: Callable[[float], float], x: npt.ArrayLike):
+    """Apply a scalar function: float for a scalar, ndarray of the same shape otherwise."""
+    arr = np.asarray(x, dtype=np.float64)
+    if arr.ndim == 0:
+        return fn(float(arr))
+    flat = np.array([fn(float(v)) for v in arr.ravel()], dtype=np.float64)
+    return flat.reshape(arr.shape)
+
+
+# ---------------------------------------------------------------------------
+# Orbit
+# ---------------------------------------------------------------------------
+class Orbit:
+    """Keplerian reference (chief) orbit, the C ``FfOrbit``.
+
+    Args:
+        sma_m: semi-major axis a [m], > 0.
+        ecc: eccentricity e [-], 0 <= e < 1.
+        mu_m3s2: gravitational parameter mu [m^3/s^2], > 0 (default Earth's).
+
+    Raises:
+        SemiMajorAxisRangeError, EccentricityRangeError, GravParameterRangeError,
+        NotFiniteError.
+
+    The anomaly methods accept a scalar (returning a float) or an array
+    (returning an array of the same shape).
+    """
+
+    __slots__ = ("_c",)
+
+    def __init__(self, sma_m: Scalar, ecc: Scalar, mu_m3s2: Scalar = MU_EARTH) -> None:
+        self._c = ffi.new("FfOrbit *")
+        a, e, mu = _scalar(sma_m, "sma_m"), _scalar(ecc, "ecc"), _scalar(mu_m3s2, "mu_m3s2")
+        check_status(lib.ff_orbit_init(self._c, a, e, mu), "a=%r m, e=%r, mu=%r m^3/s^2" % (a, e, mu))
+
+    @property
+    def sma_m(self) -> float:
+        """Semi-major axis a [m]."""
+        return float(self._c.sma_m)
+
+    @property
+    def ecc(self) -> float:
+        """Eccentricity e [-]."""
+        return float(self._c.ecc)
+
+    @property
+    def mu_m3s2(self) -> float:
+        """Gravitational parameter mu [m^3/s^2]."""
+        return float(self._c.mu_m3s2)
+
+    @property
+    def n(self) -> float:
+        """Mean motion n = sqrt(mu/a^3) [rad/s]."""
+        return float(self._c.n_rad_s)
+
+    @property
+    def p(self) -> float:
+        """Semi-latus rectum p = a (1 - e^2) [m]."""
+        return float(self._c.p_m)
+
+    @property
+    def h(self) -> float:
+        """Specific angular momentum h = sqrt(mu p) [m^2/s]."""
+        return float(self._c.h_m2_s)
+
+    @property
+    def gamma(self) -> float:
+        """Gamma = h^(3/2) / mu [s^(1/2)] (Cho et al. 2008, eq. 1)."""
+        return float(self._c.gamma_s05)
+
+    @property
+    def eta(self) -> float:
+        """sqrt(1 - e^2) [-]."""
+        return float(self._c.eta)
+
+    @property
+    def period(self) -> float:
+        """Orbital period 2 pi / n [s]."""
+        return 2.0 * math.pi / self.n
+
+    def __repr__(self) -> str:
+        return "Orbit(sma_m=%r, ecc=%r, mu_m3s2=%r)" % (self.sma_m, self.ecc, self.mu_m3s2)
+
+    # -- anomalies (the C functions take e only; they use this orbit's e) --
+    def _ecc_fn(self, cfun, name: str):
+        ecc = float(self._c.ecc)
+
+        def fn(value: float) -> float:
+            out = ffi.new("double *")
+            check_status(cfun(ecc, value, out), "%s=%r" % (name, value))
+            return float(out[0])
+        return fn
+
+    def true_to_eccentric(self, theta_rad: npt.ArrayLike):
+        """Unwrapped true anomaly [rad] -> unwrapped eccentric anomaly E [rad]."""
+        return _elementwise(self._ecc_fn(lib.ff_true_to_eccentric, "theta"), theta_rad)
+
+    def eccentric_to_true(self, ecc_anom_rad: npt.ArrayLike):
+        """Unwrapped eccentric anomaly E [rad] -> unwrapped true anomaly [rad]."""
+        return _elementwise(self._ecc_fn(lib.ff_eccentric_to_true, "E"), ecc_anom_rad)
+
+    def eccentric_to_mean(self, ecc_anom_rad: npt.ArrayLike):
+        """Eccentric anomaly E [rad] -> mean anomaly M = E - e sin E [rad]."""
+        return _elementwise(self._ecc_fn(lib.ff_eccentric_to_mean, "E"), ecc_anom_rad)
+
+    def mean_to_eccentric(self, mean_anom_rad: npt.ArrayLike):
+        """Mean anomaly M [rad] -> eccentric anomaly E [rad] (bounded Newton on Kepler's equation).
+
+        Raises NoConvergenceError if the Kepler iteration does not converge.
+        """
+        ecc = float(self._c.ecc)
+
+        def fn(value: float) -> float:
+            out = ffi.new("double *")
+            iterations = ffi.new("int *")
+            check_status(lib.ff_mean_to_eccentric(ecc, value, out, iterations), "M=%r" % value)
+            return float(out[0])
+        return _elementwise(fn, mean_anom_rad)
+
+    def true_to_mean(self, theta_rad: npt.ArrayLike):
+        """Unwrapped true anomaly [rad] -> unwrapped mean anomaly [rad]."""
+        return _elementwise(self._ecc_fn(lib.ff_true_to_mean, "theta"), theta_rad)
+
+    def mean_to_true(self, mean_anom_rad: npt.ArrayLike):
+        """Unwrapped mean anomaly [rad] -> unwrapped true anomaly [rad]."""
+        return _elementwise(self._ecc_fn(lib.ff_mean_to_true, "M"), mean_anom_rad)
+
+    def _orbit_fn(self, cfun, name: str):
+        c = self._c
+
+        def fn(value: float) -> float:
+            out = ffi.new("double *")
+            check_status(cfun(c, value, out), "%s=%r" % (name, value))
+            return float(out[0])
+        return fn
+
+    def time_to_true(self, t_s: npt.ArrayLike):
+        """Time since the perigee passage at theta = 0 [s] -> unwrapped true anomaly [rad]."""
+        return _elementwise(self._orbit_fn(lib.ff_time_to_true, "t"), t_s)
+
+    def true_to_time(self, theta_rad: npt.ArrayLike):
+        """Unwrapped true anomaly [rad] -> time since the perigee passage at theta = 0 [s]."""
+        return _elementwise(self._orbit_fn(lib.ff_true_to_time, "theta"), theta_rad)
+
+    def true_anomaly_rate(self, theta_rad: npt.ArrayLike):
+        """theta_dot = h (1 + e cos theta)^2 / p^2 [rad/s]."""
+        return _elementwise(self._orbit_fn(lib.ff_true_anomaly_rate, "theta"), theta_rad)
+
+
+def _orbit_c(orbit: Orbit):
+    if not isinstance(orbit, Orbit):
+        raise TypeError("orbit must be an ffcore.Orbit, got %s" % type(orbit).__name__)
+    return orbit._c
+
+
+# ---------------------------------------------------------------------------
+# Tschauner-Hempel matrices (pseudo coordinates, RSW)
+# ---------------------------------------------------------------------------
+def _orbit_matrix(cfun, orbit: Orbit, theta_rad: Scalar, theta0_rad: Scalar) -> np.ndarray:
+    c = _orbit_c(orbit)
+    th, th0 = _scalar(theta_rad, "theta_rad"), _scalar(theta0_rad, "theta0_rad")
+    out, buf = _array_out((_N6, _N6))
+    check_status(cfun(c, th, th0, buf), "theta=%r rad, theta0=%r rad" % (th, th0))
+    return out
+
+
+def phi(orbit: Orbit, theta_rad: Scalar, theta0_rad: Scalar) -> np.ndarray:
+    """Fundamental matrix Phi~(theta; theta0) of the pseudo state (eq. 16), (6, 6).
+
+    Omega is measured from ``theta0_rad``.
+    """
+    return _orbit_matrix(lib.ff_th_phi, orbit, theta_rad, theta0_rad)
+
+
+def psi(orbit: Orbit, theta_rad: Scalar, theta0_rad: Scalar) -> np.ndarray:
+    """Adjoint fundamental matrix Psi~(theta; theta0) (eq. 22, rows per the errata), (6, 6)."""
+    return _orbit_matrix(lib.ff_th_psi, orbit, theta_rad, theta0_rad)
+
+
+def phi_inverse(orbit: Orbit, theta_rad: Scalar, theta0_rad: Scalar) -> np.ndarray:
+    """Phi~^-1(theta; theta0) = C~^-1 Psi~^T (eq. 24), without numerical inversion, (6, 6)."""
+    return _orbit_matrix(lib.ff_th_phi_inv, orbit, theta_rad, theta0_rad)
+
+
+def stm(orbit: Orbit, theta_rad: Scalar, theta0_rad: Scalar) -> np.ndarray:
+    """Pseudo-state transition matrix Phi~(theta) Phi~^-1(theta0), (6, 6).
+
+    Maps the pseudo state at ``theta0_rad`` to the one at ``theta_rad`` (either
+    order). For physical RSW states wrap it with :func:`physical_to_pseudo` and
+    :func:`pseudo_to_physical`.
+    """
+    return _orbit_matrix(lib.ff_th_stm, orbit, theta_rad, theta0_rad)
+
+
+def _ecc_matrix(cfun, ecc: Scalar) -> np.ndarray:
+    e = _scalar(ecc, "ecc")
+    out, buf = _array_out((_N6, _N6))
+    check_status(cfun(e, buf), "e=%r" % e)
+    return out
+
+
+def c_matrix(ecc: Scalar) -> np.ndarray:
+    """Constant C~ = Psi~^T Phi~ (eq. 23), (6, 6)."""
+    return _ecc_matrix(lib.ff_th_c, ecc)
+
+
+def c_inverse(ecc: Scalar) -> np.ndarray:
+    """Closed-form C~^-1 (eq. 23 with the errata's rows 3 and 6), (6, 6)."""
+    return _ecc_matrix(lib.ff_th_c_inv, ecc)
+
+
+def s_matrix(orbit: Orbit, theta0_rad: Scalar, theta_rad: Scalar,
+             nodes: Optional[int] = None) -> np.ndarray:
+    """S~(theta) = integral from theta0 to theta of Phi~_A^T Phi~_A / rho^6 dphi (eq. 29), (6, 6).
+
+    Args:
+        nodes: total Gauss-Legendre node count (multiple of GL_ORDER in
+            [GL_ORDER, MAX_NODES]); None for DEFAULT_NODES.
+    """
+    c = _orbit_c(orbit)
+    th0, th = _scalar(theta0_rad, "theta0_rad"), _scalar(theta_rad, "theta_rad")
+    n_nodes = DEFAULT_NODES if nodes is None else operator.index(nodes)
+    out, buf = _array_out((_N6, _N6))
+    check_status(lib.ff_th_s_matrix(c, th0, th, n_nodes, buf),
+                 "theta0=%r rad, theta=%r rad, nodes=%d" % (th0, th, n_nodes))
+    return out
+
+
+def physical_to_pseudo(orbit: Orbit, theta_rad: Scalar, state_rsw: npt.ArrayLike) -> np.ndarray:
+    """Physical RSW state [m, m/s] at true anomaly theta -> pseudo state (inverse of eq. 6), (6,)."""
+    c = _orbit_c(orbit)
+    th = _scalar(theta_rad, "theta_rad")
+    _, xin = _array_in(state_rsw, (_N6,), "state_rsw")
+    out, buf = _array_out((_N6,))
+    check_status(lib.ff_th_physical_to_pseudo(c, th, xin, buf), "theta=%r rad" % th)
+    return out
+
+
+def pseudo_to_physical(orbit: Orbit, theta_rad: Scalar, pseudo: npt.ArrayLike) -> np.ndarray:
+    """Pseudo state at true anomaly theta -> physical RSW state [m, m/s] (eq. 6), (6,)."""
+    c = _orbit_c(orbit)
+    th = _scalar(theta_rad, "theta_rad")
+    _, xin = _array_in(pseudo, (_N6,), "pseudo")
+    out, buf = _array_out((_N6,))
+    check_status(lib.ff_th_pseudo_to_physical(c, th, xin, buf), "theta=%r rad" % th)
+    return out
+
+
+# ---------------------------------------------------------------------------
+# Linear solve and clamping
+# ---------------------------------------------------------------------------
+def linsolve(a: npt.ArrayLike, b: npt.ArrayLike) -> Tuple[np.ndarray, float]:
+    """Solve A x = b with ffcore's dense solver (partial pivoting, one refinement step).
+
+    Args:
+        a: (n, n) matrix, 1 <= n <= MAX_SOLVE_DIM.
+        b: (n,) right-hand side.
+
+    Returns:
+        (x, cond): the solution and the 1-norm condition estimate of A.
+
+    Raises:
+        DimensionRangeError, NotFiniteError, SingularMatrixError,
+        IllConditionedError (its ``cond_estimate`` is set), ValueError for
+        inconsistent shapes.
+    """
+    amat = np.ascontiguousarray(a, dtype=np.float64)
+    if amat.ndim != 2 or amat.shape[0] != amat.shape[1]:
+        raise ValueError("a must be a square matrix, got shape %s" % (amat.shape,))
+    n = amat.shape[0]
+    abuf = ffi.from_buffer("double[]", amat)
+    _, bbuf = _array_in(b, (n,), "b")
+    x, xbuf = _array_out((n,))
+    cond = ffi.new("double *")
+    work = ffi.new("FfLinsolveWork *")
+    status = lib.ff_linsolve(n, abuf, bbuf, xbuf, cond, work)
+    if status != lib.FF_OK:
+        err = error_for_status(status, "n=%d" % n)
+        if isinstance(err, IllConditionedError):
+            err.cond_estimate = float(cond[0])
+        raise err
+    return x, float(cond[0])
+
+
+_CLAMP_MODES = {"axis": "FF_CLAMP_PER_AXIS", "norm": "FF_CLAMP_NORM"}
+
+
+def clamp_thrust(u: npt.ArrayLike, u_min: Scalar, u_max: Scalar,
+                 mode: str = "axis") -> Tuple[np.ndarray, bool]:
+    """Clamp a thrust command (any consistent unit, any frame).
+
+    Args:
+        u: command, 3 components.
+        u_min: dead band (>= 0): smaller components (``"axis"``) or norm (``"norm"``) become 0.
+        u_max: saturation (>= u_min).
+        mode: ``"axis"`` (per component, Dumitriu et al. eq. 9) or ``"norm"``
+            (on the norm, direction kept).
+
+    Returns:
+        (u_clamped, clamped): the clamped command and whether anything changed.
+
+    Raises:
+        ThrustLimitsError, NotFiniteError, BadModeError (unknown mode).
+    """
+    if mode not in _CLAMP_MODES:
+        raise error_for_status(lib.FF_ERR_BAD_MODE, "mode=%r, expected 'axis' or 'norm'" % (mode,))
+    _, ubuf = _array_in(u, (3,), "u")
+    lo, hi = _scalar(u_min, "u_min"), _scalar(u_max, "u_max")
+    out, obuf = _array_out((3,))
+    clamped = ffi.new("int *")
+    check_status(lib.ff_clamp_thrust(getattr(lib, _CLAMP_MODES[mode]), ubuf, lo, hi, obuf, clamped),
+                 "u_min=%r, u_max=%r, mode=%r" % (lo, hi, mode))
+    return out, bool(clamped[0])
+
+
+# ---------------------------------------------------------------------------
+# Energy-optimal plan (Cho, Park & Choi 2008, eqs. 25-32)
+# ---------------------------------------------------------------------------
+def _unpack(cdata, n: int) -> np.ndarray:
+    return np.array(ffi.unpack(cdata, n), dtype=np.float64)
+
+
+class Plan:
+    """An energy-optimal reconfiguration plan, the C ``FfEoPlan`` (made by :func:`plan`).
+
+    Attributes (read-only copies of the C fields):
+        orbit: the reference :class:`Orbit`.
+        theta0, thetaf: start and end true anomaly [rad].
+        nodes: quadrature node count used for S~f.
+        initial, final: RSW states [m, m/s] at theta0 and thetaf, (6,).
+        cost: J = 1/2 integral of T.T dtheta [m^2/s^4] (eq. 31).
+        lambda0: Lambda~0 (eq. 28), (6,).
+        k: K~ (eq. 30), (6,).
+        s_f: S~(thetaf) (eq. 29), (6, 6).
+        a0: Phi~0^-1 xi~0, (6,).
+        cond_estimate: 1-norm condition estimate of the equilibrated S~f solve.
+    """
+
+    def __init__(self, orbit: Orbit, cplan) -> None:
+        self._c = cplan
+        self.orbit = orbit
+        self.theta0 = float(cplan.theta0_rad)
+        self.thetaf = float(cplan.thetaf_rad)
+        self.nodes = int(cplan.nodes)
+        self.initial = _unpack(cplan.xi0_rsw, _N6)
+        self.final = _unpack(cplan.xif_rsw, _N6)
+        self.k = _unpack(cplan.k, _N6)
+        self.s_f = _unpack(cplan.s_f, _MAT6).reshape(_N6, _N6)
+        self.lambda0 = _unpack(cplan.lambda0, _N6)
+        self.a0 = _unpack(cplan.a0, _N6)
+        self.cost = float(cplan.cost_j)
+        self.cond_estimate = float(cplan.cond_estimate)
+        self._delta_v: Optional[float] = None
+
+    def __repr__(self) -> str:
+        return "Plan(%r, theta0=%r, thetaf=%r, nodes=%d, cost=%r)" % (
+            self.orbit, self.theta0, self.thetaf, self.nodes, self.cost)
+
+    def _sample(self, cfun, theta_rad: npt.ArrayLike, width: int) -> np.ndarray:
+        thetas = np.asarray(theta_rad, dtype=np.float64)
+        flat = thetas.ravel()
+        out = np.zeros((flat.size, width), dtype=np.float64)
+        buf = ffi.from_buffer("double[]", out, require_writable=True)
+        for i, th in enumerate(flat):
+            check_status(cfun(self._c, float(th), buf + i * width), "theta=%r rad" % float(th))
+        if thetas.ndim == 0:
+            return out[0]
+        return out.reshape(thetas.shape + (width,))
+
+    def thrust(self, theta_rad: npt.ArrayLike) -> np.ndarray:
+        """Optimal thrust acceleration T(theta), RSW [m/s^2] (eq. 25).
+
+        A scalar theta gives shape (3,); an array of shape S gives S + (3,)
+        (so K angles give (K, 3)). Angles must lie in [theta0, thetaf]
+        (OutOfRangeError otherwise).
+        """
+        return self._sample(lib.ff_eo_thrust, theta_rad, 3)
+
+    def state(self, theta_rad: npt.ArrayLike) -> np.ndarray:
+        """Planned RSW state xi(theta) [m, m/s] (eq. 32): (6,) for a scalar, S + (6,) for an array."""
+        return self._sample(lib.ff_eo_state, theta_rad, _N6)
+
+    @property
+    def delta_v_nodes(self) -> int:
+        """Node count of :attr:`delta_v`: DELTA_V_NODE_FACTOR times the plan's, capped at MAX_NODES."""
+        return min(DELTA_V_NODE_FACTOR * self.nodes, MAX_NODES - MAX_NODES % GL_ORDER)
+
+    def delta_v_with(self, nodes: int) -> float:
+        """Delta-v integral of |T| dt [m/s] with an explicit node count (multiple of GL_ORDER)."""
+        n_nodes = operator.index(nodes)
+        out = ffi.new("double *")
+        check_status(lib.ff_eo_delta_v(self._c, n_nodes, out), "nodes=%d" % n_nodes)
+        return float(out[0])
+
+    @property
+    def delta_v(self) -> float:
+        """Delta-v, integral of |T| dt from theta0 to thetaf [m/s], with :attr:`delta_v_nodes` nodes."""
+        if self._delta_v is None:
+            self._delta_v = self.delta_v_with(self.delta_v_nodes)
+        return self._delta_v
+
+
+def plan(orbit: Orbit, theta0: Scalar, thetaf: Scalar, initial: npt.ArrayLike,
+         final: npt.ArrayLike, nodes: Optional[int] = None) -> Plan:
+    """Closed-form energy-optimal reconfiguration of one deputy (Cho, Park & Choi 2008).
+
+    Minimises J = 1/2 integral of T.T dtheta subject to the Tschauner-Hempel
+    equations, from ``initial`` at ``theta0`` to ``final`` at ``thetaf``.
+
+    Args:
+        orbit: reference orbit.
+        theta0: start true anomaly [rad] (unwrapped).
+        thetaf: end true anomaly [rad], > theta0, span <= MAX_SPAN_REV revolutions.
+        initial: RSW state [x, y, z, vx, vy, vz] at theta0 [m, m/s].
+        final: RSW state at thetaf [m, m/s].
+        nodes: quadrature node count for S~f (multiple of GL_ORDER); None for DEFAULT_NODES.
+
+    Raises:
+        NotFiniteError, AngleOrderError, SpanRangeError, NodesRangeError,
+        OutOfRangeError, SingularMatrixError, IllConditionedError.
+    """
+    c = _orbit_c(orbit)
+    th0, thf = _scalar(theta0, "theta0"), _scalar(thetaf, "thetaf")
+    _, x0 = _array_in(initial, (_N6,), "initial")
+    _, xf = _array_in(final, (_N6,), "final")
+    n_nodes = DEFAULT_NODES if nodes is None else operator.index(nodes)
+    cplan = ffi.new("FfEoPlan *")
+    work = ffi.new("FfEoWork *")
+    check_status(lib.ff_eo_plan(c, th0, thf, x0, xf, n_nodes, cplan, work),
+                 "theta0=%r rad, thetaf=%r rad, nodes=%d" % (th0, thf, n_nodes))
+    return Plan(orbit, cplan)
