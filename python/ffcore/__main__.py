@@ -1,0 +1,7 @@
+"""``python -m ffcore``: the ffcore command line (see ffcore.cli)."""
+
+import sys
+
+from ffcore.cli import main
+
+sys.exit(main())

@@ -1,0 +1,530 @@
+"""The ``ffcore`` command line (also ``python -m ffcore``).
+
+Subcommands:
+
+* ``plan``: one energy-optimal reconfiguration (Cho, Park & Choi 2008) from the
+  command line, as a readable summary or one JSON object (``--json``).
+* ``validate``: the validation cases (the paper's worked example and
+  independent checks against the numpy/scipy reference), as a table or JSON;
+  ``--plots DIR`` writes the paper-like figures.
+
+Exit status: 0 success; 1 a validation check failed; 2 a bad argument, with
+one line on stderr naming the argument (also for errors the C core reports,
+such as e >= 1 or thetaf <= theta0) and nothing on stdout.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import os
+import sys
+from dataclasses import dataclass, field
+from typing import Callable, Dict, List, Optional, Sequence
+
+import numpy as np
+
+MU_EARTH_M3S2 = 3.986004418e14  # same value as FF_MU_EARTH_M3S2 (checked in the tests)
+DEFAULT_SAMPLES = 5
+
+
+class UsageError(Exception):
+    """A bad command-line argument: exit status 2 with a one-line message naming it."""
+
+    def __init__(self, argument: str, message: str) -> None:
+        super().__init__("argument %s: %s" % (argument, message))
+        self.argument = argument
+
+
+class _Parser(argparse.ArgumentParser):
+    """ArgumentParser whose errors are one line on stderr (no usage block) and exit 2."""
+
+    def error(self, message: str) -> None:  # type: ignore[override]
+        one_line = " ".join(str(message).split())
+        self.exit(2, "%s: error: %s\n" % (self.prog, one_line))
+
+
+# ---------------------------------------------------------------------------
+# Argument types
+# ---------------------------------------------------------------------------
+def _state_vector(text: str) -> List[float]:
+    parts = text.split(",")
+    if len(parts) != 6:
+        raise argparse.ArgumentTypeError(
+            "expected 6 comma-separated numbers x,y,z,vx,vy,vz [m, m/s], got %d in %r" % (len(parts), text))
+    values = []
+    for part in parts:
+        try:
+            values.append(float(part))
+        except ValueError:
+            raise argparse.ArgumentTypeError("not a number: %r in %r" % (part.strip(), text)) from None
+    return values
+
+
+def _samples(text: str) -> int:
+    try:
+        value = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError("invalid integer: %r" % text) from None
+    if value < 2:
+        raise argparse.ArgumentTypeError("must be at least 2 (theta0 and thetaf), got %d" % value)
+    return value
+
+
+def _real(text: str) -> float:
+    try:
+        return float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError("invalid number: %r" % text) from None
+
+
+def _integer(text: str) -> int:
+    try:
+        return int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError("invalid integer: %r" % text) from None
+
+
+def build_parser() -> argparse.ArgumentParser:
+    """The argparse parser of the ``ffcore`` command."""
+    parser = _Parser(prog="ffcore", description="ffcore: spacecraft formation-flying guidance "
+                     "(energy-optimal reconfiguration in elliptic orbits, RSW frame, SI units).")
+    sub = parser.add_subparsers(dest="command", metavar="COMMAND", required=True)
+
+    p_plan = sub.add_parser(
+        "plan", help="plan one energy-optimal reconfiguration",
+        description="Closed-form energy-optimal reconfiguration (Cho, Park & Choi 2008) of one deputy "
+                    "from --initial at --theta0 to --final at --thetaf. States are RSW "
+                    "(x radial, y along-track, z normal) in m and m/s (d/dt); angles are true "
+                    "anomalies in radians. Write negative vectors as --initial=-1,0,...")
+    p_plan.add_argument("--sma", type=_real, required=True, metavar="M",
+                        help="semi-major axis of the reference orbit [m]")
+    p_plan.add_argument("--ecc", type=_real, required=True, metavar="E",
+                        help="eccentricity of the reference orbit, 0 <= e < 1")
+    p_plan.add_argument("--mu", type=_real, default=MU_EARTH_M3S2, metavar="MU",
+                        help="gravitational parameter [m^3/s^2] (default %(default)s, Earth)")
+    p_plan.add_argument("--theta0", type=_real, required=True, metavar="RAD",
+                        help="initial true anomaly [rad]")
+    p_plan.add_argument("--thetaf", type=_real, required=True, metavar="RAD",
+                        help="final true anomaly [rad], > theta0")
+    p_plan.add_argument("--initial", type=_state_vector, required=True, metavar="x,y,z,vx,vy,vz",
+                        help="initial RSW state [m, m/s]")
+    p_plan.add_argument("--final", type=_state_vector, required=True, metavar="x,y,z,vx,vy,vz",
+                        help="final RSW state [m, m/s]")
+    p_plan.add_argument("--nodes", type=_integer, default=None, metavar="N",
+                        help="quadrature nodes of S~ (a multiple of FF_GL_ORDER; default FF_DEFAULT_NODES)")
+    p_plan.add_argument("--samples", type=_samples, default=DEFAULT_SAMPLES, metavar="K",
+                        help="thrust samples at K equally spaced theta from theta0 to thetaf "
+                             "inclusive (K >= 2, default %(default)s)")
+    p_plan.add_argument("--json", action="store_true", help="print one JSON object instead of a summary")
+    p_plan.set_defaults(handler=_cmd_plan)
+
+    p_val = sub.add_parser(
+        "validate", help="run the validation cases (paper values, independent checks)",
+        description="Run the validation cases: the worked example of Cho, Park & Choi (2008) against the "
+                    "paper's values, plus independent checks (numerical integration of the planned "
+                    "thrust, numpy reference, numerical BVP). Exit status 1 if a check fails.")
+    p_val.add_argument("--plots", metavar="DIR", default=None,
+                       help="write the paper-like figures (PNG) into DIR (created if missing)")
+    p_val.add_argument("--json", action="store_true", help="print one JSON object instead of a table")
+    p_val.set_defaults(handler=_cmd_validate)
+    return parser
+
+
+# ---------------------------------------------------------------------------
+# plan
+# ---------------------------------------------------------------------------
+def _first_non_finite(named: Sequence) -> Optional[str]:
+    for name, value in named:
+        if not np.all(np.isfinite(np.asarray(value, dtype=float))):
+            return name
+    return None
+
+
+def _usage_from_core(err, stage_args: Sequence, mapping: Dict[type, str]) -> UsageError:
+    """Turn an FfcoreError of one stage into a UsageError naming the argument."""
+    import ffcore.core as core
+
+    name = None
+    for cls, arg in mapping.items():
+        if isinstance(err, cls):
+            name = arg
+            break
+    if isinstance(err, core.NotFiniteError):
+        name = _first_non_finite(stage_args) or name
+    if name is None:
+        name = "/".join(arg for arg, _ in stage_args)
+    value = dict(stage_args).get(name)
+    shown = "" if value is None else ", got %s" % (",".join(repr(v) for v in value)
+                                                  if isinstance(value, list) else repr(value))
+    return UsageError(name, "%s [%s]%s" % (err.message, err.status_name or "code %d" % err.code, shown))
+
+
+def make_plan(args: argparse.Namespace):
+    """Orbit and Plan from parsed ``plan`` arguments; C errors become UsageError."""
+    import ffcore.core as core
+
+    orbit_args = [("--sma", args.sma), ("--ecc", args.ecc), ("--mu", args.mu)]
+    try:
+        orbit = core.Orbit(args.sma, args.ecc, args.mu)
+    except core.FfcoreError as err:
+        raise _usage_from_core(err, orbit_args, {
+            core.SemiMajorAxisRangeError: "--sma", core.EccentricityRangeError: "--ecc",
+            core.GravParameterRangeError: "--mu"}) from None
+    plan_args = [("--theta0", args.theta0), ("--thetaf", args.thetaf), ("--initial", args.initial),
+                 ("--final", args.final), ("--nodes", args.nodes)]
+    out_of_range = "--theta0" if abs(args.theta0) > abs(args.thetaf) else "--thetaf"
+    try:
+        plan = core.plan(orbit, args.theta0, args.thetaf, args.initial, args.final, nodes=args.nodes)
+    except core.FfcoreError as err:
+        raise _usage_from_core(err, plan_args[:4] + ([plan_args[4]] if args.nodes is not None else []), {
+            core.AngleOrderError: "--thetaf", core.SpanRangeError: "--thetaf",
+            core.NodesRangeError: "--nodes", core.OutOfRangeError: out_of_range,
+            core.SingularMatrixError: "--theta0/--thetaf",
+            core.IllConditionedError: "--theta0/--thetaf"}) from None
+    return orbit, plan
+
+
+def plan_result(orbit, plan, samples: int) -> dict:
+    """JSON-ready dictionary of a plan (what ``ffcore plan --json`` prints)."""
+    thetas = np.linspace(plan.theta0, plan.thetaf, samples)
+    thrust = plan.thrust(thetas)
+    return {
+        "frame": "RSW",
+        "units": {"state": "m, m/s", "angle": "rad", "thrust": "m/s^2", "cost": "m^2/s^4",
+                  "delta_v": "m/s"},
+        "orbit": {"sma_m": orbit.sma_m, "ecc": orbit.ecc, "mu_m3s2": orbit.mu_m3s2,
+                  "n_rad_s": orbit.n, "period_s": orbit.period},
+        "theta0": plan.theta0,
+        "thetaf": plan.thetaf,
+        "initial": plan.initial.tolist(),
+        "final": plan.final.tolist(),
+        "nodes": plan.nodes,
+        "cost": plan.cost,
+        "lambda0": plan.lambda0.tolist(),
+        "cond_estimate": plan.cond_estimate,
+        "delta_v": plan.delta_v,
+        "delta_v_nodes": plan.delta_v_nodes,
+        "thrust_samples": [[float(t)] + row.tolist() for t, row in zip(thetas, thrust)],
+    }
+
+
+def _format_plan(result: dict) -> str:
+    orb = result["orbit"]
+    span = result["thetaf"] - result["theta0"]
+    lines = [
+        "ffcore energy-optimal plan (Cho, Park & Choi 2008), RSW frame, SI units",
+        "orbit        a = %.6g m, e = %.6g, mu = %.10g m^3/s^2, period = %.6g s"
+        % (orb["sma_m"], orb["ecc"], orb["mu_m3s2"], orb["period_s"]),
+        "span         theta0 = %.9g rad, thetaf = %.9g rad (%.6g rev)"
+        % (result["theta0"], result["thetaf"], span / (2.0 * math.pi)),
+        "initial      [%s] m, m/s" % ", ".join("%.9g" % v for v in result["initial"]),
+        "final        [%s] m, m/s" % ", ".join("%.9g" % v for v in result["final"]),
+        "nodes        %d (delta-v with %d)" % (result["nodes"], result["delta_v_nodes"]),
+        "cost J       %.9e m^2/s^4" % result["cost"],
+        "lambda0      [%s]" % ", ".join("%.6e" % v for v in result["lambda0"]),
+        "delta-v      %.9e m/s" % result["delta_v"],
+        "cond(S~f)    %.3e" % result["cond_estimate"],
+        "thrust samples:",
+        "  %16s %16s %16s %16s" % ("theta [rad]", "Tx [m/s^2]", "Ty [m/s^2]", "Tz [m/s^2]"),
+    ]
+    for row in result["thrust_samples"]:
+        lines.append("  %16.9g %16.8e %16.8e %16.8e" % tuple(row))
+    return "\n".join(lines)
+
+
+def _cmd_plan(args: argparse.Namespace) -> int:
+    orbit, plan = make_plan(args)
+    result = plan_result(orbit, plan, args.samples)
+    if args.json:
+        print(json.dumps(result, allow_nan=False))
+    else:
+        print(_format_plan(result))
+    return 0
+
+
+# ---------------------------------------------------------------------------
+# validate: a list of cases, each a list of checks
+# ---------------------------------------------------------------------------
+@dataclass
+class Check:
+    """One validated quantity.
+
+    ``kind`` is "rel" (|computed - expected| / |expected|) or "abs"
+    (|computed - expected|, for quantities that are zero or whose scale is given
+    by ``scale``: |computed - expected| / scale when scale is set).
+    """
+
+    quantity: str
+    source: str
+    expected: float
+    computed: float
+    tolerance: float
+    kind: str = "rel"
+    scale: Optional[float] = None
+    note: str = ""
+
+    @property
+    def difference(self) -> float:
+        diff = abs(self.computed - self.expected)
+        if self.kind == "rel":
+            return diff / abs(self.expected) if self.expected != 0.0 else math.inf
+        if self.scale is not None:
+            return diff / self.scale
+        return diff
+
+    @property
+    def passed(self) -> bool:
+        return bool(np.isfinite(self.difference) and self.difference <= self.tolerance)
+
+    def as_dict(self) -> dict:
+        """JSON-ready form; non-finite numbers become null (strict JSON)."""
+        def num(x: float) -> Optional[float]:
+            return float(x) if math.isfinite(x) else None
+
+        return {"quantity": self.quantity, "source": self.source, "expected": num(self.expected),
+                "computed": num(self.computed), "difference": num(self.difference), "kind": self.kind,
+                "scale": self.scale, "tolerance": self.tolerance, "passed": self.passed,
+                "note": self.note}
+
+
+@dataclass
+class CaseResult:
+    name: str
+    title: str
+    checks: List[Check] = field(default_factory=list)
+    plots: List[str] = field(default_factory=list)
+    error: Optional[str] = None
+
+    @property
+    def passed(self) -> bool:
+        return self.error is None and bool(self.checks) and all(c.passed for c in self.checks)
+
+
+@dataclass
+class ValidationCase:
+    """A validation case: ``run(plots_dir) -> CaseResult`` (plots_dir None: no figures)."""
+
+    name: str
+    title: str
+    run: Callable[[Optional[str]], CaseResult]
+
+
+def _propagate_uncontrolled(core, orbit, theta0: float, state0, thetas) -> np.ndarray:
+    """RSW states along the uncontrolled relative orbit through state0 at theta0 (ffcore STM)."""
+    pseudo0 = core.physical_to_pseudo(orbit, theta0, state0)
+    return np.array([core.pseudo_to_physical(orbit, th, core.stm(orbit, th, theta0) @ pseudo0)
+                     for th in thetas])
+
+
+def _max_rel(a: np.ndarray, b: np.ndarray) -> float:
+    """max |a - b| / max |b| (0/0 -> 0)."""
+    scale = float(np.max(np.abs(b)))
+    diff = float(np.max(np.abs(np.asarray(a) - np.asarray(b))))
+    return diff / scale if scale > 0.0 else diff
+
+
+# Cho, Park & Choi (2008), section 3: worked example (eq. 34) and printed results.
+CHO2008 = {
+    "mu": 3.986004418e14, "sma": 7.78e6, "ecc": 0.1, "theta0": 0.0, "thetaf": 2.0 * math.pi,
+    "xi0": [250.0, 0.0, 500.0, 0.0, -0.539385, 0.0],
+    "xif": [500.0, 0.0, 1000.0, 0.0, -1.07876, 0.0],
+    "cost": 3.61816e-8,
+    "lambda0": [1.13538e-10, -5.72925e-14, 0.0, -3.84234e-10, -2.19623e-14, 4.13561e-9],
+}
+
+
+def _run_cho2008(plots_dir: Optional[str]) -> CaseResult:
+    import ffcore.core as core
+    from ffcore import reference
+
+    case = CHO2008
+    res = CaseResult("cho2008", "Cho, Park & Choi (2008) worked example: a = 7780 km, e = 0.1, one revolution")
+    orbit = core.Orbit(case["sma"], case["ecc"], case["mu"])
+    th0, thf = case["theta0"], case["thetaf"]
+    xi0, xif = np.array(case["xi0"]), np.array(case["xif"])
+    plan = core.plan(orbit, th0, thf, xi0, xif)
+    paper = "paper"
+
+    # 1. The paper's printed values. Printed to 6 digits: 1e-5 relative. lambda2
+    #    and lambda5 are small differences sensitive to the rounding of ydot0 in
+    #    eq. (34a) (papers/README.md): 1e-3. lambda3 is 0 (z decouples): checked
+    #    in absolute terms against 1e-12 max|lambda0|, i.e. zero to rounding.
+    res.checks.append(Check("J [m^2/s^4]", paper, case["cost"], plan.cost, 1e-5))
+    lam_scale = max(abs(v) for v in case["lambda0"])
+    lam_tol = [1e-5, 1e-3, 1e-12, 1e-5, 1e-3, 1e-5]
+    for i in range(6):
+        if case["lambda0"][i] == 0.0:
+            res.checks.append(Check("lambda~%d" % (i + 1), paper, 0.0, float(plan.lambda0[i]), lam_tol[i],
+                                    kind="abs", scale=lam_scale, note="|value| / max|lambda~0|"))
+        else:
+            res.checks.append(Check("lambda~%d" % (i + 1), paper, case["lambda0"][i],
+                                    float(plan.lambda0[i]), lam_tol[i]))
+
+    # 2. The paper's states are periodic relative orbits (README: ydot0 =
+    #    -x0 n (2+e)/sqrt((1+e)(1-e)^3) at perigee), printed to 6 digits. The
+    #    formula gives -0.5393848 and -1.0787696: the paper's -1.07876 is one
+    #    unit off in its last digit, hence 2 units of the 6th digit, 2e-5 relative.
+    ydot_factor = -orbit.n * (2.0 + orbit.ecc) / math.sqrt((1.0 + orbit.ecc) * (1.0 - orbit.ecc) ** 3)
+    res.checks.append(Check("periodic ydot0 [m/s]", "x0 n(2+e)/sqrt((1+e)(1-e)^3)", ydot_factor * xi0[0],
+                            xi0[4], 2e-5))
+    res.checks.append(Check("periodic ydotf [m/s]", "x0 n(2+e)/sqrt((1+e)(1-e)^3)", ydot_factor * xif[0],
+                            xif[4], 2e-5))
+    # The exactly periodic state returns to itself after one revolution under
+    # the ffcore STM: a closed form, so rounding level; 1e-10 relative to |x0|.
+    xi0_exact = xi0.copy()
+    xi0_exact[4] = ydot_factor * xi0[0]
+    back = _propagate_uncontrolled(core, orbit, th0, xi0_exact, [th0 + 2.0 * math.pi])[0]
+    res.checks.append(Check("STM one-rev return [m]", "periodic state", 0.0,
+                            float(np.max(np.abs(back[:3] - xi0_exact[:3]))), 1e-10, kind="abs",
+                            scale=float(np.linalg.norm(xi0_exact[:3])), note="/ |r0|"))
+
+    # 3. Boundary conditions met by the planned state (eq. 32): quadrature and
+    #    solve accuracy; 1e-9 relative to the state size.
+    for label, th, target in (("state(theta0)", th0, xi0), ("state(thetaf)", thf, xif)):
+        got = plan.state(th)
+        res.checks.append(Check(label + " position [m]", "boundary condition", 0.0,
+                                float(np.max(np.abs(got[:3] - target[:3]))), 1e-9, kind="abs",
+                                scale=float(np.max(np.abs(target[:3]))), note="/ max|r|"))
+        res.checks.append(Check(label + " velocity [m/s]", "boundary condition", 0.0,
+                                float(np.max(np.abs(got[3:] - target[3:]))), 1e-9, kind="abs",
+                                scale=float(np.max(np.abs(target[3:]))), note="/ max|v|"))
+
+    # 4. Independent: integrate the Tschauner-Hempel equations numerically
+    #    (reference.integrate_th, scipy ODE solver) with the C thrust from xi0
+    #    and compare with xif. Tolerance 1e-9 relative to the state size: the
+    #    integrator runs at rtol 1e-12 (DOP853), and over one revolution its
+    #    global error stays within a few hundred times that.
+    final = np.asarray(reference.integrate_th(case["sma"], case["ecc"], case["mu"], th0, thf, xi0,
+                                              plan.thrust), dtype=float)
+    res.checks.append(Check("integrated miss position [m]", "reference.integrate_th", 0.0,
+                            float(np.max(np.abs(final[:3] - xif[:3]))), 1e-9, kind="abs",
+                            scale=float(np.max(np.abs(xif[:3]))), note="/ max|r_f|"))
+    res.checks.append(Check("integrated miss velocity [m/s]", "reference.integrate_th", 0.0,
+                            float(np.max(np.abs(final[3:] - xif[3:]))), 1e-9, kind="abs",
+                            scale=float(np.max(np.abs(xif[3:]))), note="/ max|v_f|"))
+
+    # 5. Independent numpy/scipy implementation of the same closed form:
+    #    double rounding only, 1e-10 relative.
+    ref = reference.plan(case["sma"], case["ecc"], case["mu"], th0, thf, xi0, xif)
+    res.checks.append(Check("J vs reference", "reference.plan", float(ref.cost), plan.cost, 1e-10))
+    ref_lam = np.asarray(ref.lambda0, dtype=float)
+    res.checks.append(Check("lambda~0 vs reference", "reference.plan", 0.0,
+                            float(np.max(np.abs(plan.lambda0 - ref_lam))), 1e-10, kind="abs",
+                            scale=float(np.max(np.abs(ref_lam))), note="max diff / max|lambda~0|"))
+    thetas = np.linspace(th0, thf, 401)
+    thrust_c = plan.thrust(thetas)
+    thrust_ref = np.asarray(ref.thrust(thetas), dtype=float)
+    res.checks.append(Check("thrust vs reference", "reference.plan", 0.0,
+                            float(np.max(np.abs(thrust_c - thrust_ref))), 1e-10, kind="abs",
+                            scale=float(np.max(np.abs(thrust_ref))), note="max diff / max|T|"))
+    res.checks.append(Check("delta-v vs reference [m/s]", "reference.plan", float(ref.delta_v()),
+                            plan.delta_v, 1e-7, note="|T| has kinks: quadrature-limited"))
+
+    # 6. Independent numerical solution of the optimal-control BVP (scipy
+    #    solve_bvp on state + costate, residual tolerance 1e-9): collocation-
+    #    limited, 1e-7 of max|T| leaves two orders of magnitude for the error of
+    #    the interpolant between residual and solution.
+    bvp = reference.solve_ocp_bvp(case["sma"], case["ecc"], case["mu"], th0, thf, xi0, xif)
+    thrust_bvp = np.asarray(bvp.thrust(thetas), dtype=float)
+    res.checks.append(Check("thrust vs BVP", "reference.solve_ocp_bvp", 0.0,
+                            float(np.max(np.abs(thrust_c - thrust_bvp))), 1e-7, kind="abs",
+                            scale=float(np.max(np.abs(thrust_c))), note="max diff / max|T|"))
+
+    if plots_dir is not None:
+        from ffcore import plots
+
+        theta_traj = np.linspace(th0, thf, 721)
+        rev = np.linspace(0.0, 2.0 * math.pi, 361)
+        reconf = plan.state(theta_traj)
+        ini = _propagate_uncontrolled(core, orbit, th0, xi0, th0 + rev)
+        fin = _propagate_uncontrolled(core, orbit, thf, xif, thf + rev)
+        res.plots.append(plots.plot_trajectory_3d(
+            os.path.join(plots_dir, "cho2008_fig1_trajectory.png"), reconf, ini, fin,
+            "Fig. 1: optimal reconfiguration, e = 0.1 (RSW)"))
+        res.plots.append(plots.plot_thrust(
+            os.path.join(plots_dir, "cho2008_fig2_thrust.png"), thetas, thrust_c,
+            "Fig. 2: thrust profiles (closed form)"))
+        res.plots.append(plots.plot_thrust_difference(
+            os.path.join(plots_dir, "cho2008_fig3_thrust_vs_bvp.png"), thetas, thrust_c - thrust_bvp,
+            "Fig. 3 (replacement): closed form minus numerical BVP"))
+    return res
+
+
+#: The validation cases, run in order by ``ffcore validate``.
+CASES: List[ValidationCase] = [
+    ValidationCase("cho2008", "Cho, Park & Choi (2008) worked example", _run_cho2008),
+]
+
+
+def run_cases(plots_dir: Optional[str] = None, cases: Optional[Sequence[ValidationCase]] = None
+              ) -> List[CaseResult]:
+    """Run validation cases (all of CASES by default); a case that raises is a failed case."""
+    results = []
+    for case in (CASES if cases is None else cases):
+        try:
+            results.append(case.run(plots_dir))
+        except Exception as err:  # noqa: BLE001 - reported as a failed case, never hidden
+            results.append(CaseResult(case.name, case.title, error="%s: %s" % (type(err).__name__, err)))
+    return results
+
+
+def _format_table(results: Sequence[CaseResult]) -> str:
+    header = "%-34s %-30s %15s %15s %10s %8s  %s" % (
+        "quantity", "paper / expected (source)", "expected", "computed", "rel.diff", "tol", "result")
+    lines = []
+    for res in results:
+        lines.append("== %s: %s" % (res.name, res.title))
+        if res.error is not None:
+            lines.append("   ERROR %s" % res.error)
+            continue
+        lines.append(header)
+        for chk in res.checks:
+            lines.append("%-34s %-30s %15.6e %15.6e %10.2e %8.0e  %s%s" % (
+                chk.quantity, chk.source, chk.expected, chk.computed, chk.difference, chk.tolerance,
+                "pass" if chk.passed else "FAIL", ("  (%s)" % chk.note) if chk.note else ""))
+        for path in res.plots:
+            lines.append("wrote %s" % path)
+    passed = all(r.passed for r in results)
+    lines.append("%s: %d case(s), %d check(s) failed" % (
+        "PASS" if passed else "FAIL", len(results),
+        sum(1 for r in results for c in r.checks if not c.passed) + sum(1 for r in results if r.error)))
+    return "\n".join(lines)
+
+
+def _cmd_validate(args: argparse.Namespace) -> int:
+    if args.plots is not None and os.path.exists(args.plots) and not os.path.isdir(args.plots):
+        raise UsageError("--plots", "not a directory: %r" % args.plots)
+    if args.plots is not None:
+        try:
+            os.makedirs(args.plots, exist_ok=True)
+        except OSError as err:
+            raise UsageError("--plots", "cannot create %r: %s" % (args.plots, err.strerror)) from None
+    results = run_cases(args.plots)
+    passed = all(r.passed for r in results)
+    if args.json:
+        print(json.dumps({
+            "passed": passed,
+            "cases": [{"name": r.name, "title": r.title, "passed": r.passed, "error": r.error,
+                       "checks": [c.as_dict() for c in r.checks], "plots": r.plots} for r in results],
+        }, allow_nan=False))
+    else:
+        print(_format_table(results))
+    return 0 if passed else 1
+
+
+# ---------------------------------------------------------------------------
+def main(argv: Optional[Sequence[str]] = None) -> int:
+    """Entry point of the ``ffcore`` console script; returns the exit status."""
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    try:
+        return int(args.handler(args))
+    except UsageError as err:
+        sys.stderr.write("ffcore %s: error: %s\n" % (args.command, " ".join(str(err).split())))
+        return 2
+
+
+if __name__ == "__main__":
+    sys.exit(main())
