@@ -1,0 +1,124 @@
+/**
+ * @file ff_clamp.c
+ * @brief ff_clamp_thrust(): per-axis dead band and saturation (Dumitriu et
+ *        al. eq. 9) or the same on the Euclidean norm, keeping the direction.
+ */
+#include <stddef.h>
+
+#include "ffcore/ff_clamp.h"
+#include "ff_math.h"
+
+/** Component count of a thrust command. */
+#define FF_CLAMP_DIM 3
+
+/**
+ * |u|_2 computed as s |u/s|_2 with s = max|u_i|, so that finite components
+ * near the overflow threshold do not make the norm +Inf (which would zero
+ * the command) and tiny ones do not underflow to 0.
+ */
+static ff_real ff_clamp_norm3(const ff_real u[FF_CLAMP_DIM])
+{
+    ff_real s = FF_R(0.0);
+    ff_real sum = FF_R(0.0);
+    ff_real result = FF_R(0.0);
+    int i;
+
+    for (i = 0; i < FF_CLAMP_DIM; i++) {
+        if (FF_FABS(u[i]) > s) {
+            s = FF_FABS(u[i]);
+        } else {
+            /* not larger */
+        }
+    }
+    if (s > FF_R(0.0)) {
+        for (i = 0; i < FF_CLAMP_DIM; i++) {
+            ff_real q = u[i] / s;
+            sum += q * q;
+        }
+        result = s * FF_SQRT(sum);
+    } else {
+        /* zero vector */
+    }
+    return result;
+}
+
+FfStatus ff_clamp_thrust(FfClampMode mode, const ff_real u_in[3], ff_real u_min, ff_real u_max,
+                         ff_real u_out[3], int *clamped)
+{
+    FfStatus status = FF_OK;
+    ff_real v[FF_CLAMP_DIM] = {FF_R(0.0), FF_R(0.0), FF_R(0.0)};
+    int changed = 0;
+    int i;
+
+    if ((u_in == NULL) || (u_out == NULL)) {
+        status = FF_ERR_NULL_POINTER;
+    } else if ((mode != FF_CLAMP_PER_AXIS) && (mode != FF_CLAMP_NORM)) {
+        status = FF_ERR_BAD_MODE;
+    } else if ((ff_is_finite(u_in[0]) == 0) || (ff_is_finite(u_in[1]) == 0) ||
+               (ff_is_finite(u_in[2]) == 0) || (ff_is_finite(u_min) == 0) ||
+               (ff_is_finite(u_max) == 0)) {
+        status = FF_ERR_NOT_FINITE;
+    } else if ((u_min < FF_R(0.0)) || (u_max < FF_R(0.0)) || (u_min > u_max)) {
+        status = FF_ERR_THRUST_LIMITS;
+    } else {
+        /* valid arguments */
+    }
+
+    if (status == FF_OK) {
+        /* work on a copy: u_out may alias u_in */
+        for (i = 0; i < FF_CLAMP_DIM; i++) {
+            v[i] = u_in[i];
+        }
+        if (mode == FF_CLAMP_PER_AXIS) {
+            for (i = 0; i < FF_CLAMP_DIM; i++) {
+                ff_real a = FF_FABS(v[i]);
+                if (a < u_min) {
+                    v[i] = FF_R(0.0);
+                } else if (a > u_max) {
+                    v[i] = (v[i] > FF_R(0.0)) ? u_max : -u_max;
+                } else {
+                    /* inside [u_min, u_max]: unchanged */
+                }
+            }
+        } else {
+            ff_real norm = ff_clamp_norm3(v);
+            if (norm < u_min) {
+                for (i = 0; i < FF_CLAMP_DIM; i++) {
+                    v[i] = FF_R(0.0);
+                }
+            } else if (norm > u_max) {
+                /* direction kept; u_max/norm < 1, so no overflow */
+                ff_real scale = u_max / norm;
+                for (i = 0; i < FF_CLAMP_DIM; i++) {
+                    v[i] = v[i] * scale;
+                }
+            } else {
+                /* inside [u_min, u_max]: unchanged */
+            }
+        }
+        for (i = 0; i < FF_CLAMP_DIM; i++) {
+            /* compare before writing: u_in may be u_out */
+            if (v[i] != u_in[i]) {
+                changed = 1;
+            } else {
+                /* component kept (including a zero inside the dead band) */
+            }
+        }
+    } else {
+        /* error: v stays zero, changed stays 0 */
+    }
+
+    if (u_out != NULL) {
+        for (i = 0; i < FF_CLAMP_DIM; i++) {
+            u_out[i] = v[i];
+        }
+    } else {
+        /* nowhere to write */
+    }
+    if (clamped != NULL) {
+        *clamped = changed;
+    } else {
+        /* optional output not requested */
+    }
+    return status;
+}
