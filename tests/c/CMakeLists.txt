@@ -29,3 +29,26 @@ if(FF_TEST_WITH_LAPACKE AND TARGET test_linsolve)
   target_include_directories(test_linsolve PRIVATE ${FF_LAPACKE_INCLUDE})
   target_link_libraries(test_linsolve PRIVATE ${FF_LAPACKE_LIB} ${FF_LAPACK_LIB} ${FF_BLAS_LIB})
 endif()
+
+# Host-only script tests: symbol check of the built library (libm and compiler
+# builtins only, no writable data), the checker's own self-test, and the
+# installed-package consumer (find_package + pkg-config). They need bash and
+# the host binutils, so they are not registered when cross-compiling.
+if(NOT CMAKE_CROSSCOMPILING)
+  find_program(FF_BASH bash)
+  if(FF_BASH)
+    add_test(NAME check_symbols
+             COMMAND ${FF_BASH} "${PROJECT_SOURCE_DIR}/scripts/check_symbols.sh"
+                     $<TARGET_FILE:ffcore>)
+    add_test(NAME check_symbols_selftest
+             COMMAND ${CMAKE_COMMAND} -E env "CC=${CMAKE_C_COMPILER}"
+                     ${FF_BASH} "${PROJECT_SOURCE_DIR}/scripts/check_symbols.sh" --self-test)
+    add_test(NAME consumer_install
+             COMMAND ${CMAKE_COMMAND} -E env "CC=${CMAKE_C_COMPILER}"
+                     ${FF_BASH} "${PROJECT_SOURCE_DIR}/tests/consumer/run.sh"
+                     "-DFF_REAL=${FF_REAL}" "-DFF_MAX_SOLVE_DIM=${FF_MAX_SOLVE_DIM}")
+    set_tests_properties(consumer_install PROPERTIES TIMEOUT 600)
+  else()
+    message(STATUS "bash not found: check_symbols and consumer_install tests not registered")
+  endif()
+endif()
