@@ -69,9 +69,10 @@ target_include_directories(ffcore
     "${CMAKE_CURRENT_SOURCE_DIR}/c/src")
 target_compile_options(ffcore PRIVATE ${FF_WARNINGS})
 # libm only: the one library the core may use.
+# Linked by name (not by absolute path) so the exported target stays relocatable.
 find_library(FF_LIBM m)
 if(FF_LIBM)
-  target_link_libraries(ffcore PUBLIC ${FF_LIBM})
+  target_link_libraries(ffcore PUBLIC m)
   set(FF_PC_LIBS_PRIVATE "-lm")
 else()
   set(FF_PC_LIBS_PRIVATE "")

@@ -64,7 +64,7 @@ static int ff_test_failed = 0;
     } while (0)
 
 /** Deterministic pseudo-random numbers for tests (xorshift64*), uniform in [lo, hi). */
-static double ff_test_uniform(unsigned long long *state, double lo, double hi)
+static inline double ff_test_uniform(unsigned long long *state, double lo, double hi)
 {
     unsigned long long x = *state;
     x ^= x >> 12;

@@ -224,7 +224,7 @@ static void test_bad_inputs(void)
 
 int main(void)
 {
-    (void)ff_test_uniform; /* harness helper not needed here (silences -Wunused-function) */
+
     test_per_axis();
     test_norm();
     test_aliasing();
