@@ -53,6 +53,7 @@ of at most pi/16 in E: converged to rounding; use as the accurate reference).
 """
 from __future__ import annotations
 
+import functools as _functools
 import time as _time
 from dataclasses import dataclass, field
 from typing import Callable, Optional
@@ -369,10 +370,19 @@ def _s_integrand_theta(th, theta0, ecc):
     return np.einsum("...,...ki,...kj->...ij", rho**-6, A, A)
 
 
+@_functools.lru_cache(maxsize=32)
+def _leggauss(n):
+    """Gauss-Legendre nodes and weights on [-1, 1] (cached; read-only arrays)."""
+    x, w = np.polynomial.legendre.leggauss(int(n))
+    x.setflags(write=False)
+    w.setflags(write=False)
+    return x, w
+
+
 def _gl_increments(Ea, Eb, M0, ecc, nodes, panel):
     """int_{Ea_i}^{Eb_i} integrand dE for every interval i, composite GL: each interval split
     into ceil(|Eb-Ea|/panel) equal panels with `nodes` Gauss-Legendre nodes.  (N, 6, 6)."""
-    x, w = np.polynomial.legendre.leggauss(int(nodes))
+    x, w = _leggauss(int(nodes))
     Ea = np.asarray(Ea, float)
     Eb = np.asarray(Eb, float)
     npan = np.maximum(1, np.ceil(np.abs(Eb - Ea) / panel - 1e-12)).astype(int)
@@ -554,7 +564,7 @@ class RefPlan:
         unit = np.concatenate([[0.0], ug, 1.0 - ug[::-1][1:], [1.0]])
         bps = (cuts[:-1, None] + (cuts[1:] - cuts[:-1])[:, None] * unit[None, :]).ravel()
         bps = np.unique(np.concatenate([bps, np.linspace(lo, hi, int(np.ceil((hi - lo) / (np.pi / 8))) + 1)]))
-        x, w = np.polynomial.legendre.leggauss(16)
+        x, w = _leggauss(16)
         h = np.diff(bps)
         En = bps[:-1, None] + 0.5 * h[:, None] * (x[None, :] + 1.0)
         return sgn * float(np.sum(integrand(En) * w[None, :] * 0.5 * h[:, None]))
@@ -853,7 +863,7 @@ def solve_ocp_bvp(sma, ecc, mu, theta0, thetaf, xi0_rsw, xif_rsw, tol=1e-9, n_me
     out = BVPSolution(sol=res, ecc=e, n=n, length_unit=L, theta0=th0, thetaf=thf, tol=tol,
                       costate_scale=sig)
     # cost by adaptive quadrature of the (C1 cubic) interpolant, break points at the mesh
-    x, w = np.polynomial.legendre.leggauss(8)
+    x, w = _leggauss(8)
     m = res.x
     h = np.diff(m)
     tn = m[:-1, None] + 0.5 * h[:, None] * (x[None, :] + 1.0)
