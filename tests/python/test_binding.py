@@ -1,0 +1,510 @@
+"""Tests of the CFFI binding (ffcore.core) against the paper and the numpy reference.
+
+Tolerances, and why:
+* paper values: printed to 6 digits -> 1e-5 relative; lambda2, lambda5 1e-3 and
+  lambda3 = 0 absolute (papers/README.md);
+* C vs reference (two double-precision implementations of the same closed
+  forms): 1e-10 relative, see the property test for the scales used.
+"""
+
+import builtins
+import math
+import os
+
+import numpy as np
+import pytest
+from hypothesis import HealthCheck, given, settings, strategies as st
+
+import ffcore
+from ffcore import core, reference
+from ffcore._ffcore_cffi import ffi, lib
+
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+
+MU = 3.986004418e14
+PAPER = dict(sma=7.78e6, ecc=0.1, theta0=0.0, thetaf=2.0 * math.pi,
+             xi0=np.array([250.0, 0.0, 500.0, 0.0, -0.539385, 0.0]),
+             xif=np.array([500.0, 0.0, 1000.0, 0.0, -1.07876, 0.0]),
+             cost=3.61816e-8,
+             lambda0=np.array([1.13538e-10, -5.72925e-14, 0.0, -3.84234e-10, -2.19623e-14, 4.13561e-9]))
+
+
+@pytest.fixture(scope="module")
+def paper_orbit():
+    return ffcore.Orbit(PAPER["sma"], PAPER["ecc"], MU)
+
+
+@pytest.fixture(scope="module")
+def paper_plan(paper_orbit):
+    return ffcore.plan(paper_orbit, PAPER["theta0"], PAPER["thetaf"], PAPER["xi0"], PAPER["xif"])
+
+
+@pytest.fixture(scope="module")
+def paper_ref():
+    return reference.plan(PAPER["sma"], PAPER["ecc"], MU, PAPER["theta0"], PAPER["thetaf"],
+                          PAPER["xi0"], PAPER["xif"])
+
+
+def _rel(a, b):
+    """max |a - b| / max |b|."""
+    return float(np.max(np.abs(np.asarray(a) - np.asarray(b))) / np.max(np.abs(np.asarray(b))))
+
+
+# ---------------------------------------------------------------------------
+# Build configuration: the mode asked for is the mode we got
+# ---------------------------------------------------------------------------
+def _cmake_defaults():
+    import importlib.util
+    spec = importlib.util.spec_from_file_location("ffbuild", os.path.join(ROOT, "python", "ffcore", "_build_ffi.py"))
+    # Only the parser is needed: read the CMakeLists.txt lines directly, as the build does.
+    import re
+    text = open(os.path.join(ROOT, "CMakeLists.txt"), encoding="utf-8").read()
+    found = dict(re.findall(r'^\s*set\(\s*(FF_[A-Z0-9_]+)\s+"([^"]*)"\s+CACHE\s+STRING', text, re.M))
+    assert spec is not None
+    return found
+
+
+def test_build_uses_cmake_defaults():
+    found = _cmake_defaults()
+    assert found["FF_REAL"] == "double" and lib.FF_REAL_IS_FLOAT == 0
+    assert ffi.sizeof("ff_real") == ffi.sizeof("double")
+    assert lib.FF_MAX_SOLVE_DIM == int(found["FF_MAX_SOLVE_DIM"]) == ffcore.MAX_SOLVE_DIM
+    assert lib.FF_MAX_NODES == int(found["FF_MAX_NODES"]) == ffcore.MAX_NODES
+    assert lib.FF_DEFAULT_NODES == int(found["FF_DEFAULT_NODES"]) == ffcore.DEFAULT_NODES
+    assert lib.FF_MAX_SPAN_REV == int(found["FF_MAX_SPAN_REV"]) == ffcore.MAX_SPAN_REV
+
+
+def test_status_enum_is_contiguous_and_complete():
+    codes = sorted(int(getattr(lib, cls.status_name)) for cls in core._ERROR_CLASSES)
+    assert lib.FF_OK == 0
+    assert codes == list(range(1, int(lib.FF_STATUS_COUNT)))
+
+
+def test_constants():
+    assert ffcore.MU_EARTH == MU
+    from ffcore import cli
+    assert cli.MU_EARTH_M3S2 == ffcore.MU_EARTH
+    assert ffcore.VERSION == (0, 1, 0)
+
+
+# ---------------------------------------------------------------------------
+# The paper's worked example
+# ---------------------------------------------------------------------------
+def test_paper_cost_and_lambda(paper_plan):
+    assert paper_plan.cost == pytest.approx(PAPER["cost"], rel=1e-5)
+    lam = paper_plan.lambda0
+    assert lam.shape == (6,)
+    for i, tol in ((0, 1e-5), (1, 1e-3), (3, 1e-5), (4, 1e-3), (5, 1e-5)):
+        assert lam[i] == pytest.approx(PAPER["lambda0"][i], rel=tol), i
+    assert abs(lam[2]) <= 1e-12 * np.max(np.abs(lam))
+    assert paper_plan.nodes == ffcore.DEFAULT_NODES
+    assert 1.0 <= paper_plan.cond_estimate < ffcore.COND_MAX
+
+
+def test_paper_vs_reference(paper_plan, paper_ref):
+    assert paper_plan.cost == pytest.approx(paper_ref.cost, rel=1e-10)
+    assert _rel(paper_plan.lambda0, paper_ref.lambda0) <= 1e-10
+    th = np.linspace(PAPER["theta0"], PAPER["thetaf"], 97)
+    assert _rel(paper_plan.thrust(th), paper_ref.thrust(th)) <= 1e-10
+    assert _rel(paper_plan.state(th), paper_ref.state(th)) <= 1e-10
+    np.testing.assert_allclose(paper_plan.k, paper_ref.k, rtol=0, atol=1e-10 * np.max(np.abs(paper_ref.k)))
+    np.testing.assert_allclose(paper_plan.s_f, paper_ref.s_f, rtol=0, atol=1e-12 * np.max(np.abs(paper_ref.s_f)))
+
+
+def test_paper_boundary_states(paper_plan):
+    np.testing.assert_array_equal(paper_plan.initial, PAPER["xi0"])
+    np.testing.assert_array_equal(paper_plan.final, PAPER["xif"])
+    np.testing.assert_allclose(paper_plan.state(PAPER["theta0"]), PAPER["xi0"], rtol=0, atol=1e-9)
+    np.testing.assert_allclose(paper_plan.state(PAPER["thetaf"]), PAPER["xif"], rtol=0, atol=1e-9)
+
+
+def test_paper_delta_v(paper_plan, paper_ref):
+    # |T| has kinks where T crosses zero: the property uses DELTA_V_NODE_FACTOR x nodes
+    assert paper_plan.delta_v_nodes == ffcore.DELTA_V_NODE_FACTOR * paper_plan.nodes
+    assert paper_plan.delta_v == pytest.approx(paper_ref.delta_v(), rel=1e-8)
+    assert paper_plan.delta_v_with(paper_plan.delta_v_nodes) == paper_plan.delta_v
+    # and the integrand is integrated: fewer nodes give a (slightly) different value
+    assert paper_plan.delta_v_with(8) != paper_plan.delta_v
+
+
+def test_thrust_and_state_shapes(paper_plan):
+    assert paper_plan.thrust(1.0).shape == (3,)
+    assert paper_plan.state(1.0).shape == (6,)
+    th = np.linspace(0.0, 1.0, 5)
+    assert paper_plan.thrust(th).shape == (5, 3)
+    assert paper_plan.state(th).shape == (5, 6)
+    grid = th[:4].reshape(2, 2)
+    np.testing.assert_array_equal(paper_plan.thrust(grid).reshape(4, 3), paper_plan.thrust(th[:4]))
+    np.testing.assert_array_equal(paper_plan.thrust(np.float64(0.5)), paper_plan.thrust(th[2]))
+    # the closed-form thrust is what the reference integrator needs to hit the target
+    xf = reference.integrate_th(PAPER["sma"], PAPER["ecc"], MU, PAPER["theta0"], PAPER["thetaf"],
+                                PAPER["xi0"], paper_plan.thrust)
+    np.testing.assert_allclose(xf, PAPER["xif"], rtol=0, atol=1e-6)
+
+
+# ---------------------------------------------------------------------------
+# Orbit and TH matrices vs the reference
+# ---------------------------------------------------------------------------
+@pytest.mark.parametrize("ecc", [0.0, 0.1, 0.7304, 0.95])
+def test_orbit_constants(ecc):
+    orb = ffcore.Orbit(2.66241e7, ecc, MU)
+    ref = reference.orbit_constants(2.66241e7, ecc, MU)
+    for name in ("n", "p", "h", "gamma"):
+        assert getattr(orb, name) == pytest.approx(ref[name], rel=1e-14), name
+    assert orb.eta == pytest.approx(math.sqrt(1.0 - ecc * ecc), rel=1e-15)
+    assert orb.period == pytest.approx(2.0 * math.pi / ref["n"], rel=1e-14)
+    assert (orb.sma_m, orb.ecc, orb.mu_m3s2) == (2.66241e7, ecc, MU)
+
+
+def test_anomalies():
+    orb = ffcore.Orbit(2.66241e7, 0.7304, MU)
+    th = np.array([-7.0, -0.3, 0.0, 1.0, 3.0, 3.2, 2.0 * math.pi + 0.3, 20.0])
+    np.testing.assert_allclose(orb.true_to_mean(th), reference.true_to_mean(0.7304, th), rtol=0, atol=1e-12)
+    np.testing.assert_allclose(orb.true_to_eccentric(th), reference.true_to_ecc(0.7304, th), rtol=0, atol=1e-12)
+    np.testing.assert_allclose(orb.mean_to_true(orb.true_to_mean(th)), th, rtol=0, atol=1e-11)
+    np.testing.assert_allclose(orb.eccentric_to_true(orb.true_to_eccentric(th)), th, rtol=0, atol=1e-12)
+    E = orb.true_to_eccentric(th)
+    np.testing.assert_allclose(orb.eccentric_to_mean(E), E - 0.7304 * np.sin(E), rtol=0, atol=1e-12)
+    np.testing.assert_allclose(orb.mean_to_eccentric(orb.eccentric_to_mean(E)), E, rtol=0, atol=1e-11)
+    t = orb.true_to_time(th)
+    np.testing.assert_allclose(t, reference.true_to_time(2.66241e7, 0.7304, MU, th), rtol=1e-12, atol=1e-9)
+    np.testing.assert_allclose(orb.time_to_true(t), th, rtol=0, atol=1e-10)
+    assert isinstance(orb.true_to_time(1.0), float)
+    rate = orb.true_anomaly_rate(th)
+    np.testing.assert_allclose(rate, orb.h * (1 + 0.7304 * np.cos(th)) ** 2 / orb.p ** 2, rtol=1e-14)
+    # Dumitriu et al. (2005) GTO: t = 14416.94 s -> 165.557 deg (README: ~5e-4 deg of the paper)
+    gto = ffcore.Orbit(2.66241e7, 0.7304, 3.986e14)
+    assert math.degrees(gto.time_to_true(14416.94)) == pytest.approx(165.55706, abs=1e-4)
+
+
+@pytest.mark.parametrize("ecc, theta, theta0", [(0.1, 1.3, 0.0), (0.7, 5.0, 0.4), (0.0, -2.0, 1.0),
+                                                (0.9, 9.0, 3.0)])
+def test_th_matrices(ecc, theta, theta0):
+    orb = ffcore.Orbit(7.0e6, ecc, MU)
+    tol = 1e-12
+    for mine, ref in ((ffcore.phi(orb, theta, theta0), reference.phi(theta, theta0, ecc)),
+                      (ffcore.psi(orb, theta, theta0), reference.psi(theta, theta0, ecc)),
+                      (ffcore.phi_inverse(orb, theta, theta0), reference.phi_inverse(theta, theta0, ecc)),
+                      (ffcore.c_matrix(ecc), reference.c_matrix(ecc)),
+                      (ffcore.c_inverse(ecc), reference.c_inverse(ecc))):
+        assert mine.shape == (6, 6)
+        assert np.max(np.abs(mine - ref)) <= tol * max(1.0, np.max(np.abs(ref)))
+    phi_ = ffcore.phi(orb, theta, theta0)
+    np.testing.assert_allclose(ffcore.phi_inverse(orb, theta, theta0) @ phi_, np.eye(6), rtol=0, atol=1e-9)
+    stm_ = ffcore.stm(orb, theta, theta0)
+    expected = phi_ @ ffcore.phi_inverse(orb, theta0, theta0)
+    assert np.max(np.abs(stm_ - expected)) <= 1e-12 * np.max(np.abs(expected))
+    s = ffcore.s_matrix(orb, theta0, abs(theta) + theta0 + 0.5, nodes=256)
+    s_ref = reference.s_matrix(theta0, abs(theta) + theta0 + 0.5, ecc)
+    np.testing.assert_array_equal(s, s.T)
+    assert np.max(np.abs(s - s_ref)) <= 1e-11 * np.max(np.abs(s_ref))
+
+
+def test_pseudo_round_trip_and_reference():
+    orb = ffcore.Orbit(7.0e6, 0.3, MU)
+    x = np.array([120.0, -40.0, 9.0, 0.02, -0.1, 0.003])
+    xt = ffcore.physical_to_pseudo(orb, 2.0, x)
+    np.testing.assert_allclose(xt, reference.to_pseudo(2.0, x, 0.3, orb.gamma), rtol=1e-13, atol=0)
+    np.testing.assert_allclose(ffcore.pseudo_to_physical(orb, 2.0, xt), x, rtol=1e-13, atol=0)
+    # uncontrolled propagation: the STM agrees with numerical integration of the TH equations
+    th1 = 2.0 + 4.0
+    x1 = ffcore.pseudo_to_physical(orb, th1, ffcore.stm(orb, th1, 2.0) @ xt)
+    x1_num = reference.integrate_th(7.0e6, 0.3, MU, 2.0, th1, x, None)
+    np.testing.assert_allclose(x1, x1_num, rtol=0, atol=1e-8 * np.max(np.abs(x1_num)))
+
+
+# ---------------------------------------------------------------------------
+# linsolve and clamp
+# ---------------------------------------------------------------------------
+def test_linsolve_matches_numpy():
+    rng = np.random.default_rng(3)
+    for n in (1, 2, 6, 17, ffcore.MAX_SOLVE_DIM):
+        a = rng.normal(size=(n, n)) + n * np.eye(n) * 0.1
+        b = rng.normal(size=n)
+        x, cond = ffcore.linsolve(a, b)
+        np.testing.assert_allclose(x, np.linalg.solve(a, b), rtol=1e-10, atol=1e-12)
+        true_cond = np.linalg.cond(a, 1)
+        # Hager-Higham estimates from below, and is usually within a factor 3
+        assert true_cond / 10.0 <= cond <= true_cond * (1.0 + 1e-8)
+
+
+def test_linsolve_does_not_modify_inputs():
+    a = np.array([[4.0, 1.0], [2.0, 3.0]])
+    b = np.array([1.0, 2.0])
+    a0, b0 = a.copy(), b.copy()
+    x, _ = ffcore.linsolve(a, b)
+    np.testing.assert_array_equal(a, a0)
+    np.testing.assert_array_equal(b, b0)
+    np.testing.assert_allclose(a @ x, b, rtol=1e-15)
+    # non-contiguous and integer input go through ascontiguousarray
+    xt, _ = ffcore.linsolve(np.asfortranarray(a).T.T, [1, 2])
+    np.testing.assert_allclose(xt, x, rtol=1e-15)
+
+
+def test_clamp_axis_and_norm():
+    u, clamped = ffcore.clamp_thrust([0.05, -3.0, 1.0], 0.1, 2.0)
+    np.testing.assert_array_equal(u, [0.0, -2.0, 1.0])
+    assert clamped is True
+    u, clamped = ffcore.clamp_thrust([0.5, -1.0, 1.0], 0.1, 2.0, mode="axis")
+    np.testing.assert_array_equal(u, [0.5, -1.0, 1.0])
+    assert clamped is False
+    u, clamped = ffcore.clamp_thrust([3.0, 4.0, 0.0], 0.1, 2.0, mode="norm")
+    np.testing.assert_allclose(u, [1.2, 1.6, 0.0], rtol=1e-15)
+    assert clamped is True
+    u, clamped = ffcore.clamp_thrust([0.03, 0.04, 0.0], 0.1, 2.0, mode="norm")
+    np.testing.assert_array_equal(u, [0.0, 0.0, 0.0])
+    assert clamped is True
+
+
+# ---------------------------------------------------------------------------
+# Errors: every class reachable, with .code and the C message
+# ---------------------------------------------------------------------------
+def _assert_error(excinfo, cls):
+    err = excinfo.value
+    assert type(err) is cls
+    assert isinstance(err, ffcore.FfcoreError)
+    assert err.code == getattr(lib, cls.status_name)
+    assert err.message == ffcore.status_message(err.code)
+    assert err.message and err.message != "unknown status"
+    assert err.message in str(err)
+
+
+def test_error_classes_not_named_after_builtins():
+    for cls in core._ERROR_CLASSES + (ffcore.FfcoreError,):
+        assert not hasattr(builtins, cls.__name__), cls.__name__
+        assert issubclass(cls, Exception)
+
+
+@pytest.mark.parametrize("cls", core._ERROR_CLASSES, ids=lambda c: c.__name__)
+def test_every_status_maps_to_its_class(cls):
+    code = getattr(lib, cls.status_name)
+    err = ffcore.error_for_status(code, "ctx")
+    assert type(err) is cls and err.code == code and err.detail == "ctx"
+    out = ffi.new("const char **")
+    assert lib.ff_status_message(code, out) == lib.FF_OK
+    assert err.message == ffi.string(out[0]).decode()
+    with pytest.raises(cls):
+        ffcore.check_status(code)
+    ffcore.check_status(lib.FF_OK)  # no exception
+
+
+def test_unknown_status_is_base_error():
+    err = ffcore.error_for_status(int(lib.FF_STATUS_COUNT) + 5)
+    assert type(err) is ffcore.FfcoreError
+    assert err.message == "unknown status"
+
+
+_GOOD_X0 = [250.0, 0.0, 500.0, 0.0, -0.539385, 0.0]
+_GOOD_XF = [500.0, 0.0, 1000.0, 0.0, -1.07876, 0.0]
+
+
+def _raises_from_api(cls):
+    """A call of the public API (or, for binding-internal statuses, the raw lib) that fails with cls."""
+    orb = ffcore.Orbit(7.78e6, 0.1)
+    if cls is ffcore.NullPointerError:
+        # unreachable through the typed layer by design: the raw call shows the mapping
+        ffcore.check_status(lib.ff_orbit_init(ffi.NULL, 7.78e6, 0.1, MU))
+    elif cls is ffcore.NotFiniteError:
+        ffcore.Orbit(float("nan"), 0.1)
+    elif cls is ffcore.SemiMajorAxisRangeError:
+        ffcore.Orbit(-1.0, 0.1)
+    elif cls is ffcore.EccentricityRangeError:
+        ffcore.Orbit(7.78e6, 1.0)
+    elif cls is ffcore.GravParameterRangeError:
+        ffcore.Orbit(7.78e6, 0.1, 0.0)
+    elif cls is ffcore.AngleOrderError:
+        ffcore.plan(orb, 1.0, 1.0, _GOOD_X0, _GOOD_XF)
+    elif cls is ffcore.SpanRangeError:
+        ffcore.plan(orb, 0.0, 2.0 * math.pi * (ffcore.MAX_SPAN_REV + 0.5), _GOOD_X0, _GOOD_XF)
+    elif cls is ffcore.NodesRangeError:
+        ffcore.plan(orb, 0.0, 1.0, _GOOD_X0, _GOOD_XF, nodes=ffcore.GL_ORDER + 1)
+    elif cls is ffcore.DimensionRangeError:
+        n = ffcore.MAX_SOLVE_DIM + 1
+        ffcore.linsolve(np.eye(n), np.ones(n))
+    elif cls is ffcore.SingularMatrixError:
+        ffcore.linsolve([[1.0, 2.0], [2.0, 4.0]], [1.0, 1.0])
+    elif cls is ffcore.IllConditionedError:
+        ffcore.linsolve(np.diag([1.0, 1e-13]), [1.0, 1.0])
+    elif cls is ffcore.NoConvergenceError:
+        # Kepler's equation converges for every valid input the solver accepts;
+        # no public input reaches it, so exercise the mapping of the status.
+        ffcore.check_status(lib.FF_ERR_NO_CONVERGENCE)
+    elif cls is ffcore.ThrustLimitsError:
+        ffcore.clamp_thrust([1.0, 0.0, 0.0], 2.0, 1.0)
+    elif cls is ffcore.NotInitialisedError:
+        out = ffi.new("double[3]")
+        ffcore.check_status(lib.ff_eo_thrust(ffi.new("FfEoPlan *"), 0.0, out))
+    elif cls is ffcore.OutOfRangeError:
+        ffcore.plan(orb, 0.0, 1.0, _GOOD_X0, _GOOD_XF).thrust(1.5)
+    elif cls is ffcore.BadModeError:
+        ffcore.clamp_thrust([1.0, 0.0, 0.0], 0.0, 1.0, mode="diagonal")
+    else:  # pragma: no cover
+        raise AssertionError(cls)
+
+
+@pytest.mark.parametrize("cls", core._ERROR_CLASSES, ids=lambda c: c.__name__)
+def test_every_error_class_is_raised(cls):
+    with pytest.raises(cls) as excinfo:
+        _raises_from_api(cls)
+    _assert_error(excinfo, cls)
+
+
+def test_ill_conditioned_carries_estimate():
+    with pytest.raises(ffcore.IllConditionedError) as excinfo:
+        ffcore.linsolve(np.diag([1.0, 1e-13]), [1.0, 1.0])
+    assert excinfo.value.cond_estimate > ffcore.COND_MAX
+
+
+def test_bad_mode_from_c():
+    u = ffi.new("double[3]", [1.0, 0.0, 0.0])
+    out = ffi.new("double[3]")
+    with pytest.raises(ffcore.BadModeError):
+        ffcore.check_status(lib.ff_clamp_thrust(7, u, 0.0, 1.0, out, ffi.NULL))
+
+
+def test_not_initialised_orbit_object():
+    orb = ffcore.Orbit(7.78e6, 0.1)
+    orb._c.valid_marker = 0  # simulate memory that was never initialised
+    with pytest.raises(ffcore.NotInitialisedError):
+        ffcore.phi(orb, 1.0, 0.0)
+
+
+NAN, INF = float("nan"), float("inf")
+
+
+@pytest.mark.parametrize("call", [
+    lambda o: ffcore.Orbit(7.78e6, NAN),
+    lambda o: ffcore.Orbit(7.78e6, 0.1, INF),
+    lambda o: ffcore.plan(o, NAN, 1.0, _GOOD_X0, _GOOD_XF),
+    lambda o: ffcore.plan(o, 0.0, INF, _GOOD_X0, _GOOD_XF),
+    lambda o: ffcore.plan(o, 0.0, 1.0, [NAN, 0, 0, 0, 0, 0], _GOOD_XF),
+    lambda o: ffcore.plan(o, 0.0, 1.0, _GOOD_X0, [0, 0, 0, 0, 0, -INF]),
+    lambda o: ffcore.plan(o, 0.0, 1.0, _GOOD_X0, _GOOD_XF).thrust(NAN),
+    lambda o: ffcore.plan(o, 0.0, 1.0, _GOOD_X0, _GOOD_XF).state([0.5, NAN]),
+    lambda o: ffcore.phi(o, INF, 0.0),
+    lambda o: ffcore.stm(o, 1.0, NAN),
+    lambda o: ffcore.c_matrix(NAN),
+    lambda o: ffcore.physical_to_pseudo(o, 0.0, [0, 0, NAN, 0, 0, 0]),
+    lambda o: o.true_to_mean(NAN),
+    lambda o: o.time_to_true(INF),
+    lambda o: ffcore.linsolve([[1.0, NAN], [0.0, 1.0]], [1.0, 1.0]),
+    lambda o: ffcore.clamp_thrust([NAN, 0.0, 0.0], 0.0, 1.0),
+])
+def test_non_finite_inputs(call):
+    orb = ffcore.Orbit(7.78e6, 0.1)
+    with pytest.raises(ffcore.NotFiniteError) as excinfo:
+        call(orb)
+    _assert_error(excinfo, ffcore.NotFiniteError)
+
+
+@pytest.mark.parametrize("ecc", [1.0, 1.5, -0.01])
+def test_eccentricity_range(ecc):
+    with pytest.raises(ffcore.EccentricityRangeError) as excinfo:
+        ffcore.Orbit(7.78e6, ecc)
+    _assert_error(excinfo, ffcore.EccentricityRangeError)
+    with pytest.raises(ffcore.EccentricityRangeError):
+        ffcore.c_matrix(ecc)
+
+
+def test_shape_errors_are_value_errors():
+    orb = ffcore.Orbit(7.78e6, 0.1)
+    with pytest.raises(ValueError):
+        ffcore.plan(orb, 0.0, 1.0, [1.0, 2.0], _GOOD_XF)
+    with pytest.raises(ValueError):
+        ffcore.linsolve(np.ones((2, 3)), np.ones(2))
+    with pytest.raises(ValueError):
+        ffcore.linsolve(np.eye(2), np.ones(3))
+    with pytest.raises(TypeError):
+        ffcore.phi("not an orbit", 1.0, 0.0)
+    with pytest.raises(TypeError):
+        ffcore.plan(orb, 0.0, 1.0, _GOOD_X0, _GOOD_XF, nodes=64.5)
+
+
+def test_reference_importable_without_extension(tmp_path):
+    """``import ffcore.reference`` must not load the compiled extension."""
+    import subprocess
+    import sys
+    code = ("import sys, ffcore.reference; "
+            "assert 'ffcore._ffcore_cffi' not in sys.modules, 'extension loaded'; "
+            "assert 'ffcore.core' not in sys.modules")
+    subprocess.run([sys.executable, "-c", code], check=True, cwd=str(tmp_path))
+
+
+# ---------------------------------------------------------------------------
+# Property test: C planner vs reference.plan on random cases
+# ---------------------------------------------------------------------------
+def _state_term_scale(rp, theta):
+    """Per-component size of the terms summed in eq. (32) for the reference plan at theta.
+
+    xi(theta) = M(theta) Phi~(theta) [Phi~0^-1 P0 xi0 + C~^-1 S~(theta) S~f^-1 C~ K~], with
+    P0 the physical -> pseudo map at theta0 and M the pseudo -> physical map at theta.
+    Evaluating it with absolute values of every factor bounds what double rounding can
+    cancel: typically ~1e2 |xi|, up to 1e6 |xi| for e near 0.9, where both
+    implementations lose digits in eq. (32) (so does a numerical integration).
+    """
+    e, g = rp.ecc, rp.gamma
+    p0 = reference.to_pseudo(rp.theta0, np.eye(6), e, g).T
+    m = reference.from_pseudo(theta, np.eye(6), e, g).T
+    a0 = np.abs(reference.phi_inverse(rp.theta0, rp.theta0, e)) @ np.abs(p0) @ np.abs(rp.xi0)
+    y = np.linalg.solve(rp.s_f, rp.c @ rp.k)
+    part = np.abs(reference.c_inverse(e)) @ np.abs(reference.s_matrix(rp.theta0, theta, e)) @ np.abs(y)
+    return np.abs(m) @ np.abs(reference.phi(theta, rp.theta0, e)) @ (a0 + part)
+
+
+@st.composite
+def _cases(draw):
+    ecc = draw(st.floats(0.0, 0.9))
+    sma = draw(st.floats(6.8e6, 4.2e7))
+    theta0 = draw(st.floats(-2.0 * math.pi, 2.0 * math.pi))
+    span = draw(st.floats(0.2, 6.0 * math.pi))
+    n = math.sqrt(MU / sma ** 3)
+
+    def state():
+        scale = 10.0 ** draw(st.floats(0.0, 4.0))  # metres to ~10 km
+        pos = [draw(st.floats(-1.0, 1.0)) * scale for _ in range(3)]
+        vel = [draw(st.floats(-1.0, 1.0)) * scale * n for _ in range(3)]
+        return np.array(pos + vel)
+
+    x0, xf = state(), state()
+    if np.max(np.abs(x0[:3])) < 1e-3 and np.max(np.abs(xf[:3])) < 1e-3:
+        xf[0] = 1.0  # keep the manoeuvre non-trivial
+    return sma, ecc, theta0, span, x0, xf
+
+
+@settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(_cases())
+def test_plan_matches_reference(case):
+    sma, ecc, theta0, span, x0, xf = case
+    thetaf = theta0 + span
+    orb = ffcore.Orbit(sma, ecc, MU)
+    # FF_DEFAULT_NODES (64) is sized for about one revolution; for longer spans
+    # the S~ quadrature needs proportionally more nodes (64 per started revolution)
+    # to reach 1e-10 (with 64 nodes J differs by up to ~1e-9 at 3 revolutions).
+    nodes = ffcore.DEFAULT_NODES * max(1, math.ceil(span / (2.0 * math.pi)))
+    mine = ffcore.plan(orb, theta0, thetaf, x0, xf, nodes=nodes)
+    ref = reference.plan(sma, ecc, MU, theta0, thetaf, x0, xf)
+
+    # Two backward-stable solves of S~f y = C~ K~ agree to about kappa(S~f) eps, which
+    # exceeds 1e-10 only for short, very eccentric spans (kappa up to ~3e6 at 0.2 rad, e = 0.9).
+    tol = max(1e-10, 2.0 * np.finfo(float).eps * np.linalg.cond(ref.s_f, 1))
+    assert mine.cost == pytest.approx(ref.cost, rel=tol)
+    # tiny components (e.g. z-coupling terms) relative to max|lambda0|
+    assert np.max(np.abs(mine.lambda0 - ref.lambda0)) <= tol * np.max(np.abs(ref.lambda0))
+    th = np.linspace(theta0, thetaf, 7)
+    t_ref = ref.thrust(th)
+    assert np.max(np.abs(mine.thrust(th) - t_ref)) <= tol * np.max(np.abs(t_ref))
+    x_mine, x_ref = mine.state(th), ref.state(th)
+    for i, angle in enumerate(th):
+        scale = _state_term_scale(ref, angle)
+        diff = np.abs(x_mine[i] - x_ref[i])
+        # per group (position [m], velocity [m/s]), the two coupled by the mean motion n
+        # (a group can be exactly zero, e.g. the velocity at theta0 of a pure offset)
+        pos_scale = max(np.max(scale[:3]), np.max(scale[3:]) / orb.n)
+        assert np.max(diff[:3]) <= tol * pos_scale, (i, diff, scale)
+        assert np.max(diff[3:]) <= tol * pos_scale * orb.n, (i, diff, scale)
+    # The bound above is loose where eq. (32) cancels heavily (e > 0.8: the terms can
+    # exceed |xi| by 1e3-1e6). For moderate eccentricity plain relative agreement holds
+    # too (at e = 0.75 and 1.3 revolutions hypothesis found 1.1e-10, hence e <= 0.5).
+    if ecc <= 0.5:
+        assert _rel(x_mine[:, :3], x_ref[:, :3]) <= tol
+        assert _rel(x_mine[:, 3:], x_ref[:, 3:]) <= tol
