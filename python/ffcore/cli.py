@@ -155,9 +155,12 @@ def _usage_from_core(err, stage_args: Sequence, mapping: Dict[type, str]) -> Usa
         name = _first_non_finite(stage_args) or name
     if name is None:
         name = "/".join(arg for arg, _ in stage_args)
-    value = dict(stage_args).get(name)
+    values = dict(stage_args)
+    value = values.get(name)
     shown = "" if value is None else ", got %s" % (",".join(repr(v) for v in value)
                                                   if isinstance(value, list) else repr(value))
+    if isinstance(err, core.AngleOrderError) and "--theta0" in values:
+        shown = ", got --thetaf %r <= --theta0 %r" % (values.get("--thetaf"), values["--theta0"])
     return UsageError(name, "%s [%s]%s" % (err.message, err.status_name or "code %d" % err.code, shown))
 
 

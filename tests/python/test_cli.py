@@ -1,0 +1,218 @@
+"""Tests of the ffcore command line (run as subprocesses, as a user would)."""
+
+import json
+import math
+import os
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+
+import ffcore
+
+PAPER_ARGS = ["--sma", "7.78e6", "--ecc", "0.1", "--theta0", "0", "--thetaf", repr(2.0 * math.pi),
+              "--initial", "250,0,500,0,-0.539385,0", "--final", "500,0,1000,0,-1.07876,0"]
+
+
+def run(*args, cwd=None):
+    return subprocess.run([sys.executable, "-m", "ffcore", *args], capture_output=True, text=True,
+                          cwd=cwd, timeout=300)
+
+
+def _with(args, name, value):
+    """PAPER_ARGS with option `name` replaced (value None: removed)."""
+    out = list(args)
+    if name not in out:
+        return out + ([name, value] if value is not None else [])
+    i = out.index(name)
+    if value is None:
+        del out[i:i + 2]
+    else:
+        out[i + 1] = value
+    return out
+
+
+def test_help():
+    for args in (["--help"], ["plan", "--help"], ["validate", "--help"]):
+        res = run(*args)
+        assert res.returncode == 0, args
+        assert "usage:" in res.stdout
+        assert res.stderr == ""
+    assert "--thetaf" in run("plan", "--help").stdout
+    assert "--plots" in run("validate", "--help").stdout
+
+
+def test_console_script_entry_point():
+    from ffcore import cli
+    assert callable(cli.main)
+    with pytest.raises(SystemExit) as excinfo:
+        cli.main(["--help"])
+    assert excinfo.value.code == 0
+
+
+def test_plan_json_matches_api():
+    res = run("plan", *PAPER_ARGS, "--json", "--samples", "7")
+    assert res.returncode == 0, res.stderr
+    assert res.stderr == ""
+    data = json.loads(res.stdout)  # exactly one JSON object
+    assert isinstance(data, dict)
+    orbit = ffcore.Orbit(7.78e6, 0.1)
+    plan = ffcore.plan(orbit, 0.0, 2.0 * math.pi, [250, 0, 500, 0, -0.539385, 0], [500, 0, 1000, 0, -1.07876, 0])
+    assert data["cost"] == plan.cost
+    assert data["lambda0"] == plan.lambda0.tolist() and len(data["lambda0"]) == 6
+    assert data["delta_v"] == plan.delta_v
+    assert data["nodes"] == plan.nodes == ffcore.DEFAULT_NODES
+    rows = np.array(data["thrust_samples"])
+    assert rows.shape == (7, 4)
+    np.testing.assert_array_equal(rows[:, 0], np.linspace(0.0, 2.0 * math.pi, 7))
+    assert rows[0, 0] == 0.0 and rows[-1, 0] == 2.0 * math.pi
+    np.testing.assert_array_equal(rows[:, 1:], plan.thrust(rows[:, 0]))
+    assert data["cost"] == pytest.approx(3.61816e-8, rel=1e-5)
+
+
+def test_plan_defaults_and_options():
+    data = json.loads(run("plan", *PAPER_ARGS, "--json").stdout)
+    assert len(data["thrust_samples"]) == 5
+    data2 = json.loads(run("plan", *PAPER_ARGS, "--json", "--nodes", "128", "--mu", "3.986004418e14").stdout)
+    assert data2["nodes"] == 128
+    assert data2["cost"] == pytest.approx(data["cost"], rel=1e-12)
+    # negative components with the --opt=value form
+    res = run("plan", *_with(PAPER_ARGS, "--initial", None), "--initial=-250,0,-500,0,0.539385,0", "--json")
+    assert res.returncode == 0, res.stderr
+
+
+def test_plan_summary():
+    res = run("plan", *PAPER_ARGS)
+    assert res.returncode == 0, res.stderr
+    assert "cost J" in res.stdout and "3.61816" in res.stdout
+    assert "RSW" in res.stdout
+    with pytest.raises(json.JSONDecodeError):
+        json.loads(res.stdout)
+
+
+BAD_ARGUMENTS = [
+    # (option, bad value or None to drop it, text expected in the message)
+    ("--sma", "abc", "--sma"),
+    ("--sma", "-7e6", "--sma"),
+    ("--sma", "nan", "--sma"),
+    ("--sma", None, "--sma"),
+    ("--ecc", "1.0", "--ecc"),
+    ("--ecc", "1.5", "--ecc"),
+    ("--ecc", "-0.1", "--ecc"),
+    ("--ecc", "inf", "--ecc"),
+    ("--ecc", "x", "--ecc"),
+    ("--mu", "0", "--mu"),
+    ("--mu", "-1", "--mu"),
+    ("--mu", "nan", "--mu"),
+    ("--theta0", "7", "--thetaf"),  # thetaf <= theta0: the C side reports FF_ERR_ANGLE_ORDER
+    ("--theta0", "nan", "--theta0"),
+    ("--theta0", "zero", "--theta0"),
+    ("--thetaf", "0", "--thetaf"),
+    ("--thetaf", "1000", "--thetaf"),  # longer than FF_MAX_SPAN_REV revolutions
+    ("--thetaf", "inf", "--thetaf"),
+    ("--thetaf", None, "--thetaf"),
+    ("--initial", "1,2,3", "--initial"),
+    ("--initial", "1,2,3,4,5,6,7", "--initial"),
+    ("--initial", "1,2,3,a,5,6", "--initial"),
+    ("--initial", "1,2,3,nan,5,6", "--initial"),
+    ("--final", "1,2,3", "--final"),
+    ("--final", "1,2,3,4,5,inf", "--final"),
+    ("--final", None, "--final"),
+]
+
+
+@pytest.mark.parametrize("option, value, expected", BAD_ARGUMENTS,
+                         ids=["%s=%s" % (o, v) for o, v, _ in BAD_ARGUMENTS])
+def test_plan_bad_argument(option, value, expected):
+    res = run("plan", *_with(PAPER_ARGS, option, value), "--json")
+    assert res.returncode == 2, res.stderr
+    assert res.stdout == ""
+    lines = res.stderr.splitlines()
+    assert len(lines) == 1, res.stderr
+    assert expected in lines[0]
+    assert "Traceback" not in res.stderr
+
+
+@pytest.mark.parametrize("extra, expected", [
+    (["--nodes", "7"], "--nodes"),
+    (["--nodes", "0"], "--nodes"),
+    (["--nodes", "1000000"], "--nodes"),
+    (["--nodes", "8.5"], "--nodes"),
+    (["--samples", "1"], "--samples"),
+    (["--samples", "two"], "--samples"),
+    (["--bogus", "1"], "--bogus"),
+])
+def test_plan_bad_optional_argument(extra, expected):
+    res = run("plan", *PAPER_ARGS, *extra)
+    assert res.returncode == 2
+    assert res.stdout == ""
+    assert len(res.stderr.splitlines()) == 1 and expected in res.stderr
+
+
+def test_c_error_message_is_the_c_message():
+    res = run("plan", *_with(PAPER_ARGS, "--ecc", "1.5"))
+    code = int(ffcore.core.lib.FF_ERR_ECC_RANGE)
+    assert ffcore.status_message(code) in res.stderr
+    assert "FF_ERR_ECC_RANGE" in res.stderr
+
+
+def test_no_command():
+    res = run()
+    assert res.returncode == 2 and res.stdout == "" and len(res.stderr.splitlines()) == 1
+
+
+def test_validate_writes_plots(tmp_path):
+    plots = tmp_path / "figs"
+    res = run("validate", "--plots", str(plots), cwd=str(tmp_path))
+    assert res.returncode == 0, res.stdout + res.stderr
+    assert "PASS" in res.stdout
+    for quantity in ("J [m^2/s^4]", "lambda~1", "lambda~2", "lambda~3", "lambda~4", "lambda~5", "lambda~6"):
+        assert quantity in res.stdout
+    pngs = sorted(p.name for p in plots.iterdir())
+    assert len(pngs) == 3, pngs
+    for name in pngs:
+        data = (plots / name).read_bytes()
+        assert data[:8] == b"\x89PNG\r\n\x1a\n" and len(data) > 10000
+
+
+def test_validate_json():
+    res = run("validate", "--json")
+    assert res.returncode == 0, res.stdout + res.stderr
+    data = json.loads(res.stdout)
+    assert data["passed"] is True
+    (case,) = [c for c in data["cases"] if c["name"] == "cho2008"]
+    checks = {c["quantity"]: c for c in case["checks"]}
+    assert checks["J [m^2/s^4]"]["expected"] == 3.61816e-8
+    assert checks["lambda~3"]["kind"] == "abs"
+    assert all(c["passed"] for c in case["checks"])
+    assert len(case["checks"]) >= 15
+
+
+def test_validate_fails_on_a_failed_check(monkeypatch, capsys):
+    """A failing check gives exit status 1 (the checks are not decorative)."""
+    from ffcore import cli
+    bad = dict(cli.CHO2008, cost=cli.CHO2008["cost"] * 1.001)  # paper J off by 1e-3
+    monkeypatch.setattr(cli, "CHO2008", bad)
+    assert cli.main(["validate"]) == 1
+    out = capsys.readouterr().out
+    assert "FAIL" in out
+
+
+def test_validate_case_that_raises_fails(monkeypatch, capsys):
+    from ffcore import cli
+
+    def broken(_plots):
+        raise ffcore.EccentricityRangeError(4, "boom")
+    monkeypatch.setattr(cli, "CASES", [cli.ValidationCase("broken", "raises", broken)])
+    assert cli.main(["validate", "--json"]) == 1
+    data = json.loads(capsys.readouterr().out)
+    assert data["passed"] is False and "boom" in data["cases"][0]["error"]
+
+
+def test_validate_plots_not_a_directory(tmp_path):
+    target = tmp_path / "file.txt"
+    target.write_text("x")
+    res = run("validate", "--plots", str(target))
+    assert res.returncode == 2 and res.stdout == ""
+    assert len(res.stderr.splitlines()) == 1 and "--plots" in res.stderr
