@@ -124,7 +124,7 @@ def test_paper_delta_v(paper_plan, paper_ref):
     assert paper_plan.delta_v == pytest.approx(paper_ref.delta_v(), rel=1e-8)
     assert paper_plan.delta_v_with(paper_plan.delta_v_nodes) == paper_plan.delta_v
     # and the integrand is integrated: fewer nodes give a (slightly) different value
-    assert paper_plan.delta_v_with(8) != paper_plan.delta_v
+    assert paper_plan.delta_v_with(ffcore.GL_ORDER) != paper_plan.delta_v
 
 
 def test_thrust_and_state_shapes(paper_plan):
