@@ -57,13 +57,15 @@ typedef struct {
  * @param[in]  ecc       eccentricity [-], 0 <= e < 1
  * @param[in]  mu_m3s2   gravitational parameter [m^3/s^2], > 0
  * @return ::FF_OK; ::FF_ERR_NULL_POINTER; ::FF_ERR_NOT_FINITE;
- *         ::FF_ERR_SMA_RANGE; ::FF_ERR_ECC_RANGE; ::FF_ERR_MU_RANGE.
+ *         ::FF_ERR_SMA_RANGE (also when a derived constant n, p, h or Gamma
+ *         over- or underflows, e.g. a = 1e300 m); ::FF_ERR_ECC_RANGE; ::FF_ERR_MU_RANGE.
  */
 FfStatus ff_orbit_init(FfOrbit *orbit, ff_real sma_m, ff_real ecc, ff_real mu_m3s2);
 
 /**
  * @brief Check that an orbit was initialised by ff_orbit_init().
- * @return ::FF_OK, ::FF_ERR_NULL_POINTER or ::FF_ERR_NOT_INITIALISED.
+ * @return ::FF_OK, ::FF_ERR_NULL_POINTER or ::FF_ERR_NOT_INITIALISED (marker
+ *         missing, or marker present but e, Gamma, n or eta out of range).
  */
 FfStatus ff_orbit_check(const FfOrbit *orbit);
 
@@ -87,7 +89,10 @@ FfStatus ff_eccentric_to_mean(ff_real ecc, ff_real ecc_anom_rad, ff_real *mean_a
  * @brief Mean to eccentric anomaly: solve Kepler's equation M = E - e sin E.
  *
  * Bounded Newton iteration (at most ::FF_KEPLER_MAX_ITER steps) on the
- * reduced mean anomaly, converged when the step is <= ::FF_KEPLER_TOL_RAD.
+ * reduced mean anomaly, safeguarded by bisection on a bracket, converged when
+ * the step is <= ::FF_KEPLER_TOL_RAD (4 float epsilons * pi in a float build).
+ * Starter M + e sin M (e < 0.8) or M +- 0.85 e (Danby); at most 7 steps were
+ * observed for 0 <= e <= 0.95 (tests/c/test_orbit.c).
  * @param[out] ecc_anom_rad unwrapped E [rad]; 0 on error
  * @param[out] iterations   Newton steps taken (may be NULL); 0 on argument error
  * @return as ff_true_to_eccentric(), plus ::FF_ERR_NO_CONVERGENCE (E then holds the

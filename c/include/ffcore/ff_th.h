@@ -27,7 +27,14 @@ extern "C" {
 /** Number of reals in a 6x6 matrix. */
 #define FF_MAT6_LEN (36)
 /** Gauss-Legendre nodes per panel of the S~ quadrature (see docs/quadrature.md). */
-#define FF_GL_ORDER (8)
+#define FF_GL_ORDER (16)
+
+/**
+ * Largest number of quadrature panels of one integral: node counts are per
+ * revolution of eccentric anomaly, and a span of at most FF_MAX_SPAN_REV
+ * revolutions in true anomaly spans less than FF_MAX_SPAN_REV + 1 in E.
+ */
+#define FF_MAX_QUAD_PANELS (((FF_MAX_NODES) / FF_GL_ORDER) * ((FF_MAX_SPAN_REV) + 1) + 1)
 
 /**
  * @brief Fundamental matrix Phi~(theta; theta0) (paper eq. 16).
@@ -88,14 +95,22 @@ FfStatus ff_th_pseudo_to_physical(const FfOrbit *orbit, ff_real theta_rad,
  * @brief S~(theta) = integral from theta0 to theta of Phi~_A^T Phi~_A / rho^6 dphi (eq. 29).
  *
  * Composite Gauss-Legendre quadrature in the eccentric anomaly E (where the
- * integrand is smooth and free of the 1/rho^6 peak), with FF_GL_ORDER nodes per
- * panel and equal panels in E; only the non-zero entries of eq. (33) are
+ * integrand is a trigonometric polynomial times a polynomial of degree <= 2 in
+ * E, smooth and free of the 1/rho^6 peak), with FF_GL_ORDER nodes per panel
+ * and equal panels in E; only the 13 distinct non-zero entries of eq. (33) are
  * integrated, and the result is filled symmetrically.
+ *
+ * Node count is PER REVOLUTION of eccentric anomaly: the integral uses
+ * nodes/FF_GL_ORDER panels per 2 pi of E span (rounded up), and never fewer
+ * than nodes/FF_GL_ORDER panels for spans under one revolution. So a 10-revolution
+ * manoeuvre costs ten times a one-revolution one, and one node count gives
+ * the same accuracy for every span (docs/quadrature.md: FF_DEFAULT_NODES
+ * gives |dJ|/J <= 1e-12, or the round-off floor kappa*eps where that is larger).
  * @param[in]  orbit      initialised orbit
  * @param[in]  theta0_rad start of the integral, also the origin of Omega [rad]
  * @param[in]  theta_rad  end of the integral [rad], theta > theta0
- * @param[in]  nodes      total node count: a multiple of FF_GL_ORDER in
- *                        [FF_GL_ORDER, FF_MAX_NODES]
+ * @param[in]  nodes      nodes per revolution of E: a multiple of FF_GL_ORDER in
+ *                        [FF_GL_ORDER, FF_MAX_NODES] (FF_DEFAULT_NODES validated)
  * @param[out] s          6x6 symmetric, row-major; zeroed on error
  * @return ::FF_OK; ::FF_ERR_NULL_POINTER; ::FF_ERR_NOT_INITIALISED; ::FF_ERR_NOT_FINITE;
  *         ::FF_ERR_ANGLE_ORDER; ::FF_ERR_SPAN_RANGE; ::FF_ERR_NODES_RANGE; ::FF_ERR_OUT_OF_RANGE.

@@ -1,0 +1,617 @@
+/**
+ * @file ff_th.c
+ * @brief Tschauner-Hempel dynamics in pseudo coordinates (ff_th.h): the
+ *        Yamanaka-Ankersen fundamental matrix Phi~ (Cho, Park & Choi 2008,
+ *        eq. 16), its adjoint Psi~ (eq. 22), C~ and C~^-1 (eq. 23), the
+ *        inverse-free Phi~^-1 (eq. 24), the STM, the transforms of eq. (6) and
+ *        the matrix S~ (eqs. 29, 33) by Gauss-Legendre quadrature in E.
+ *
+ * Notation: rho = 1 + e cos(theta), s = rho sin(theta), c = rho cos(theta),
+ * c' = -(sin th + e sin 2th), s' = cos th + e cos 2th,
+ * Omega = (M(theta) - M(theta0)) / (1 - e^2)^(3/2) (unwrapped M).
+ */
+#include <stddef.h>
+
+#include "ffcore/ff_th.h"
+#include "ff_internal.h"
+#include "ff_math.h"
+
+/*
+ * Gauss-Legendre nodes and weights on [-1, 1], printed with "%.17e" from
+ * numpy.polynomial.legendre.leggauss(FF_GL_ORDER) (numpy 2.x). Only the
+ * non-negative half is stored (the rule is symmetric). tests/c/test_th.c
+ * re-derives them by Newton's method on the Legendre three-term recurrence and
+ * checks them to 1e-15.
+ */
+#if FF_GL_ORDER == 8
+#define FF_GL_HALF (4)
+/** Non-negative GL nodes, numpy.polynomial.legendre.leggauss(8). */
+static const ff_real ff_gl_x[FF_GL_HALF] = {
+    FF_R(1.83434642495649780e-01), FF_R(5.25532409916328991e-01),
+    FF_R(7.96666477413626728e-01), FF_R(9.60289856497536176e-01)};
+/** Their weights, numpy.polynomial.legendre.leggauss(8). */
+static const ff_real ff_gl_w[FF_GL_HALF] = {
+    FF_R(3.62683783378361657e-01), FF_R(3.13706645877886880e-01),
+    FF_R(2.22381034453374427e-01), FF_R(1.01228536290377064e-01)};
+#elif FF_GL_ORDER == 16
+#define FF_GL_HALF (8)
+/** Non-negative GL nodes, numpy.polynomial.legendre.leggauss(16). */
+static const ff_real ff_gl_x[FF_GL_HALF] = {
+    FF_R(9.50125098376374405e-02), FF_R(2.81603550779258915e-01),
+    FF_R(4.58016777657227370e-01), FF_R(6.17876244402643771e-01),
+    FF_R(7.55404408355002999e-01), FF_R(8.65631202387831755e-01),
+    FF_R(9.44575023073232600e-01), FF_R(9.89400934991649939e-01)};
+/** Their weights, numpy.polynomial.legendre.leggauss(16). */
+static const ff_real ff_gl_w[FF_GL_HALF] = {
+    FF_R(1.89450610455068641e-01), FF_R(1.82603415044923639e-01),
+    FF_R(1.69156519395002647e-01), FF_R(1.49595988816576708e-01),
+    FF_R(1.24628971255534071e-01), FF_R(9.51585116824926053e-02),
+    FF_R(6.22535239386474565e-02), FF_R(2.71524594117541762e-02)};
+#else
+#error "FF_GL_ORDER must be 8 or 16 (tables in ff_th.c)"
+#endif
+
+/** Number of distinct non-zero entries of S~ (eq. 33). */
+#define FF_S_NNZ (13)
+/** Row-major index of each distinct entry (upper triangle): 11 12 14 15 22 24 25 33 36 44 45 55 66. */
+static const int ff_s_index[FF_S_NNZ] = {0, 1, 3, 4, 7, 9, 10, 14, 17, 21, 22, 28, 35};
+
+/** Node i in [0, FF_GL_ORDER) of the rule on [-1, 1], ascending, and its weight. */
+static inline void ff_th_gl_node_inline(int i, ff_real *x, ff_real *w)
+{
+    if (i < FF_GL_HALF) {
+        *x = -ff_gl_x[FF_GL_HALF - 1 - i];
+        *w = ff_gl_w[FF_GL_HALF - 1 - i];
+    } else {
+        *x = ff_gl_x[i - FF_GL_HALF];
+        *w = ff_gl_w[i - FF_GL_HALF];
+    }
+}
+
+void ff_th_gl_node(int i, ff_real *x, ff_real *w)
+{
+    ff_th_gl_node_inline(i, x, w);
+}
+
+/** Common checks of (orbit, theta, theta0). */
+static FfStatus ff_th_check_two_angles(const FfOrbit *orbit, ff_real theta_rad,
+                                       ff_real theta0_rad)
+{
+    FfStatus status = ff_orbit_check(orbit);
+    if (status == FF_OK) {
+        if ((ff_is_finite(theta_rad) == 0) || (ff_is_finite(theta0_rad) == 0)) {
+            status = FF_ERR_NOT_FINITE;
+        } else {
+            status = ff_int_check_angle(theta_rad);
+            if (status == FF_OK) {
+                status = ff_int_check_angle(theta0_rad);
+            } else {
+                /* theta out of range reported */
+            }
+        }
+    } else {
+        /* orbit error reported */
+    }
+    return status;
+}
+
+ff_real ff_th_omega_kernel(ff_real ecc, ff_real eta, ff_real theta_rad, ff_real theta0_rad,
+                           ff_real *sin_th, ff_real *cos_th)
+{
+    ff_real m_p = FF_R(0.0);
+    ff_real k = FF_R(0.0);
+    ff_real m0_p = FF_R(0.0);
+    ff_real k0 = FF_R(0.0);
+    ff_real s0 = FF_R(0.0);
+    ff_real c0 = FF_R(0.0);
+    ff_int_mean_from_true(ecc, eta, theta_rad, &m_p, &k, sin_th, cos_th);
+    ff_int_mean_from_true(ecc, eta, theta0_rad, &m0_p, &k0, &s0, &c0);
+    /* principal parts and revolution counts subtracted separately (no large-number cancellation) */
+    return ((m_p - m0_p) + ((k - k0) * FF_TWO_PI)) / (eta * eta * eta);
+}
+
+void ff_th_phi_kernel(ff_real ecc, ff_real sin_th, ff_real cos_th, ff_real omega,
+                      ff_real phi[FF_MAT6_LEN])
+{
+    ff_real rho = FF_R(1.0) + (ecc * cos_th);
+    ff_real s = rho * sin_th;
+    ff_real c = rho * cos_th;
+    ff_real inv_rho = FF_R(1.0) / rho;
+    /* c' = -(sin th + e sin 2th), s' = cos th + e cos 2th */
+    ff_real cp = -sin_th * (FF_R(1.0) + (FF_R(2.0) * ecc * cos_th));
+    ff_real sp = cos_th + (ecc * ((cos_th * cos_th) - (sin_th * sin_th)));
+    ff_real es_om = ecc * s * omega;
+
+    /* row 1: x~ */
+    phi[0] = FF_R(0.0);
+    phi[1] = -c;
+    phi[2] = FF_R(0.0);
+    phi[3] = -s;
+    phi[4] = (FF_R(3.0) * es_om) - FF_R(2.0);
+    phi[5] = FF_R(0.0);
+    /* row 2: y~ */
+    phi[6] = FF_R(1.0);
+    phi[7] = s * (FF_R(1.0) + inv_rho);
+    phi[8] = FF_R(0.0);
+    phi[9] = -c * (FF_R(1.0) + inv_rho);
+    phi[10] = FF_R(3.0) * rho * rho * omega;
+    phi[11] = FF_R(0.0);
+    /* row 3: z~ (c/rho = cos th, s/rho = sin th) */
+    phi[12] = FF_R(0.0);
+    phi[13] = FF_R(0.0);
+    phi[14] = cos_th;
+    phi[15] = FF_R(0.0);
+    phi[16] = FF_R(0.0);
+    phi[17] = sin_th;
+    /* row 4: x~' */
+    phi[18] = FF_R(0.0);
+    phi[19] = -cp;
+    phi[20] = FF_R(0.0);
+    phi[21] = -sp;
+    phi[22] = FF_R(3.0) * ecc * ((sp * omega) + (s * inv_rho * inv_rho));
+    phi[23] = FF_R(0.0);
+    /* row 5: y~' */
+    phi[24] = FF_R(0.0);
+    phi[25] = (FF_R(2.0) * c) - ecc;
+    phi[26] = FF_R(0.0);
+    phi[27] = FF_R(2.0) * s;
+    phi[28] = FF_R(3.0) * (FF_R(1.0) - (FF_R(2.0) * es_om));
+    phi[29] = FF_R(0.0);
+    /* row 6: z~' */
+    phi[30] = FF_R(0.0);
+    phi[31] = FF_R(0.0);
+    phi[32] = -sin_th;
+    phi[33] = FF_R(0.0);
+    phi[34] = FF_R(0.0);
+    phi[35] = cos_th;
+}
+
+void ff_th_psi_kernel(ff_real ecc, ff_real sin_th, ff_real cos_th, ff_real omega,
+                      ff_real psi[FF_MAT6_LEN])
+{
+    ff_real rho = FF_R(1.0) + (ecc * cos_th);
+    ff_real phi[FF_MAT6_LEN];
+    int i;
+
+    /* rows 4-6 are Phi~_A, rows 1-3 of Phi~ */
+    ff_th_phi_kernel(ecc, sin_th, cos_th, omega, phi);
+    for (i = 0; i < 18; ++i) {
+        psi[18 + i] = phi[i];
+    }
+    /* row 1 (numeric matrix of eq. 22): 3s/rho = 3 sin th, 3c/rho = 3 cos th, 3es/rho^2 = 3e sin th/rho */
+    psi[0] = FF_R(2.0);
+    psi[1] = FF_R(3.0) * sin_th;
+    psi[2] = FF_R(0.0);
+    psi[3] = -ecc - (FF_R(3.0) * cos_th);
+    psi[4] = (FF_R(3.0) * omega * ((FF_R(3.0) * rho) + (ecc * ecc) - FF_R(1.0))) -
+             ((FF_R(3.0) * ecc * sin_th) / rho);
+    psi[5] = FF_R(0.0);
+    /* row 2 */
+    psi[6] = FF_R(0.0);
+    psi[7] = ecc;
+    psi[8] = FF_R(0.0);
+    psi[9] = FF_R(0.0);
+    psi[10] = FF_R(1.0);
+    psi[11] = FF_R(0.0);
+    /* row 3 */
+    psi[12] = FF_R(0.0);
+    psi[13] = FF_R(0.0);
+    psi[14] = sin_th;
+    psi[15] = FF_R(0.0);
+    psi[16] = FF_R(0.0);
+    psi[17] = -cos_th;
+}
+
+void ff_th_c_inv_kernel(ff_real ecc, ff_real c_inv[FF_MAT6_LEN])
+{
+    ff_real d = FF_R(1.0) / ((FF_R(1.0) - ecc) * (FF_R(1.0) + ecc));
+    int i;
+    for (i = 0; i < FF_MAT6_LEN; ++i) {
+        c_inv[i] = FF_R(0.0);
+    }
+    /* (1 - e^2) C~^-1, eq. (23) with the errata's rows 3 and 6 */
+    c_inv[1] = -ecc * d;
+    c_inv[4] = d;
+    c_inv[6] = ecc * d;
+    c_inv[9] = -d;
+    c_inv[17] = FF_R(-1.0);
+    c_inv[19] = d;
+    c_inv[22] = -ecc * d;
+    c_inv[24] = -d;
+    c_inv[27] = ecc * d;
+    c_inv[32] = FF_R(1.0);
+}
+
+void ff_th_s_kernel(ff_real ecc, ff_real eta, ff_real e0_rad, ff_real e1_rad, int nodes,
+                    ff_real s[FF_MAT6_LEN])
+{
+    const int panels = ff_int_panels(nodes, e1_rad - e0_rad);
+    const ff_real one_m_e2 = (FF_R(1.0) - ecc) * (FF_R(1.0) + ecc);
+    const ff_real h = (e1_rad - e0_rad) / (ff_real)panels;
+    const ff_real half_h = FF_R(0.5) * h;
+    const ff_real inv_eta3 = FF_R(1.0) / (eta * eta * eta);
+    const ff_real sin_e0 = FF_SIN(e0_rad);
+    ff_real scale;
+    ff_real total[FF_S_NNZ];
+    ff_real comp[FF_S_NNZ];
+    ff_real part[FF_S_NNZ];
+    ff_real v[FF_S_NNZ];
+    ff_real d_e;
+    ff_real e_anom;
+    ff_real se;
+    ff_real ce;
+    ff_real q;
+    ff_real rho;
+    ff_real sth;
+    ff_real cth;
+    ff_real om;
+    ff_real w;
+    ff_real a12;
+    ff_real a14;
+    ff_real a15;
+    ff_real a22;
+    ff_real a24;
+    ff_real a25;
+    ff_real xg;
+    ff_real wg;
+    int p;
+    int i;
+    int j;
+    int idx;
+
+    for (j = 0; j < FF_S_NNZ; ++j) {
+        total[j] = FF_R(0.0);
+        comp[j] = FF_R(0.0);
+    }
+    for (p = 0; (p < FF_MAX_QUAD_PANELS) && (p < panels); ++p) {
+        for (j = 0; j < FF_S_NNZ; ++j) {
+            part[j] = FF_R(0.0);
+        }
+        for (i = 0; i < FF_GL_ORDER; ++i) {
+            ff_th_gl_node_inline(i, &xg, &wg);
+            d_e = (h * ((ff_real)p + FF_R(0.5))) + (half_h * xg);
+            e_anom = e0_rad + d_e;
+            se = FF_SIN(e_anom);
+            ce = FF_COS(e_anom);
+            q = FF_R(1.0) - (ecc * ce);
+            rho = one_m_e2 / q;
+            cth = (ce - ecc) / q;
+            sth = (eta * se) / q;
+            /* Omega = (M - M0)/eta^3 with M - M0 = dE - e (sin E - sin E0) */
+            om = (d_e - (ecc * (se - sin_e0))) * inv_eta3;
+            /* dtheta / rho^6 = eta q^5 / (1-e^2)^6 dE; constant part in scale */
+            w = wg * (q * q) * (q * q) * q;
+            /* Phi~_A entries (eq. 16 rows 1-3): a21 = 1, a33 = cos th, a36 = sin th */
+            a12 = -rho * cth;
+            a14 = -rho * sth;
+            a15 = (FF_R(3.0) * ecc * rho * sth * om) - FF_R(2.0);
+            a22 = (rho * sth) + sth;
+            a24 = -((rho * cth) + cth);
+            a25 = FF_R(3.0) * rho * rho * om;
+            v[0] = FF_R(1.0);                     /* S11 */
+            v[1] = a22;                           /* S12 */
+            v[2] = a24;                           /* S14 */
+            v[3] = a25;                           /* S15 */
+            v[4] = (a12 * a12) + (a22 * a22);     /* S22 */
+            v[5] = (a12 * a14) + (a22 * a24);     /* S24 */
+            v[6] = (a12 * a15) + (a22 * a25);     /* S25 */
+            v[7] = cth * cth;                     /* S33 */
+            v[8] = cth * sth;                     /* S36 */
+            v[9] = (a14 * a14) + (a24 * a24);     /* S44 */
+            v[10] = (a14 * a15) + (a24 * a25);    /* S45 */
+            v[11] = (a15 * a15) + (a25 * a25);    /* S55 */
+            v[12] = sth * sth;                    /* S66 */
+            for (j = 0; j < FF_S_NNZ; ++j) {
+                part[j] += w * v[j];
+            }
+        }
+        /* compensated (Kahan) sum over panels: long multi-revolution integrals
+           (thousands of panels) keep their accuracy */
+        for (j = 0; j < FF_S_NNZ; ++j) {
+            ff_real y = part[j] - comp[j];
+            ff_real t = total[j] + y;
+            comp[j] = (t - total[j]) - y;
+            total[j] = t;
+        }
+    }
+    /* scale = (h/2) eta / (1-e^2)^6 */
+    scale = (half_h * eta) / ((one_m_e2 * one_m_e2 * one_m_e2) * (one_m_e2 * one_m_e2 * one_m_e2));
+    for (j = 0; j < FF_MAT6_LEN; ++j) {
+        s[j] = FF_R(0.0);
+    }
+    for (j = 0; j < FF_S_NNZ; ++j) {
+        idx = ff_s_index[j];
+        s[idx] = scale * total[j];
+        /* symmetric fill: (r, c) -> (c, r) */
+        s[((idx % FF_STATE_DIM) * FF_STATE_DIM) + (idx / FF_STATE_DIM)] = s[idx];
+    }
+}
+
+FfStatus ff_th_phi(const FfOrbit *orbit, ff_real theta_rad, ff_real theta0_rad,
+                   ff_real phi[FF_MAT6_LEN])
+{
+    FfStatus status = FF_OK;
+    ff_real sth = FF_R(0.0);
+    ff_real cth = FF_R(0.0);
+    ff_real om;
+
+    if (phi == NULL) {
+        status = FF_ERR_NULL_POINTER;
+    } else {
+        ff_int_zero(phi, FF_MAT6_LEN);
+        status = ff_th_check_two_angles(orbit, theta_rad, theta0_rad);
+    }
+    if (status == FF_OK) {
+        om = ff_th_omega_kernel(orbit->ecc, orbit->eta, theta_rad, theta0_rad, &sth, &cth);
+        ff_th_phi_kernel(orbit->ecc, sth, cth, om, phi);
+    } else {
+        /* phi zeroed above (when not NULL) */
+    }
+    return status;
+}
+
+FfStatus ff_th_psi(const FfOrbit *orbit, ff_real theta_rad, ff_real theta0_rad,
+                   ff_real psi[FF_MAT6_LEN])
+{
+    FfStatus status = FF_OK;
+    ff_real sth = FF_R(0.0);
+    ff_real cth = FF_R(0.0);
+    ff_real om;
+
+    if (psi == NULL) {
+        status = FF_ERR_NULL_POINTER;
+    } else {
+        ff_int_zero(psi, FF_MAT6_LEN);
+        status = ff_th_check_two_angles(orbit, theta_rad, theta0_rad);
+    }
+    if (status == FF_OK) {
+        om = ff_th_omega_kernel(orbit->ecc, orbit->eta, theta_rad, theta0_rad, &sth, &cth);
+        ff_th_psi_kernel(orbit->ecc, sth, cth, om, psi);
+    } else {
+        /* psi zeroed above (when not NULL) */
+    }
+    return status;
+}
+
+FfStatus ff_th_c(ff_real ecc, ff_real c[FF_MAT6_LEN])
+{
+    FfStatus status = FF_OK;
+    if (c == NULL) {
+        status = FF_ERR_NULL_POINTER;
+    } else {
+        ff_int_zero(c, FF_MAT6_LEN);
+        status = ff_int_check_ecc(ecc);
+    }
+    if (status == FF_OK) {
+        /* eq. (23) */
+        c[1] = -ecc;
+        c[4] = FF_R(-1.0);
+        c[6] = ecc;
+        c[9] = FF_R(1.0);
+        c[17] = FF_R(1.0);
+        c[19] = FF_R(-1.0);
+        c[22] = -ecc;
+        c[24] = FF_R(1.0);
+        c[27] = ecc;
+        c[32] = FF_R(-1.0);
+    } else {
+        /* c zeroed above (when not NULL) */
+    }
+    return status;
+}
+
+FfStatus ff_th_c_inv(ff_real ecc, ff_real c_inv[FF_MAT6_LEN])
+{
+    FfStatus status = FF_OK;
+    if (c_inv == NULL) {
+        status = FF_ERR_NULL_POINTER;
+    } else {
+        ff_int_zero(c_inv, FF_MAT6_LEN);
+        status = ff_int_check_ecc(ecc);
+    }
+    if (status == FF_OK) {
+        ff_th_c_inv_kernel(ecc, c_inv);
+    } else {
+        /* c_inv zeroed above (when not NULL) */
+    }
+    return status;
+}
+
+/** Phi~^-1 = C~^-1 Psi~^T (eq. 24) from checked arguments. */
+static void ff_th_phi_inv_kernel(ff_real ecc, ff_real sin_th, ff_real cos_th, ff_real omega,
+                                 ff_real phi_inv[FF_MAT6_LEN])
+{
+    ff_real psi[FF_MAT6_LEN];
+    ff_real c_inv[FF_MAT6_LEN];
+    ff_real acc;
+    int i;
+    int j;
+    int k;
+    ff_th_psi_kernel(ecc, sin_th, cos_th, omega, psi);
+    ff_th_c_inv_kernel(ecc, c_inv);
+    for (i = 0; i < FF_STATE_DIM; ++i) {
+        for (j = 0; j < FF_STATE_DIM; ++j) {
+            acc = FF_R(0.0);
+            for (k = 0; k < FF_STATE_DIM; ++k) {
+                /* (Psi~^T)_{kj} = Psi~_{jk} */
+                acc += c_inv[(i * FF_STATE_DIM) + k] * psi[(j * FF_STATE_DIM) + k];
+            }
+            phi_inv[(i * FF_STATE_DIM) + j] = acc;
+        }
+    }
+}
+
+FfStatus ff_th_phi_inv(const FfOrbit *orbit, ff_real theta_rad, ff_real theta0_rad,
+                       ff_real phi_inv[FF_MAT6_LEN])
+{
+    FfStatus status = FF_OK;
+    ff_real sth = FF_R(0.0);
+    ff_real cth = FF_R(0.0);
+    ff_real om;
+
+    if (phi_inv == NULL) {
+        status = FF_ERR_NULL_POINTER;
+    } else {
+        ff_int_zero(phi_inv, FF_MAT6_LEN);
+        status = ff_th_check_two_angles(orbit, theta_rad, theta0_rad);
+    }
+    if (status == FF_OK) {
+        om = ff_th_omega_kernel(orbit->ecc, orbit->eta, theta_rad, theta0_rad, &sth, &cth);
+        ff_th_phi_inv_kernel(orbit->ecc, sth, cth, om, phi_inv);
+    } else {
+        /* phi_inv zeroed above (when not NULL) */
+    }
+    return status;
+}
+
+FfStatus ff_th_stm(const FfOrbit *orbit, ff_real theta_rad, ff_real theta0_rad,
+                   ff_real stm[FF_MAT6_LEN])
+{
+    FfStatus status = FF_OK;
+    ff_real phi[FF_MAT6_LEN];
+    ff_real phi0_inv[FF_MAT6_LEN];
+    ff_real sth = FF_R(0.0);
+    ff_real cth = FF_R(0.0);
+    ff_real om;
+
+    if (stm == NULL) {
+        status = FF_ERR_NULL_POINTER;
+    } else {
+        ff_int_zero(stm, FF_MAT6_LEN);
+        status = ff_th_check_two_angles(orbit, theta_rad, theta0_rad);
+    }
+    if (status == FF_OK) {
+        /* Phi~(theta; theta0) Phi~^-1(theta0; theta0), Omega(theta0) = 0 */
+        om = ff_th_omega_kernel(orbit->ecc, orbit->eta, theta_rad, theta0_rad, &sth, &cth);
+        ff_th_phi_kernel(orbit->ecc, sth, cth, om, phi);
+        ff_th_phi_inv_kernel(orbit->ecc, FF_SIN(theta0_rad), FF_COS(theta0_rad), FF_R(0.0),
+                             phi0_inv);
+        ff_int_mat6_mul(phi, phi0_inv, stm);
+    } else {
+        /* stm zeroed above (when not NULL) */
+    }
+    return status;
+}
+
+/** Common checks of the eq. (6) transforms. */
+static FfStatus ff_th_check_transform(const FfOrbit *orbit, ff_real theta_rad,
+                                      const ff_real *in, const ff_real *out)
+{
+    FfStatus status = FF_OK;
+    if ((in == NULL) || (out == NULL)) {
+        status = FF_ERR_NULL_POINTER;
+    } else {
+        status = ff_orbit_check(orbit);
+    }
+    if (status == FF_OK) {
+        status = ff_int_check_angle(theta_rad);
+    } else {
+        /* pointer or orbit error reported */
+    }
+    if (status == FF_OK) {
+        if (ff_int_all_finite(in, FF_STATE_DIM) == 0) {
+            status = FF_ERR_NOT_FINITE;
+        } else {
+            status = FF_OK;
+        }
+    } else {
+        /* earlier error reported */
+    }
+    return status;
+}
+
+FfStatus ff_th_physical_to_pseudo(const FfOrbit *orbit, ff_real theta_rad,
+                                  const ff_real state_rsw[FF_STATE_DIM],
+                                  ff_real pseudo[FF_STATE_DIM])
+{
+    FfStatus status = ff_th_check_transform(orbit, theta_rad, state_rsw, pseudo);
+    ff_real rho;
+    ff_real gam;
+    ff_real esin;
+    int i;
+
+    if (status == FF_OK) {
+        rho = FF_R(1.0) + (orbit->ecc * FF_COS(theta_rad));
+        gam = orbit->gamma_s05;
+        esin = orbit->ecc * FF_SIN(theta_rad);
+        /* r~ = (rho/Gamma) r ; r~' = (Gamma/rho) v - (e sin th / Gamma) r (eq. 6 inverted) */
+        for (i = 0; i < 3; ++i) {
+            ff_real r = state_rsw[i];
+            ff_real v = state_rsw[i + 3];
+            pseudo[i] = (rho / gam) * r;
+            pseudo[i + 3] = ((gam / rho) * v) - ((esin / gam) * r);
+        }
+    } else {
+        ff_int_zero(pseudo, FF_STATE_DIM);
+    }
+    return status;
+}
+
+FfStatus ff_th_pseudo_to_physical(const FfOrbit *orbit, ff_real theta_rad,
+                                  const ff_real pseudo[FF_STATE_DIM],
+                                  ff_real state_rsw[FF_STATE_DIM])
+{
+    FfStatus status = ff_th_check_transform(orbit, theta_rad, pseudo, state_rsw);
+    ff_real rho;
+    ff_real gam;
+    ff_real esin;
+    int i;
+
+    if (status == FF_OK) {
+        rho = FF_R(1.0) + (orbit->ecc * FF_COS(theta_rad));
+        gam = orbit->gamma_s05;
+        esin = orbit->ecc * FF_SIN(theta_rad);
+        /* r = (Gamma/rho) r~ ; v = (e sin th / Gamma) r~ + (rho/Gamma) r~' (eq. 6) */
+        for (i = 0; i < 3; ++i) {
+            ff_real rt = pseudo[i];
+            ff_real vt = pseudo[i + 3];
+            state_rsw[i] = (gam / rho) * rt;
+            state_rsw[i + 3] = ((esin / gam) * rt) + ((rho / gam) * vt);
+        }
+    } else {
+        ff_int_zero(state_rsw, FF_STATE_DIM);
+    }
+    return status;
+}
+
+FfStatus ff_th_s_matrix(const FfOrbit *orbit, ff_real theta0_rad, ff_real theta_rad,
+                        int nodes, ff_real s[FF_MAT6_LEN])
+{
+    FfStatus status = FF_OK;
+    ff_real e0 = FF_R(0.0);
+    ff_real e1 = FF_R(0.0);
+
+    if (s == NULL) {
+        status = FF_ERR_NULL_POINTER;
+    } else {
+        ff_int_zero(s, FF_MAT6_LEN);
+        status = ff_th_check_two_angles(orbit, theta_rad, theta0_rad);
+    }
+    if (status == FF_OK) {
+        if (theta_rad <= theta0_rad) {
+            status = FF_ERR_ANGLE_ORDER;
+        } else if ((theta_rad - theta0_rad) > (FF_TWO_PI * (ff_real)FF_MAX_SPAN_REV)) {
+            status = FF_ERR_SPAN_RANGE;
+        } else {
+            status = ff_int_check_nodes(nodes);
+        }
+    } else {
+        /* earlier error reported */
+    }
+    if (status == FF_OK) {
+        status = ff_true_to_eccentric(orbit->ecc, theta0_rad, &e0);
+    } else {
+        /* earlier error reported */
+    }
+    if (status == FF_OK) {
+        status = ff_true_to_eccentric(orbit->ecc, theta_rad, &e1);
+    } else {
+        /* earlier error reported */
+    }
+    if (status == FF_OK) {
+        ff_th_s_kernel(orbit->ecc, orbit->eta, e0, e1, nodes, s);
+    } else {
+        ff_int_zero(s, FF_MAT6_LEN);
+    }
+    return status;
+}
