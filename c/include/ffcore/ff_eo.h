@@ -41,6 +41,12 @@ typedef struct {
     ff_real a0[FF_STATE_DIM];       /**< Phi~0^-1 xi~0 (homogeneous part of eq. 32) */
     ff_real cost_j;                 /**< J [m^2/s^4] (eq. 31) */
     ff_real cond_estimate;          /**< 1-norm condition estimate of the (equilibrated) S~f solve */
+    ff_real sf_inv_ck[FF_STATE_DIM];   /**< S~f^-1 C~ K~ = -Gamma^6 Lambda~0 (bracket of eq. 32) */
+    ff_real thrust_coef[FF_STATE_DIM]; /**< -Gamma^3 Lambda~0 [s^(3/2)]: T = Phi~_A thrust_coef / rho^3 (eq. 25) */
+    ff_real ecc_anom0_rad;          /**< unwrapped eccentric anomaly at theta0 [rad] */
+    ff_real ecc_anomf_rad;          /**< unwrapped eccentric anomaly at thetaf [rad] */
+    ff_real mean0_principal_rad;    /**< M(theta0) = mean0_principal_rad + 2 pi mean0_rev [rad] */
+    ff_real mean0_rev;              /**< revolution index of M(theta0) (integer-valued) */
     unsigned int valid_marker;      /**< FF_EO_PLAN_VALID_MARKER once planned */
 } FfEoPlan;
 
@@ -59,8 +65,16 @@ typedef struct {
  * @param[in]  thetaf_rad end true anomaly [rad], > theta0, span <= FF_MAX_SPAN_REV revolutions
  * @param[in]  xi0_rsw    initial RSW state [m, m/s]
  * @param[in]  xif_rsw    target RSW state [m, m/s]
- * @param[in]  nodes      quadrature nodes (see ff_th_s_matrix()); FF_DEFAULT_NODES is the validated default
- * @param[out] plan       zeroed (valid_marker 0) on error
+ * @param[in]  nodes      quadrature nodes per revolution of eccentric anomaly (see
+ *                        ff_th_s_matrix()); FF_DEFAULT_NODES is the validated default
+ *                        for every span up to FF_MAX_SPAN_REV revolutions
+ * @param[out] plan       zeroed (valid_marker 0) on error; with ::FF_ERR_ILL_CONDITIONED
+ *                        the refused condition estimate is kept in cond_estimate
+ *
+ * S~f is solved as D^-1/2 S~f D^-1/2 (D = diag S~f) by ff_lu_solve(); cond_estimate
+ * is the 1-norm condition estimate of that equilibrated matrix. Relative errors of
+ * J, Lambda~0 and T are bounded by about cond_estimate * machine epsilon (round-off
+ * of S~f), which dominates the quadrature error for very short arcs at high e.
  * @param[in,out] work    scratch
  * @return ::FF_OK; ::FF_ERR_NULL_POINTER; ::FF_ERR_NOT_INITIALISED; ::FF_ERR_NOT_FINITE;
  *         ::FF_ERR_ANGLE_ORDER; ::FF_ERR_SPAN_RANGE; ::FF_ERR_NODES_RANGE; ::FF_ERR_OUT_OF_RANGE;
@@ -81,7 +95,8 @@ FfStatus ff_eo_thrust(const FfEoPlan *plan, ff_real theta_rad, ff_real thrust_rs
 
 /**
  * @brief Planned state xi(theta) (eq. 32), RSW [m, m/s]; integrates S~(theta)
- *        with the plan's node count.
+ *        with the plan's node count (per revolution of E, so the cost is at most
+ *        that of the plan's S~f and bit-identical to it at thetaf).
  * @param[out] state_rsw zeroed on error
  * @return as ff_eo_thrust().
  */
@@ -90,8 +105,8 @@ FfStatus ff_eo_state(const FfEoPlan *plan, ff_real theta_rad, ff_real state_rsw[
 /**
  * @brief Delta-v of the plan, integral of |T| dt from theta0 to thetaf [m/s],
  *        by composite Gauss-Legendre in the eccentric anomaly.
- * @param[in]  nodes node count as for ff_th_s_matrix() (|T| has kinks where T = 0:
- *                   use several times the plan's count for 1e-8 accuracy)
+ * @param[in]  nodes nodes per revolution of E as for ff_th_s_matrix() (|T| has kinks
+ *                   where T = 0: use several times the plan's count for 1e-8 accuracy)
  * @param[out] delta_v_m_s 0 on error
  * @return ::FF_OK; ::FF_ERR_NULL_POINTER; ::FF_ERR_NOT_INITIALISED; ::FF_ERR_NODES_RANGE.
  */

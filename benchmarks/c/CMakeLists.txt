@@ -1,0 +1,16 @@
+# C benchmarks (FF_BUILD_BENCH=ON). They print figures and never fail on speed.
+#   bench_eo          - plan / T(theta) / xi(theta) timings on the paper's case (Cho et al. 2008)
+#   quad_convergence  - |dJ|/J of the S~ quadrature versus node count (docs/quadrature.md)
+foreach(_bench bench_eo quad_convergence)
+  add_executable(${_bench} ${_bench}.c)
+  target_link_libraries(${_bench} PRIVATE ffcore::ffcore)
+  target_compile_options(${_bench} PRIVATE ${FF_WARNINGS})
+  # clock_gettime / CLOCK_MONOTONIC need POSIX on top of strict C99
+  target_compile_definitions(${_bench} PRIVATE _POSIX_C_SOURCE=199309L)
+endforeach()
+
+if(FF_BUILD_TESTS)
+  # The convergence study doubles as a test: it exits non-zero if the default
+  # node count misses |dJ|/J <= 1e-12 on any documented case.
+  add_test(NAME quad_convergence COMMAND quad_convergence --check)
+endif()
