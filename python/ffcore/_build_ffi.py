@@ -14,7 +14,7 @@ installed library). ``ff_config.h`` is generated here from
 git-ignored directory ``python/ffcore/_generated/include``.
 
 Used by ``setup.py`` (``cffi_modules``); ``python python/ffcore/_build_ffi.py``
-builds the extension in place for development.
+builds the extension in place for development (``setup.py build_ext --inplace``).
 """
 
 import glob
@@ -230,17 +230,17 @@ FfStatus ff_clamp_thrust(FfClampMode mode, const ff_real *u_in, ff_real u_min, f
 COMPILE_ARGS = ["-std=c99", "-O2"]
 
 
-def _source_paths():
-    """c/src/*.c, relative to the project root when building from it (setuptools wants that)."""
+def _source_paths(relative=True):
+    """c/src/*.c; relative to the project root when building from it (setuptools wants that)."""
     sources = sorted(glob.glob(os.path.join(C_SRC, "*.c")))
     if not sources:
         raise RuntimeError("no C sources found in %s" % C_SRC)
-    if os.path.abspath(os.getcwd()) == ROOT:
+    if relative and os.path.abspath(os.getcwd()) == ROOT:
         sources = [os.path.relpath(path, ROOT) for path in sources]
     return sources
 
 
-def make_builder():
+def make_builder(relative_sources=True):
     """Generate ff_config.h and return the configured FFI builder."""
     write_config_header()
     builder = FFI()
@@ -248,7 +248,7 @@ def make_builder():
     builder.set_source(
         "ffcore._ffcore_cffi",
         '#include "ffcore/ffcore.h"\n',
-        sources=_source_paths(),
+        sources=_source_paths(relative_sources),
         include_dirs=[GENERATED_INCLUDE, C_INCLUDE, C_SRC],
         extra_compile_args=COMPILE_ARGS,
         libraries=["m"],
@@ -259,6 +259,9 @@ def make_builder():
 ffibuilder = make_builder()
 
 if __name__ == "__main__":
-    os.chdir(ROOT)
-    ffibuilder = make_builder()
-    ffibuilder.compile(tmpdir=os.path.join(ROOT, "python"), verbose=True)
+    # In-place development build through setup.py, exactly as pip builds the
+    # extension (same flags, same abi3 file name next to this file).
+    import subprocess
+    import sys
+
+    sys.exit(subprocess.call([sys.executable, "setup.py", "-q", "build_ext", "--inplace"], cwd=ROOT))
