@@ -113,7 +113,8 @@ def build_parser() -> argparse.ArgumentParser:
     p_plan.add_argument("--final", type=_state_vector, required=True, metavar="x,y,z,vx,vy,vz",
                         help="final RSW state [m, m/s]")
     p_plan.add_argument("--nodes", type=_integer, default=None, metavar="N",
-                        help="quadrature nodes of S~ (a multiple of FF_GL_ORDER; default FF_DEFAULT_NODES)")
+                        help="quadrature nodes of S~ per revolution of eccentric anomaly (a multiple of "
+                             "FF_GL_ORDER; default FF_DEFAULT_NODES)")
     p_plan.add_argument("--samples", type=_samples, default=DEFAULT_SAMPLES, metavar="K",
                         help="thrust samples at K equally spaced theta from theta0 to thetaf "
                              "inclusive (K >= 2, default %(default)s)")

@@ -50,9 +50,9 @@ if lib.FF_REAL_IS_FLOAT != 0 or ffi.sizeof("ff_real") != ffi.sizeof("double"):
 
 #: Earth's gravitational parameter [m^3/s^2] (FF_MU_EARTH_M3S2, Cho et al. 2008).
 MU_EARTH: float = float(lib.FF_MU_EARTH_M3S2)
-#: Default quadrature node count of the S~ integral (FF_DEFAULT_NODES).
+#: Default quadrature nodes per revolution of eccentric anomaly (FF_DEFAULT_NODES).
 DEFAULT_NODES: int = int(lib.FF_DEFAULT_NODES)
-#: Largest quadrature node count (FF_MAX_NODES).
+#: Largest quadrature node count per revolution of E (FF_MAX_NODES).
 MAX_NODES: int = int(lib.FF_MAX_NODES)
 #: Gauss-Legendre nodes per panel; node counts must be multiples of it (FF_GL_ORDER).
 GL_ORDER: int = int(lib.FF_GL_ORDER)
@@ -460,8 +460,8 @@ def s_matrix(orbit: Orbit, theta0_rad: Scalar, theta_rad: Scalar,
     """S~(theta) = integral from theta0 to theta of Phi~_A^T Phi~_A / rho^6 dphi (eq. 29), (6, 6).
 
     Args:
-        nodes: total Gauss-Legendre node count (multiple of GL_ORDER in
-            [GL_ORDER, MAX_NODES]); None for DEFAULT_NODES.
+        nodes: Gauss-Legendre nodes per revolution of eccentric anomaly (a
+            multiple of GL_ORDER in [GL_ORDER, MAX_NODES]); None for DEFAULT_NODES.
     """
     c = _orbit_c(orbit)
     th0, th = _scalar(theta0_rad, "theta0_rad"), _scalar(theta_rad, "theta_rad")
@@ -572,7 +572,7 @@ class Plan:
     Attributes (read-only copies of the C fields):
         orbit: the reference :class:`Orbit`.
         theta0, thetaf: start and end true anomaly [rad].
-        nodes: quadrature node count used for S~f.
+        nodes: quadrature nodes per revolution of E used for S~f (and for :meth:`state`).
         initial, final: RSW states [m, m/s] at theta0 and thetaf, (6,).
         cost: J = 1/2 integral of T.T dtheta [m^2/s^4] (eq. 31).
         lambda0: Lambda~0 (eq. 28), (6,).
@@ -632,7 +632,7 @@ class Plan:
         return min(DELTA_V_NODE_FACTOR * self.nodes, MAX_NODES - MAX_NODES % GL_ORDER)
 
     def delta_v_with(self, nodes: int) -> float:
-        """Delta-v integral of |T| dt [m/s] with an explicit node count (multiple of GL_ORDER)."""
+        """Delta-v integral of |T| dt [m/s] with ``nodes`` per revolution of E (multiple of GL_ORDER)."""
         n_nodes = operator.index(nodes)
         out = ffi.new("double *")
         check_status(lib.ff_eo_delta_v(self._c, n_nodes, out), "nodes=%d" % n_nodes)
@@ -659,7 +659,8 @@ def plan(orbit: Orbit, theta0: Scalar, thetaf: Scalar, initial: npt.ArrayLike,
         thetaf: end true anomaly [rad], > theta0, span <= MAX_SPAN_REV revolutions.
         initial: RSW state [x, y, z, vx, vy, vz] at theta0 [m, m/s].
         final: RSW state at thetaf [m, m/s].
-        nodes: quadrature node count for S~f (multiple of GL_ORDER); None for DEFAULT_NODES.
+        nodes: quadrature nodes per revolution of eccentric anomaly for S~f (multiple
+            of GL_ORDER); None for DEFAULT_NODES, validated for every span up to MAX_SPAN_REV.
 
     Raises:
         NotFiniteError, AngleOrderError, SpanRangeError, NodesRangeError,

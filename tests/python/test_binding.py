@@ -477,10 +477,9 @@ def test_plan_matches_reference(case):
     sma, ecc, theta0, span, x0, xf = case
     thetaf = theta0 + span
     orb = ffcore.Orbit(sma, ecc, MU)
-    # FF_DEFAULT_NODES (64) is sized for about one revolution; for longer spans
-    # the S~ quadrature needs proportionally more nodes (64 per started revolution)
-    # to reach 1e-10 (with 64 nodes J differs by up to ~1e-9 at 3 revolutions).
-    nodes = ffcore.DEFAULT_NODES * max(1, math.ceil(span / (2.0 * math.pi)))
+    # the default node count (FF_DEFAULT_NODES per revolution of eccentric anomaly),
+    # as a user calls it; checked with 1500 examples once, 60 in the suite
+    nodes = None
     mine = ffcore.plan(orb, theta0, thetaf, x0, xf, nodes=nodes)
     ref = reference.plan(sma, ecc, MU, theta0, thetaf, x0, xf)
 
