@@ -1,0 +1,13 @@
+#!/usr/bin/env bash
+# Benchmarks (print figures, never pass/fail on speed): builds the C benchmarks in
+# Release with gcc and runs benchmarks/bench_plan.py, which times C, the binding, the
+# numpy reference and an OSQP transcription in one run and prints medians and ratios.
+set -euo pipefail
+here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+cd "$here"
+bash scripts/setup.sh
+build=build/bench
+cmake -S . -B "$build" -G Ninja -DCMAKE_TOOLCHAIN_FILE=toolchains/host-gcc.cmake \
+      -DCMAKE_BUILD_TYPE=Release -DFF_BUILD_TESTS=OFF -DFF_BUILD_BENCH=ON >/dev/null
+cmake --build "$build" >/dev/null
+.venv/bin/python benchmarks/bench_plan.py --c-bench "$build/benchmarks/c/bench_eo" "$@"
