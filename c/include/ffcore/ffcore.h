@@ -15,6 +15,7 @@
 #include "ffcore/ff_linsolve.h"
 #include "ffcore/ff_eo.h"
 #include "ffcore/ff_clamp.h"
+#include "ffcore/ff_lvlh.h"
 
 /** Library version. */
 #define FFCORE_VERSION_MAJOR 0

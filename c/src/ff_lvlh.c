@@ -1,0 +1,595 @@
+/**
+ * @file ff_lvlh.c
+ * @brief LVLH_D theta-domain model of Dumitriu, Lima & Udrea (2005), eqs. (2)-(5)
+ *        (ff_lvlh.h), its closed-form fundamental matrix and the RSW / LVLH_D,
+ *        d/dt / d/dtheta conversions.
+ *
+ * Notation: rho = 1 + e cos(theta), s = rho sin(theta), c = rho cos(theta),
+ * c' = -(sin th + e sin 2th), s' = cos th + e cos 2th, d = 1/(1 - e^2).
+ */
+#include <stddef.h>
+
+#include "ffcore/ff_lvlh.h"
+#include "ff_lvlh_kernel.h"
+#include "ff_math.h"
+
+/* ------------------------------------------------------------------------ */
+/* kernels (ff_lvlh_kernel.h)                                                */
+/* ------------------------------------------------------------------------ */
+
+void ff_lvlh_kern_anomaly_sc(ff_real ecc, ff_real eta, ff_real theta_rad, ff_real sin_th,
+                             ff_real cos_th, FfLvlhAnomaly *an)
+{
+    ff_real k = FF_FLOOR((theta_rad + FF_PI) / FF_TWO_PI);
+    ff_real th_p = theta_rad - (k * FF_TWO_PI);
+    ff_real rho = FF_R(1.0) + (ecc * cos_th);
+    ff_real e_p;
+
+    if (th_p >= FF_PI) {
+        th_p -= FF_TWO_PI;
+        k += FF_R(1.0);
+    } else if (th_p < -FF_PI) {
+        th_p += FF_TWO_PI;
+        k -= FF_R(1.0);
+    } else {
+        /* already principal */
+    }
+    /* E has the half-plane of theta: sin E = eta sin th / rho, cos E = (e + cos th) / rho */
+    e_p = FF_ATAN2(eta * sin_th, ecc + cos_th);
+    /* at th_p = -pi the rounded sine may put E on the other side of the cut */
+    if ((th_p < FF_R(0.0)) && (e_p > FF_R(0.5) * FF_PI)) {
+        e_p -= FF_TWO_PI;
+    } else if ((th_p > FF_R(0.0)) && (e_p < -FF_R(0.5) * FF_PI)) {
+        e_p += FF_TWO_PI;
+    } else {
+        /* consistent */
+    }
+    an->sin_th = sin_th;
+    an->cos_th = cos_th;
+    an->mean_p = e_p - (ecc * ((eta * sin_th) / rho));
+    an->rev = k;
+}
+
+void ff_lvlh_kern_anomaly(ff_real ecc, ff_real eta, ff_real theta_rad, FfLvlhAnomaly *an)
+{
+    ff_lvlh_kern_anomaly_sc(ecc, eta, theta_rad, FF_SIN(theta_rad), FF_COS(theta_rad), an);
+}
+
+ff_real ff_lvlh_kern_omega(ff_real eta, const FfLvlhAnomaly *an, const FfLvlhAnomaly *ref)
+{
+    /* principal parts and revolutions subtracted separately (no large-number cancellation) */
+    return ((an->mean_p - ref->mean_p) + ((an->rev - ref->rev) * FF_TWO_PI)) /
+           (eta * eta * eta);
+}
+
+void ff_lvlh_kern_a(ff_real ecc, ff_real sin_th, ff_real cos_th, ff_real a_xz[FF_MAT4_LEN],
+                    ff_real a_y[FF_MAT2_LEN])
+{
+    ff_real r = FF_R(1.0) / (FF_R(1.0) + (ecc * cos_th));
+    ff_real es2 = FF_R(2.0) * ecc * sin_th * r;
+    int i;
+
+    for (i = 0; i < FF_MAT4_LEN; ++i) {
+        a_xz[i] = FF_R(0.0);
+    }
+    /* eq. (4) */
+    a_xz[1] = FF_R(1.0);
+    a_xz[4] = ecc * cos_th * r;
+    a_xz[5] = es2;
+    a_xz[6] = -es2;
+    a_xz[7] = FF_R(2.0);
+    a_xz[11] = FF_R(1.0);
+    a_xz[12] = es2;
+    a_xz[13] = FF_R(-2.0);
+    a_xz[14] = (FF_R(3.0) + (ecc * cos_th)) * r;
+    a_xz[15] = es2;
+    /* eq. (5) as corrected in the errata */
+    a_y[0] = FF_R(0.0);
+    a_y[1] = FF_R(1.0);
+    a_y[2] = -r;
+    a_y[3] = es2;
+}
+
+/** The four in-plane rows of Phi~ (eq. 16) over constants (1, 2, 4, 5): x~, y~, x~', y~'. */
+static void ff_lvlh_pseudo_rows(ff_real ecc, ff_real sin_th, ff_real cos_th, ff_real omega,
+                                ff_real px[4], ff_real py[4], ff_real pxp[4], ff_real pyp[4])
+{
+    ff_real rho = FF_R(1.0) + (ecc * cos_th);
+    ff_real r = FF_R(1.0) / rho;
+    ff_real s = rho * sin_th;
+    ff_real c = rho * cos_th;
+    ff_real cp = -sin_th * (FF_R(1.0) + (FF_R(2.0) * ecc * cos_th));
+    ff_real sp = cos_th + (ecc * ((cos_th * cos_th) - (sin_th * sin_th)));
+    ff_real es_om = ecc * s * omega;
+
+    px[0] = FF_R(0.0);
+    px[1] = -c;
+    px[2] = -s;
+    px[3] = (FF_R(3.0) * es_om) - FF_R(2.0);
+    py[0] = FF_R(1.0);
+    py[1] = s * (FF_R(1.0) + r);
+    py[2] = -c * (FF_R(1.0) + r);
+    py[3] = FF_R(3.0) * rho * rho * omega;
+    pxp[0] = FF_R(0.0);
+    pxp[1] = -cp;
+    pxp[2] = -sp;
+    pxp[3] = FF_R(3.0) * ecc * ((sp * omega) + (s * r * r));
+    pyp[0] = FF_R(0.0);
+    pyp[1] = (FF_R(2.0) * c) - ecc;
+    pyp[2] = FF_R(2.0) * s;
+    pyp[3] = FF_R(3.0) * (FF_R(1.0) - (FF_R(2.0) * es_om));
+}
+
+void ff_lvlh_kern_fund(ff_real ecc, ff_real sin_th, ff_real cos_th, ff_real omega,
+                       ff_real f_xz[FF_MAT4_LEN], ff_real f_y[FF_MAT2_LEN])
+{
+    ff_real px[4];
+    ff_real py[4];
+    ff_real pxp[4];
+    ff_real pyp[4];
+    ff_real r = FF_R(1.0) / (FF_R(1.0) + (ecc * cos_th));
+    ff_real es_r = ecc * sin_th * r;
+    int j;
+
+    ff_lvlh_pseudo_rows(ecc, sin_th, cos_th, omega, px, py, pxp, pyp);
+    for (j = 0; j < 4; ++j) {
+        /* physical theta-domain RSW: r = r~/rho, r' = (r~' + e sin th r~ / rho) / rho (eq. 6) */
+        ff_real x_r = px[j] * r;
+        ff_real xp_r = (pxp[j] + (es_r * px[j])) * r;
+        ff_real y_r = py[j] * r;
+        ff_real yp_r = (pyp[j] + (es_r * py[j])) * r;
+        /* LVLH_D rows [x_D, x_D', z_D, z_D'] = [y_R, y_R', -x_R, -x_R'] */
+        f_xz[j] = y_r;
+        f_xz[4 + j] = yp_r;
+        f_xz[8 + j] = -x_r;
+        f_xz[12 + j] = -xp_r;
+    }
+    /* out of plane: z~ = [cos, sin], z~' = [-sin, cos]; y_D = -z_R */
+    f_y[0] = -cos_th * r;
+    f_y[1] = -sin_th * r;
+    f_y[2] = -((-sin_th) + (es_r * cos_th)) * r;
+    f_y[3] = -(cos_th + (es_r * sin_th)) * r;
+}
+
+/**
+ * Row-combination of C~^-1 (eq. 23, errata) applied to one row psi_b of Psi~
+ * over constants (1, 2, 4, 5): out = column b of Phi~^-1 = C~^-1 Psi~^T, in-plane.
+ */
+static void ff_lvlh_cinv_col(ff_real ecc, ff_real d, const ff_real psi_b[4], ff_real out[4])
+{
+    out[0] = d * (psi_b[3] - (ecc * psi_b[1]));
+    out[1] = d * ((ecc * psi_b[0]) - psi_b[2]);
+    out[2] = d * (psi_b[1] - (ecc * psi_b[3]));
+    out[3] = d * ((ecc * psi_b[2]) - psi_b[0]);
+}
+
+void ff_lvlh_kern_fund_inv(ff_real ecc, ff_real sin_th, ff_real cos_th, ff_real omega,
+                           ff_real fi_xz[FF_MAT4_LEN], ff_real fi_y[FF_MAT2_LEN])
+{
+    ff_real px[4];
+    ff_real py[4];
+    ff_real pxp[4];
+    ff_real pyp[4];
+    ff_real psx[4];
+    ff_real psy[4];
+    ff_real cx[4];
+    ff_real cy[4];
+    ff_real cxp[4];
+    ff_real cyp[4];
+    ff_real rho = FF_R(1.0) + (ecc * cos_th);
+    ff_real es = ecc * sin_th;
+    ff_real d = FF_R(1.0) / ((FF_R(1.0) - ecc) * (FF_R(1.0) + ecc));
+    int i;
+
+    ff_lvlh_pseudo_rows(ecc, sin_th, cos_th, omega, px, py, pxp, pyp);
+    /* rows x~, y~ of Psi~ (eq. 22 numeric matrix); rows x~', y~' are Phi~ rows x~, y~ */
+    psx[0] = FF_R(2.0);
+    psx[1] = FF_R(3.0) * sin_th;
+    psx[2] = -ecc - (FF_R(3.0) * cos_th);
+    psx[3] = (FF_R(3.0) * omega * ((FF_R(3.0) * rho) + (ecc * ecc) - FF_R(1.0))) -
+             ((FF_R(3.0) * es) / rho);
+    psy[0] = FF_R(0.0);
+    psy[1] = ecc;
+    psy[2] = FF_R(0.0);
+    psy[3] = FF_R(1.0);
+    ff_lvlh_cinv_col(ecc, d, psx, cx);
+    ff_lvlh_cinv_col(ecc, d, psy, cy);
+    ff_lvlh_cinv_col(ecc, d, px, cxp);
+    ff_lvlh_cinv_col(ecc, d, py, cyp);
+    /* right factor T M^T: LVLH_D column -> pseudo state
+     * x_D  -> y~ = rho, y~' = -e sin th ;  x_D' -> y~' = rho
+     * z_D  -> x~ = -rho, x~' = e sin th ;  z_D' -> x~' = -rho */
+    for (i = 0; i < 4; ++i) {
+        fi_xz[(i * 4) + 0] = (rho * cy[i]) - (es * cyp[i]);
+        fi_xz[(i * 4) + 1] = rho * cyp[i];
+        fi_xz[(i * 4) + 2] = (es * cxp[i]) - (rho * cx[i]);
+        fi_xz[(i * 4) + 3] = -rho * cxp[i];
+    }
+    /* out of plane: Phi~^-1 = [[cos, -sin], [sin, cos]] over (z~, z~');
+     * y_D -> z~ = -rho, z~' = e sin th ; y_D' -> z~' = -rho */
+    fi_y[0] = (-rho * cos_th) - (es * sin_th);
+    fi_y[1] = rho * sin_th;
+    fi_y[2] = (-rho * sin_th) + (es * cos_th);
+    fi_y[3] = -rho * cos_th;
+}
+
+void ff_lvlh_kern_fund_inv_vel(ff_real ecc, ff_real sin_th, ff_real cos_th, ff_real omega,
+                               ff_real g_xz[8], ff_real g_y[2])
+{
+    ff_real px[4];
+    ff_real py[4];
+    ff_real pxp[4];
+    ff_real pyp[4];
+    ff_real cxp[4];
+    ff_real cyp[4];
+    ff_real rho = FF_R(1.0) + (ecc * cos_th);
+    ff_real r3 = FF_R(1.0) / (rho * rho * rho);
+    ff_real d = FF_R(1.0) / ((FF_R(1.0) - ecc) * (FF_R(1.0) + ecc));
+    int i;
+
+    ff_lvlh_pseudo_rows(ecc, sin_th, cos_th, omega, px, py, pxp, pyp);
+    ff_lvlh_cinv_col(ecc, d, px, cxp);
+    ff_lvlh_cinv_col(ecc, d, py, cyp);
+    /* columns x_D' and z_D' of F^-1 (rho cyp, -rho cxp) times rho^-4 */
+    for (i = 0; i < 4; ++i) {
+        g_xz[(i * 2) + 0] = r3 * cyp[i];
+        g_xz[(i * 2) + 1] = -r3 * cxp[i];
+    }
+    g_y[0] = r3 * sin_th;
+    g_y[1] = -r3 * cos_th;
+}
+
+/* ------------------------------------------------------------------------ */
+/* public functions                                                          */
+/* ------------------------------------------------------------------------ */
+
+/** Check an unwrapped angle: finite and |theta| <= FF_MAX_ABS_ANGLE_RAD. */
+static FfStatus ff_lvlh_check_angle(ff_real theta_rad)
+{
+    FfStatus status = FF_OK;
+    if (ff_is_finite(theta_rad) == 0) {
+        status = FF_ERR_NOT_FINITE;
+    } else if (FF_FABS(theta_rad) > FF_R(FF_MAX_ABS_ANGLE_RAD)) {
+        status = FF_ERR_OUT_OF_RANGE;
+    } else {
+        status = FF_OK;
+    }
+    return status;
+}
+
+/** Zero n (<= FF_MAT6_LEN) reals if v is not NULL. */
+static void ff_lvlh_zero(ff_real *v, int n)
+{
+    int i;
+    if (v != NULL) {
+        for (i = 0; (i < FF_MAT6_LEN) && (i < n); ++i) {
+            v[i] = FF_R(0.0);
+        }
+    } else {
+        /* nothing to zero */
+    }
+}
+
+FfStatus ff_lvlh_input_scale(const FfOrbit *orbit, ff_real theta_rad, ff_real *scale_s2)
+{
+    FfStatus status = FF_OK;
+    ff_real rho;
+    ff_real eta3;
+
+    if (scale_s2 == NULL) {
+        status = FF_ERR_NULL_POINTER;
+    } else {
+        *scale_s2 = FF_R(0.0);
+        status = ff_orbit_check(orbit);
+    }
+    if (status == FF_OK) {
+        status = ff_lvlh_check_angle(theta_rad);
+    } else {
+        /* pointer or orbit error reported */
+    }
+    if (status == FF_OK) {
+        rho = FF_R(1.0) + (orbit->ecc * FF_COS(theta_rad));
+        eta3 = orbit->eta * orbit->eta * orbit->eta;
+        /* (1-e^2)^3 / (rho^4 n^2) = (eta^3 / (rho^2 n))^2 */
+        *scale_s2 = (eta3 / ((rho * rho) * orbit->n_rad_s)) * (eta3 / ((rho * rho) * orbit->n_rad_s));
+    } else {
+        /* scale stays 0 */
+    }
+    return status;
+}
+
+/** Checks of (ecc, theta) for the A matrices. */
+static FfStatus ff_lvlh_check_ecc_angle(ff_real ecc, ff_real theta_rad)
+{
+    FfStatus status = FF_OK;
+    if (ff_is_finite(ecc) == 0) {
+        status = FF_ERR_NOT_FINITE;
+    } else if ((ecc < FF_R(0.0)) || (ecc >= FF_R(1.0))) {
+        status = FF_ERR_ECC_RANGE;
+    } else {
+        status = ff_lvlh_check_angle(theta_rad);
+    }
+    return status;
+}
+
+FfStatus ff_lvlh_a_blocks(ff_real ecc, ff_real theta_rad, ff_real a_xz[FF_MAT4_LEN],
+                          ff_real a_y[FF_MAT2_LEN])
+{
+    FfStatus status = FF_OK;
+
+    if ((a_xz == NULL) || (a_y == NULL)) {
+        ff_lvlh_zero(a_xz, FF_MAT4_LEN);
+        ff_lvlh_zero(a_y, FF_MAT2_LEN);
+        status = FF_ERR_NULL_POINTER;
+    } else {
+        status = ff_lvlh_check_ecc_angle(ecc, theta_rad);
+        if (status == FF_OK) {
+            ff_lvlh_kern_a(ecc, FF_SIN(theta_rad), FF_COS(theta_rad), a_xz, a_y);
+        } else {
+            ff_lvlh_zero(a_xz, FF_MAT4_LEN);
+            ff_lvlh_zero(a_y, FF_MAT2_LEN);
+        }
+    }
+    return status;
+}
+
+/** Place 4x4 and 2x2 blocks into a 6x6 block-diagonal matrix in state order. */
+static void ff_lvlh_blocks_to_6(const ff_real m_xz[FF_MAT4_LEN], const ff_real m_y[FF_MAT2_LEN],
+                                ff_real m[FF_MAT6_LEN])
+{
+    int i;
+    int j;
+    for (i = 0; i < FF_MAT6_LEN; ++i) {
+        m[i] = FF_R(0.0);
+    }
+    for (i = 0; i < 4; ++i) {
+        for (j = 0; j < 4; ++j) {
+            m[(i * FF_STATE_DIM) + j] = m_xz[(i * 4) + j];
+        }
+    }
+    m[(4 * FF_STATE_DIM) + 4] = m_y[0];
+    m[(4 * FF_STATE_DIM) + 5] = m_y[1];
+    m[(5 * FF_STATE_DIM) + 4] = m_y[2];
+    m[(5 * FF_STATE_DIM) + 5] = m_y[3];
+}
+
+FfStatus ff_lvlh_a_matrix(ff_real ecc, ff_real theta_rad, ff_real a[FF_MAT6_LEN])
+{
+    FfStatus status = FF_OK;
+    ff_real a_xz[FF_MAT4_LEN];
+    ff_real a_y[FF_MAT2_LEN];
+
+    if (a == NULL) {
+        status = FF_ERR_NULL_POINTER;
+    } else {
+        status = ff_lvlh_a_blocks(ecc, theta_rad, a_xz, a_y);
+        if (status == FF_OK) {
+            ff_lvlh_blocks_to_6(a_xz, a_y, a);
+        } else {
+            ff_lvlh_zero(a, FF_MAT6_LEN);
+        }
+    }
+    return status;
+}
+
+FfStatus ff_lvlh_stm(const FfOrbit *orbit, ff_real theta_rad, ff_real theta0_rad,
+                     ff_real stm[FF_MAT6_LEN])
+{
+    FfStatus status = FF_OK;
+    FfLvlhAnomaly an;
+    FfLvlhAnomaly an0;
+    ff_real f_xz[FF_MAT4_LEN];
+    ff_real f_y[FF_MAT2_LEN];
+    ff_real fi_xz[FF_MAT4_LEN];
+    ff_real fi_y[FF_MAT2_LEN];
+    ff_real s_xz[FF_MAT4_LEN];
+    ff_real s_y[FF_MAT2_LEN];
+    ff_real om;
+
+    if (stm == NULL) {
+        status = FF_ERR_NULL_POINTER;
+    } else {
+        ff_lvlh_zero(stm, FF_MAT6_LEN);
+        status = ff_orbit_check(orbit);
+    }
+    if (status == FF_OK) {
+        status = ff_lvlh_check_angle(theta_rad);
+    } else {
+        /* earlier error reported */
+    }
+    if (status == FF_OK) {
+        status = ff_lvlh_check_angle(theta0_rad);
+    } else {
+        /* earlier error reported */
+    }
+    if (status == FF_OK) {
+        ff_lvlh_kern_anomaly(orbit->ecc, orbit->eta, theta_rad, &an);
+        ff_lvlh_kern_anomaly(orbit->ecc, orbit->eta, theta0_rad, &an0);
+        om = ff_lvlh_kern_omega(orbit->eta, &an, &an0);
+        ff_lvlh_kern_fund(orbit->ecc, an.sin_th, an.cos_th, om, f_xz, f_y);
+        ff_lvlh_kern_fund_inv(orbit->ecc, an0.sin_th, an0.cos_th, FF_R(0.0), fi_xz, fi_y);
+        ff_lvlh_mul4(f_xz, fi_xz, s_xz);
+        ff_lvlh_mul2(f_y, fi_y, s_y);
+        ff_lvlh_blocks_to_6(s_xz, s_y, stm);
+    } else {
+        /* stm zeroed above (when not NULL) */
+    }
+    return status;
+}
+
+FfStatus ff_lvlh_vec_from_rsw(const ff_real v_rsw[3], ff_real v_lvlhd_xyz[3])
+{
+    FfStatus status = FF_OK;
+
+    if ((v_rsw == NULL) || (v_lvlhd_xyz == NULL)) {
+        ff_lvlh_zero(v_lvlhd_xyz, 3);
+        status = FF_ERR_NULL_POINTER;
+    } else if ((ff_is_finite(v_rsw[0]) == 0) || (ff_is_finite(v_rsw[1]) == 0) ||
+               (ff_is_finite(v_rsw[2]) == 0)) {
+        ff_lvlh_zero(v_lvlhd_xyz, 3);
+        status = FF_ERR_NOT_FINITE;
+    } else {
+        v_lvlhd_xyz[0] = v_rsw[1];
+        v_lvlhd_xyz[1] = -v_rsw[2];
+        v_lvlhd_xyz[2] = -v_rsw[0];
+    }
+    return status;
+}
+
+FfStatus ff_lvlh_vec_to_rsw(const ff_real v_lvlhd_xyz[3], ff_real v_rsw[3])
+{
+    FfStatus status = FF_OK;
+
+    if ((v_rsw == NULL) || (v_lvlhd_xyz == NULL)) {
+        ff_lvlh_zero(v_rsw, 3);
+        status = FF_ERR_NULL_POINTER;
+    } else if ((ff_is_finite(v_lvlhd_xyz[0]) == 0) || (ff_is_finite(v_lvlhd_xyz[1]) == 0) ||
+               (ff_is_finite(v_lvlhd_xyz[2]) == 0)) {
+        ff_lvlh_zero(v_rsw, 3);
+        status = FF_ERR_NOT_FINITE;
+    } else {
+        v_rsw[0] = -v_lvlhd_xyz[2];
+        v_rsw[1] = v_lvlhd_xyz[0];
+        v_rsw[2] = -v_lvlhd_xyz[1];
+    }
+    return status;
+}
+
+/**
+ * Common checks of the state conversions; on success theta_dot [rad/s].
+ * On error the output (when not NULL) is zeroed.
+ */
+static FfStatus ff_lvlh_check_state(const FfOrbit *orbit, ff_real theta_rad, const ff_real *in,
+                                    ff_real *out, ff_real *theta_dot)
+{
+    FfStatus status = FF_OK;
+    ff_real rho;
+    int i;
+
+    *theta_dot = FF_R(0.0);
+    if ((in == NULL) || (out == NULL)) {
+        status = FF_ERR_NULL_POINTER;
+    } else {
+        status = ff_orbit_check(orbit);
+    }
+    if (status == FF_OK) {
+        status = ff_lvlh_check_angle(theta_rad);
+    } else {
+        /* earlier error reported */
+    }
+    if (status == FF_OK) {
+        for (i = 0; i < FF_STATE_DIM; ++i) {
+            if (ff_is_finite(in[i]) == 0) {
+                status = FF_ERR_NOT_FINITE;
+            } else {
+                /* finite */
+            }
+        }
+    } else {
+        /* earlier error reported */
+    }
+    if (status == FF_OK) {
+        rho = FF_R(1.0) + (orbit->ecc * FF_COS(theta_rad));
+        /* theta_dot = h rho^2 / p^2 (ordered so that p^2 cannot overflow) */
+        *theta_dot = ((orbit->h_m2_s / orbit->p_m) * (rho / orbit->p_m)) * rho;
+    } else {
+        ff_lvlh_zero(out, FF_STATE_DIM);
+    }
+    return status;
+}
+
+FfStatus ff_lvlh_state_from_rsw_dt(const FfOrbit *orbit, ff_real theta_rad,
+                                   const ff_real state_rsw_dt[FF_STATE_DIM],
+                                   ff_real state_lvlhd_dth[FF_STATE_DIM])
+{
+    ff_real td = FF_R(0.0);
+    FfStatus status =
+        ff_lvlh_check_state(orbit, theta_rad, state_rsw_dt, state_lvlhd_dth, &td);
+    ff_real in[FF_STATE_DIM];
+    int i;
+
+    if (status == FF_OK) {
+        for (i = 0; i < FF_STATE_DIM; ++i) {
+            in[i] = state_rsw_dt[i]; /* copy: the output may alias the input */
+        }
+        state_lvlhd_dth[FF_LVLHD_X] = in[1];
+        state_lvlhd_dth[FF_LVLHD_XP] = in[4] / td;
+        state_lvlhd_dth[FF_LVLHD_Z] = -in[0];
+        state_lvlhd_dth[FF_LVLHD_ZP] = -in[3] / td;
+        state_lvlhd_dth[FF_LVLHD_Y] = -in[2];
+        state_lvlhd_dth[FF_LVLHD_YP] = -in[5] / td;
+    } else {
+        /* output zeroed by the check */
+    }
+    return status;
+}
+
+FfStatus ff_lvlh_state_to_rsw_dt(const FfOrbit *orbit, ff_real theta_rad,
+                                 const ff_real state_lvlhd_dth[FF_STATE_DIM],
+                                 ff_real state_rsw_dt[FF_STATE_DIM])
+{
+    ff_real td = FF_R(0.0);
+    FfStatus status =
+        ff_lvlh_check_state(orbit, theta_rad, state_lvlhd_dth, state_rsw_dt, &td);
+    ff_real in[FF_STATE_DIM];
+    int i;
+
+    if (status == FF_OK) {
+        for (i = 0; i < FF_STATE_DIM; ++i) {
+            in[i] = state_lvlhd_dth[i];
+        }
+        state_rsw_dt[0] = -in[FF_LVLHD_Z];
+        state_rsw_dt[1] = in[FF_LVLHD_X];
+        state_rsw_dt[2] = -in[FF_LVLHD_Y];
+        state_rsw_dt[3] = -in[FF_LVLHD_ZP] * td;
+        state_rsw_dt[4] = in[FF_LVLHD_XP] * td;
+        state_rsw_dt[5] = -in[FF_LVLHD_YP] * td;
+    } else {
+        /* output zeroed by the check */
+    }
+    return status;
+}
+
+FfStatus ff_lvlh_state_dt_to_dth(const FfOrbit *orbit, ff_real theta_rad,
+                                 const ff_real state_lvlhd_dt[FF_STATE_DIM],
+                                 ff_real state_lvlhd_dth[FF_STATE_DIM])
+{
+    ff_real td = FF_R(0.0);
+    FfStatus status =
+        ff_lvlh_check_state(orbit, theta_rad, state_lvlhd_dt, state_lvlhd_dth, &td);
+    int i;
+
+    if (status == FF_OK) {
+        for (i = 0; i < FF_STATE_DIM; i += 2) {
+            ff_real pos = state_lvlhd_dt[i];
+            ff_real vel = state_lvlhd_dt[i + 1];
+            state_lvlhd_dth[i] = pos;
+            state_lvlhd_dth[i + 1] = vel / td;
+        }
+    } else {
+        /* output zeroed by the check */
+    }
+    return status;
+}
+
+FfStatus ff_lvlh_state_dth_to_dt(const FfOrbit *orbit, ff_real theta_rad,
+                                 const ff_real state_lvlhd_dth[FF_STATE_DIM],
+                                 ff_real state_lvlhd_dt[FF_STATE_DIM])
+{
+    ff_real td = FF_R(0.0);
+    FfStatus status =
+        ff_lvlh_check_state(orbit, theta_rad, state_lvlhd_dth, state_lvlhd_dt, &td);
+    int i;
+
+    if (status == FF_OK) {
+        for (i = 0; i < FF_STATE_DIM; i += 2) {
+            ff_real pos = state_lvlhd_dth[i];
+            ff_real vel = state_lvlhd_dth[i + 1];
+            state_lvlhd_dt[i] = pos;
+            state_lvlhd_dt[i + 1] = vel * td;
+        }
+    } else {
+        /* output zeroed by the check */
+    }
+    return status;
+}
