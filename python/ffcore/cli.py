@@ -112,9 +112,14 @@ def build_parser() -> argparse.ArgumentParser:
                         help="initial RSW state [m, m/s]")
     p_plan.add_argument("--final", type=_state_vector, required=True, metavar="x,y,z,vx,vy,vz",
                         help="final RSW state [m, m/s]")
+    try:  # the compiled values, so --help states the numbers the C core enforces
+        import ffcore.core as core
+        gl_order, default_nodes, max_nodes = core.GL_ORDER, core.DEFAULT_NODES, core.MAX_NODES
+    except ImportError:  # extension not built: name the constants instead
+        gl_order, default_nodes, max_nodes = "FF_GL_ORDER", "FF_DEFAULT_NODES", "FF_MAX_NODES"
     p_plan.add_argument("--nodes", type=_integer, default=None, metavar="N",
-                        help="quadrature nodes of S~ per revolution of eccentric anomaly (a multiple of "
-                             "FF_GL_ORDER; default FF_DEFAULT_NODES)")
+                        help=f"quadrature nodes of S~ per revolution of eccentric anomaly: a multiple "
+                             f"of {gl_order} up to {max_nodes} (default {default_nodes})")
     p_plan.add_argument("--samples", type=_samples, default=DEFAULT_SAMPLES, metavar="K",
                         help="thrust samples at K equally spaced theta from theta0 to thetaf "
                              "inclusive (K >= 2, default %(default)s)")
