@@ -1,0 +1,478 @@
+"""Nonlinear "truth" simulation of a formation: chief (reference orbit) and N deputies.
+
+Independent of the C core: every spacecraft, and the chief, is propagated in the Earth-centred
+inertial frame (brahe's GCRF, written ECI here) by brahe's ``NumericalOrbitPropagator`` with
+brahe's force models (no home-made forces):
+
+* gravity: point mass (``gravity_degree = 0``) or the packaged EGM2008 spherical-harmonic field
+  to degree/order ``gravity_degree``/``gravity_order`` (2..120);
+* Sun and Moon third-body attraction with ``EphemerisSource.LowPrecision`` (analytical
+  ephemerides: DE440/DE440s need a download and fail offline);
+* Harris-Priester drag (NRLMSISE-00 needs space-weather data and fails offline) -- note that
+  Harris-Priester is zero above 1000 km, so on the GTO it acts only near perigee (~800 km);
+* solar radiation pressure with a conical Earth shadow;
+* thrust: a brahe ``control_input`` adding the commanded acceleration, given in the chief's
+  RSW or the paper's LVLH axes and turned into ECI (see :meth:`TruthSim.propagate`).
+
+On top of brahe: micrometeoroid impulses (seeded Poisson process, see :class:`TruthOptions`)
+applied to the deputies, and an optional Gaussian navigation error on the relative states the
+guidance sees (:meth:`TruthSim.measured_relative_states`).
+
+The chief is the paper's virtual spacecraft VSC4 (Dumitriu et al. 2005, remark 1): it carries no
+thrust and no micrometeoroids but feels the same natural perturbations, with the mean mass and
+the same areas/coefficients as the deputies.
+
+Units: SI throughout (m, m/s, m/s^2, s, kg, N s).  Time ``t`` is seconds since the chief's
+perigee passage (the scenario's time origin); the calendar epoch of that perigee is
+``TruthOptions.epoch_perigee_utc``.  Relative states are ``[x, y, z, vx, vy, vz]`` of each deputy
+w.r.t. the chief in RSW (x radial, y along-track, z angular momentum) or LVLH (the paper's
+axes: x along-track, y = -h, z nadir), velocities d/dt in the rotating frame (see
+:mod:`ffcore.frames`).  Deterministic for a given seed and sequence of calls.
+
+Offline set-up: spherical-harmonic gravity, drag and SRP need Earth orientation parameters; the
+simulator calls ``brahe.initialize_eop()`` once if no provider is set (it reads brahe's cached
+IERS file, present here, and needs no network).
+"""
+from __future__ import annotations
+
+import time as _time
+from dataclasses import dataclass, field
+from typing import Optional, Sequence
+
+import numpy as np
+
+from . import frames as _fr
+from . import reference as _ref
+
+__all__ = ["TruthOptions", "TruthSim", "MicrometeoroidHit", "brahe_gm_earth", "measure_speed"]
+
+
+def _bh():
+    import brahe
+
+    return brahe
+
+
+def brahe_gm_earth() -> float:
+    """brahe's Earth gravitational parameter [m^3/s^2] (point-mass and EGM2008 central term)."""
+    return float(_bh().GM_EARTH)
+
+
+@dataclass
+class TruthOptions:
+    """Options of the truth model (all SI).  Defaults: two-body, everything off.
+
+    Force models (brahe):
+      ``gravity_degree`` 0 = point mass, 2..120 = EGM2008 spherical harmonics of that degree;
+      ``gravity_order`` defaults to ``gravity_degree``.  ``third_body``: Sun + Moon,
+      LowPrecision ephemerides.  ``srp``: cannonball SRP, conical Earth shadow.  ``drag``:
+      Harris-Priester.  ``drag_area``/``srp_area`` [m^2], ``cd``/``cr`` [-]: scalars or one per
+      deputy (the chief gets their mean).
+
+    Micrometeoroids (``micrometeoroids=True``), per deputy, independent: Poisson arrivals of
+    rate ``micrometeoroid_rate`` [1/s] (default 1/1800: two per hour); each hit transfers a
+    momentum drawn LOG-UNIFORMLY in [``micrometeoroid_impulse_min``, ``_max``] = [1e-6, 1e-3]
+    N s (e.g. 5e-11..5e-8 kg at 20 km/s) in an isotropically random direction: delta-v =
+    momentum / mass (<= 6.7e-6 m/s for 150 kg).  The real flux of such particles is orders of
+    magnitude lower: the defaults are a deliberate stress test, as in the paper's Fig. 4 where
+    the "reactions to micrometeoroids are visible".
+
+    Navigation (``measured_relative_states``): zero-mean Gaussian, independent per component and
+    call, ``position_sigma`` [m] and ``velocity_sigma`` [m/s] (d/dt velocity).  0 = perfect.
+
+    Integration: brahe RKN1210, ``rel_tol``/``abs_tol`` (defaults 1e-12, 1e-9 m); the
+    chief-deputy difference then carries < 1e-6 m of integration error over 4 h.
+
+    Earth orientation for the body-fixed terms (gravity field, drag): ``full_earth_rotation``
+    False (default) uses brahe's ``EARTH_ROTATION_ONLY`` model (the field turns with Earth's
+    rotation angle but its pole stays on the GCRF z axis: precession-nutation, ~0.07 deg in 2005,
+    is ignored); True uses ``FULL_EARTH_ROTATION`` (IAU 2006/2000A), ~50 times slower here
+    because brahe re-evaluates the full rotation at every force evaluation.  Both spacecraft of
+    a pair see the same field, so the relative-motion effect of the simplification is ~1e-3 of
+    the differential J2 effect.
+    """
+
+    gravity_degree: int = 0
+    gravity_order: Optional[int] = None
+    third_body: bool = False
+    srp: bool = False
+    drag: bool = False
+    micrometeoroids: bool = False
+    micrometeoroid_rate: float = 1.0 / 1800.0
+    micrometeoroid_impulse_min: float = 1e-6
+    micrometeoroid_impulse_max: float = 1e-3
+    position_sigma: float = 0.0
+    velocity_sigma: float = 0.0
+    drag_area: object = 2.0
+    srp_area: object = 2.0
+    cd: object = 2.2
+    cr: object = 1.3
+    epoch_perigee_utc: tuple = (2005, 1, 1, 0, 0, 0.0)
+    rel_tol: float = 1e-12
+    abs_tol: float = 1e-9
+    full_earth_rotation: bool = False
+
+    def validate(self) -> None:
+        """Raise ValueError on an inconsistent option."""
+        d = int(self.gravity_degree)
+        if d != self.gravity_degree or not (d == 0 or 2 <= d <= 120):
+            raise ValueError("gravity_degree must be 0 (point mass) or an integer in 2..120")
+        o = d if self.gravity_order is None else self.gravity_order
+        if not (0 <= o <= d):
+            raise ValueError("gravity_order must be in 0..gravity_degree")
+        if not self.micrometeoroid_rate >= 0.0:
+            raise ValueError("micrometeoroid_rate must be >= 0")
+        if not (0.0 < self.micrometeoroid_impulse_min <= self.micrometeoroid_impulse_max):
+            raise ValueError("need 0 < micrometeoroid_impulse_min <= micrometeoroid_impulse_max")
+        if not (self.position_sigma >= 0.0 and self.velocity_sigma >= 0.0):
+            raise ValueError("navigation sigmas must be >= 0")
+        if not (self.rel_tol > 0.0 and self.abs_tol > 0.0):
+            raise ValueError("tolerances must be > 0")
+
+
+@dataclass(frozen=True)
+class MicrometeoroidHit:
+    """One micrometeoroid impact: time [s since perigee], deputy index, momentum [N s],
+    delta-v applied [m/s] in ECI."""
+
+    time: float
+    spacecraft: int
+    impulse: float
+    delta_v_eci: tuple
+
+
+def _get(obj, name):
+    return obj[name] if isinstance(obj, dict) else getattr(obj, name)
+
+
+def _per_sc(value, n, what):
+    v = np.broadcast_to(np.asarray(value, dtype=float), (n,)).copy()
+    if not np.all(v > 0.0):
+        raise ValueError(f"{what} must be > 0")
+    return v
+
+
+_EOP_READY = False
+
+
+def _ensure_eop():
+    global _EOP_READY
+    bh = _bh()
+    if not _EOP_READY:
+        if not bh.get_global_eop_initialization():
+            bh.initialize_eop()
+        _EOP_READY = True
+
+
+class _Thrust:
+    """Control input for one deputy: commanded acceleration in the chief's RSW axes, held
+    constant in the chief's ROTATING frame over a propagation chunk.
+
+    The RSW axes at time tau after the chunk start are those at the start turned about w_hat by
+    phi(tau) = theta(t0 + tau) - theta(t0), the chief's true-anomaly advance on its osculating
+    Keplerian orbit at the chunk start.  phi is tabulated at Chebyshev nodes by one vectorized
+    Kepler solve and fitted by a polynomial of degree _PHI_DEGREE in tau / h (chunks of at most
+    _MAX_THRUST_CHUNK s): fit error < 1e-12 rad even at perigee.  The orbit plane is taken as
+    fixed over a chunk (perturbations turn it by < 1e-10 rad in 120 s)."""
+
+    def __init__(self):
+        self.a_rsw = np.zeros(3)
+        self.on = False
+        self.t_start = 0.0  # chunk start, seconds since this propagator's initial epoch
+        self.h = 1.0  # chunk length [s]
+        self.basis = np.eye(3)
+        self.coef = np.zeros(1)  # phi polynomial in s = tau / h, highest power first
+
+    def __call__(self, t, state, params):
+        out = np.zeros(6)
+        if self.on:
+            sv = (t - self.t_start) / self.h
+            phi = 0.0
+            for c in self.coef:
+                phi = phi * sv + c
+            c, s = np.cos(phi), np.sin(phi)
+            r0, s0, w0 = self.basis[:, 0], self.basis[:, 1], self.basis[:, 2]
+            a = self.a_rsw
+            out[3:] = (a[0] * c - a[1] * s) * r0 + (a[0] * s + a[1] * c) * s0 + a[2] * w0
+        return out
+
+
+_MAX_THRUST_CHUNK = 120.0  # [s]
+_PHI_DEGREE = 10
+
+
+def _phi_polynomial(chief_eci, h, mu):
+    """Coefficients (highest power first) of phi(s) = theta(t0 + s h) - theta(t0), s in [0, 1],
+    on the chief's osculating two-body orbit."""
+    el = _fr.eci_to_kepler(chief_eci, mu)
+    e = el["ecc"]
+    n = np.sqrt(mu / el["sma"] ** 3)
+    k = np.arange(_PHI_DEGREE + 1)
+    s = 0.5 * (1.0 - np.cos(np.pi * (k + 0.5) / (_PHI_DEGREE + 1)))  # Chebyshev nodes in [0, 1]
+    s = np.concatenate([[0.0], s, [1.0]])
+    M0 = float(_ref.true_to_mean(e, el["theta"]))
+    th = _ref.mean_to_true(e, M0 + n * h * s)
+    phi = th - th[0]
+    return np.polyfit(s, phi, _PHI_DEGREE)
+
+
+class TruthSim:
+    """Step-by-step truth simulator of a chief and N deputies (see the module docstring).
+
+    Parameters
+    ----------
+    orbit : mapping or object with ``sma`` [m], ``ecc``, ``inc_deg``, ``raan_deg``, ``argp_deg``
+        [deg] (e.g. ``Scenario.orbit``): the chief's Keplerian orbit, perigee at t = 0.
+    masses : (N,) deputy masses [kg].
+    initial_states : (N, 6) deputy relative states at ``t0`` in ``frame`` axes, d/dt velocities.
+    t0 : start time [s since perigee].
+    frame : ``"rsw"`` or ``"lvlh"``: default axes of states and commands.
+    options : :class:`TruthOptions` (default: two-body, nothing random).
+    seed : int, seeds the micrometeoroid and navigation streams (independent streams per deputy,
+        so hit times do not depend on how the caller splits time into steps).
+    mu : gravitational parameter [m^3/s^2] used to place the chief at t0 (true anomaly from
+        Kepler's equation and the Keplerian state); default brahe's GM_EARTH, the value of
+        brahe's gravity, so that the chief's osculating orbit is the nominal one.
+    """
+
+    def __init__(self, orbit, masses: Sequence[float], initial_states, t0: float = 0.0,
+                 frame: str = "rsw", options: Optional[TruthOptions] = None, seed: int = 0,
+                 mu: Optional[float] = None):
+        bh = _bh()
+        self.options = opts = options if options is not None else TruthOptions()
+        opts.validate()
+        self.frame = self._check_frame(frame)
+        x0 = np.atleast_2d(np.asarray(initial_states, dtype=float))
+        if x0.ndim != 2 or x0.shape[1] != 6:
+            raise ValueError("initial_states must have shape (N, 6)")
+        self.n = x0.shape[0]
+        self.masses = _per_sc(masses, self.n, "masses")
+        self.mu = brahe_gm_earth() if mu is None else float(mu)
+        self.sma = float(_get(orbit, "sma"))
+        self.ecc = float(_get(orbit, "ecc"))
+        self.inc = np.radians(float(_get(orbit, "inc_deg")))
+        self.raan = np.radians(float(_get(orbit, "raan_deg")))
+        self.argp = np.radians(float(_get(orbit, "argp_deg")))
+        self.t0 = float(t0)
+        self._time = float(t0)
+        _ensure_eop()
+        y, mo, d, hh, mi, ss = opts.epoch_perigee_utc
+        self._epoch_perigee = bh.Epoch.from_datetime(int(y), int(mo), int(d), int(hh), int(mi),
+                                                     float(ss), 0.0, bh.TimeSystem.UTC)
+        self._cfg_prop = (bh.NumericalPropagationConfig.with_method(bh.IntegrationMethod.RKN1210)
+                          .with_rel_tol(opts.rel_tol).with_abs_tol(opts.abs_tol))
+        self._force = self._force_config()
+        cd = _per_sc(opts.cd, self.n, "cd")
+        cr = _per_sc(opts.cr, self.n, "cr")
+        ad = _per_sc(opts.drag_area, self.n, "drag_area")
+        asrp = _per_sc(opts.srp_area, self.n, "srp_area")
+        self._params = [np.array([self.masses[i], ad[i], cd[i], asrp[i], cr[i]]) for i in range(self.n)]
+        self._params_chief = np.array([self.masses.mean(), ad.mean(), cd.mean(), asrp.mean(), cr.mean()])
+        # chief at t0 on the nominal Keplerian orbit
+        th0 = float(_ref.time_to_true(self.sma, self.ecc, self.mu, self.t0))
+        chief = _fr.kepler_to_eci(self.sma, self.ecc, self.inc, self.raan, self.argp, th0, self.mu)
+        rel_rsw = x0 if self.frame == "rsw" else _fr.lvlh_to_rsw(x0)
+        deps = _fr.rsw_to_eci(chief, rel_rsw)
+        self._thrust = [_Thrust() for _ in range(self.n)]
+        self._prop_chief = self._make_prop(chief, self._params_chief, None)
+        self._props = [self._make_prop(deps[i], self._params[i], self._thrust[i]) for i in range(self.n)]
+        self._prop_t0 = [self._time] * (self.n + 1)  # initial time of each propagator [s]
+        # random streams: one per deputy for micrometeoroids, one for navigation
+        ss_ = np.random.SeedSequence(int(seed))
+        kids = ss_.spawn(self.n + 1)
+        self._rng_mm = [np.random.default_rng(k) for k in kids[: self.n]]
+        self._rng_nav = np.random.default_rng(kids[self.n])
+        self._next_hit = np.full(self.n, np.inf)
+        if opts.micrometeoroids and opts.micrometeoroid_rate > 0.0:
+            for i in range(self.n):
+                self._next_hit[i] = self._time + self._rng_mm[i].exponential(1.0 / opts.micrometeoroid_rate)
+        self.micrometeoroid_log: list = []
+        self.delta_v_thrust = np.zeros(self.n)  # integral of |commanded accel| dt [m/s]
+        self._chief_cache = None
+
+    # ---------------------------------------------------------------- set-up helpers
+    @staticmethod
+    def _check_frame(frame):
+        if frame not in ("rsw", "lvlh"):
+            raise ValueError("frame must be 'rsw' or 'lvlh'")
+        return frame
+
+    def _force_config(self):
+        bh = _bh()
+        o = self.options
+        PI = bh.ParameterSource.parameter_index
+        if o.gravity_degree == 0:
+            grav = bh.GravityConfiguration.point_mass()
+        else:
+            order = o.gravity_degree if o.gravity_order is None else o.gravity_order
+            grav = bh.GravityConfiguration.spherical_harmonic(int(o.gravity_degree), int(order))
+        kw = {"gravity": grav}
+        if o.third_body:
+            kw["third_body"] = [bh.ThirdBodyConfiguration(bh.ThirdBody.SUN, bh.EphemerisSource.LowPrecision),
+                                bh.ThirdBodyConfiguration(bh.ThirdBody.MOON, bh.EphemerisSource.LowPrecision)]
+        if o.drag:
+            kw["drag"] = bh.DragConfiguration(bh.AtmosphericModel.HARRIS_PRIESTER, PI(1), PI(2))
+        if o.srp:
+            kw["srp"] = bh.SolarRadiationPressureConfiguration(PI(3), PI(4), bh.EclipseModel.CONICAL)
+        if o.drag or o.srp:
+            kw["mass"] = PI(0)
+        kw["frame_transform"] = (bh.FrameTransformationModel.FULL_EARTH_ROTATION if o.full_earth_rotation
+                                 else bh.FrameTransformationModel.EARTH_ROTATION_ONLY)
+        return bh.ForceModelConfig(**kw)
+
+    def _epoch(self, t):
+        return self._epoch_perigee + float(t)
+
+    def _make_prop(self, state_eci, params, control):
+        bh = _bh()
+        p = bh.NumericalOrbitPropagator(self._epoch(self._time), np.asarray(state_eci, dtype=float),
+                                        self._cfg_prop, self._force, params, control_input=control)
+        p.set_trajectory_mode(bh.TrajectoryMode.DISABLED)
+        return p
+
+    # ---------------------------------------------------------------- state access
+    @property
+    def time(self) -> float:
+        """Current time [s since the chief's perigee passage]."""
+        return self._time
+
+    def chief_eci(self) -> np.ndarray:
+        """Chief ECI (GCRF) state [m, m/s], inertial velocity."""
+        return np.asarray(self._prop_chief.current_state(), dtype=float)[:6].copy()
+
+    def deputies_eci(self) -> np.ndarray:
+        """(N, 6) deputy ECI states [m, m/s]."""
+        return np.array([np.asarray(p.current_state(), dtype=float)[:6] for p in self._props])
+
+    @property
+    def true_anomaly(self) -> float:
+        """The chief's osculating true anomaly [rad], unwrapped consistently with
+        ``true_anomaly_nominal`` (same revolution)."""
+        th = _fr.eci_to_kepler(self.chief_eci(), self.mu)["theta"]
+        nom = self.true_anomaly_nominal
+        return th + 2.0 * np.pi * np.round((nom - th) / (2.0 * np.pi))
+
+    @property
+    def true_anomaly_nominal(self) -> float:
+        """True anomaly [rad] of the nominal Keplerian orbit at the current time (unwrapped)."""
+        return float(_ref.time_to_true(self.sma, self.ecc, self.mu, self._time))
+
+    @property
+    def theta_dot(self) -> float:
+        """The chief's h / r^2 [rad/s] now (to turn d/dt velocities into d/dtheta)."""
+        return _fr.theta_dot(self.chief_eci())
+
+    def relative_states(self, frame: Optional[str] = None) -> np.ndarray:
+        """(N, 6) TRUE relative states [m, m/s] in ``frame`` ("rsw" | "lvlh"; default the
+        simulator's), velocities d/dt in the chief's rotating frame."""
+        frame = self._check_frame(frame or self.frame)
+        rel = _fr.eci_to_rsw(self.chief_eci(), self.deputies_eci())
+        return rel if frame == "rsw" else _fr.rsw_to_lvlh(rel)
+
+    def measured_relative_states(self, frame: Optional[str] = None) -> np.ndarray:
+        """Relative states as the guidance sees them: :meth:`relative_states` plus a fresh
+        Gaussian navigation error (``position_sigma`` m, ``velocity_sigma`` m/s per component;
+        isotropic, so the same in RSW and LVLH).  Equals the truth when both sigmas are 0
+        (no random number is drawn then)."""
+        x = self.relative_states(frame)
+        o = self.options
+        if o.position_sigma > 0.0 or o.velocity_sigma > 0.0:
+            sig = np.array([o.position_sigma] * 3 + [o.velocity_sigma] * 3)
+            x = x + self._rng_nav.normal(size=x.shape) * sig
+        return x
+
+    # ---------------------------------------------------------------- propagation
+    def propagate(self, dt: float, accel_cmds=None, frame: Optional[str] = None) -> None:
+        """Advance every spacecraft by ``dt`` [s] > 0.
+
+        ``accel_cmds``: None (coast) or (N, 3) commanded thrust accelerations [m/s^2] in the
+        chief's ``frame`` axes ("rsw" | "lvlh", default the simulator's), HELD CONSTANT IN THE
+        CHIEF'S ROTATING FRAME over dt (the frame turns during dt; see :class:`_Thrust`).
+        Micrometeoroid hits falling inside (t, t + dt] are applied at their own times.
+        """
+        dt = float(dt)
+        if not dt > 0.0:
+            raise ValueError("dt must be > 0")
+        frame = self._check_frame(frame or self.frame)
+        if accel_cmds is None:
+            a = np.zeros((self.n, 3))
+        else:
+            a = np.asarray(accel_cmds, dtype=float).reshape(self.n, 3)
+            if not np.all(np.isfinite(a)):
+                raise ValueError("accel_cmds must be finite")
+        a_rsw = a if frame == "rsw" else a @ _fr.T_LVLH_FROM_RSW
+        t_end = self._time + dt
+        while True:
+            i_hit = int(np.argmin(self._next_hit))
+            t_hit = self._next_hit[i_hit]
+            t_stop = t_hit if t_hit <= t_end else t_end
+            if t_stop > self._time:
+                self._advance(t_stop, a_rsw)
+            if t_hit <= t_end:
+                self._apply_hit(i_hit)
+            else:
+                break
+        self._time = t_end
+        self.delta_v_thrust += np.linalg.norm(a, axis=1) * dt
+
+    def _advance(self, t_stop, a_rsw):
+        on = [bool(np.any(a_rsw[i] != 0.0)) for i in range(self.n)]
+        while self._time < t_stop:
+            t_next = min(t_stop, self._time + _MAX_THRUST_CHUNK) if any(on) else t_stop
+            if any(on):
+                chief = self.chief_eci()
+                C = _fr.rsw_basis_eci(chief)
+                h = t_next - self._time
+                coef = _phi_polynomial(chief, h, brahe_gm_earth())
+                for i, th in enumerate(self._thrust):
+                    th.a_rsw = a_rsw[i].copy()
+                    th.on = on[i]
+                    th.t_start = self._time - self._prop_t0[i + 1]
+                    th.h, th.basis, th.coef = h, C, coef
+            else:
+                for th in self._thrust:
+                    th.on = False
+            target = self._epoch(t_next)
+            self._prop_chief.propagate_to(target)
+            for p in self._props:
+                p.propagate_to(target)
+            self._time = t_next
+
+    def _apply_hit(self, i):
+        o = self.options
+        rng = self._rng_mm[i]
+        lo, hi = np.log(o.micrometeoroid_impulse_min), np.log(o.micrometeoroid_impulse_max)
+        p = float(np.exp(rng.uniform(lo, hi)))
+        u = rng.normal(size=3)
+        u /= np.linalg.norm(u)
+        dv = u * p / self.masses[i]
+        s = np.asarray(self._props[i].current_state(), dtype=float)[:6].copy()
+        s[3:] += dv
+        self._props[i] = self._make_prop(s, self._params[i], self._thrust[i])
+        self._prop_t0[i + 1] = self._time
+        self.micrometeoroid_log.append(MicrometeoroidHit(self._time, i, p, tuple(dv)))
+        self._next_hit[i] = self._time + rng.exponential(1.0 / o.micrometeoroid_rate)
+
+
+def measure_speed(options: Optional[TruthOptions] = None, hours: float = 1.0, step: float = 10.0,
+                  n_deputies: int = 3, thrust: float = 1e-5) -> dict:
+    """Wall time of the truth model on the GTO window: N deputies ~km from the chief, stepping
+    ``step`` s with a constant commanded acceleration ``thrust`` [m/s^2] (as the closed loop
+    would).  Returns seconds per simulated hour, total and per spacecraft (N + 1, chief
+    included)."""
+    opts = options if options is not None else TruthOptions(gravity_degree=8, third_body=True,
+                                                             srp=True, drag=True, micrometeoroids=True)
+    orbit = {"sma": 26624.1e3, "ecc": 0.7304, "inc_deg": 7.0, "raan_deg": 0.0, "argp_deg": -90.0}
+    rng = np.random.default_rng(1)
+    x0 = np.hstack([rng.uniform(-3e3, 3e3, (n_deputies, 3)), rng.uniform(-0.1, 0.1, (n_deputies, 3))])
+    t_build = _time.perf_counter()
+    sim = TruthSim(orbit, [150.0] * n_deputies, x0, t0=14416.94, options=opts, seed=3)
+    t_start = _time.perf_counter()
+    cmd = np.full((n_deputies, 3), thrust)
+    nsteps = int(round(hours * 3600.0 / step))
+    for _ in range(nsteps):
+        sim.propagate(step, cmd)
+    wall = _time.perf_counter() - t_start
+    per_hour = wall / (nsteps * step / 3600.0)
+    return {"construct_s": t_start - t_build, "s_per_sim_hour": per_hour,
+            "s_per_sim_hour_per_spacecraft": per_hour / (n_deputies + 1), "steps": nsteps, "step_s": step}
