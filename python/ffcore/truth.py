@@ -346,9 +346,9 @@ class TruthSim:
 
     @property
     def true_anomaly(self) -> float:
-        """The chief's osculating true anomaly [rad], unwrapped consistently with
-        ``true_anomaly_nominal`` (same revolution)."""
-        th = _fr.eci_to_kepler(self.chief_eci(), self.mu)["theta"]
+        """The chief's osculating true anomaly [rad] (elements with brahe's GM, the truth's
+        gravity), unwrapped consistently with ``true_anomaly_nominal`` (same revolution)."""
+        th = _fr.eci_to_kepler(self.chief_eci(), brahe_gm_earth())["theta"]
         nom = self.true_anomaly_nominal
         return th + 2.0 * np.pi * np.round((nom - th) / (2.0 * np.pi))
 

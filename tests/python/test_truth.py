@@ -252,3 +252,22 @@ def test_speed_report():
     r = T.measure_speed(hours=1.0, step=10.0)
     print("truth speed:", r)
     assert r["s_per_sim_hour_per_spacecraft"] < 5.0
+
+
+def test_gto_scenario_all_perturbations_smoke():
+    """The gto scenario's truth block (EGM2008 8x8, Sun/Moon, SRP, drag, micrometeoroids), 1 h
+    coast from t1: runs, stays within 0.5 m of the linear TH prediction (measured 1-2 cm:
+    perturbations and 2nd-order terms over 1 h at ~3 km, see docs/truth.md), and the chief's
+    osculating true anomaly stays within 2e-5 rad of the nominal Keplerian one (measured
+    5.6e-6 rad: J2 and third-body drift over 1 h, plus the 1e-6 relative mu mismatch)."""
+    S = load("scenario")
+    g = S.gto()
+    sim = T.TruthSim(g.orbit, g.masses, g.initial_states("rsw"), t0=g.window.t1, frame="rsw",
+                     options=g.truth_options(), seed=g.truth.seed, mu=g.mu)
+    for _ in range(6):
+        sim.propagate(600.0)
+    x = sim.relative_states()
+    for k in range(3):
+        lin = th_linear(g.window.t1, g.window.t1 + 3600.0, g.initial_states("rsw")[k])
+        assert np.linalg.norm(x[k, :3] - lin[:3]) < 0.5
+    assert abs(sim.true_anomaly - sim.true_anomaly_nominal) < 2e-5
