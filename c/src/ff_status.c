@@ -42,6 +42,11 @@ static const char ff_status_messages[][FF_STATUS_MSG_LEN] = {
     [FF_ERR_NOT_INITIALISED] = "object used before successful initialisation",
     [FF_ERR_OUT_OF_RANGE] = "evaluation point outside the valid interval",
     [FF_ERR_BAD_MODE] = "enumerated argument not one of its values",
+    [FF_ERR_SPACECRAFT_RANGE] = "spacecraft count out of range: need 1 <= N <= "
+                                FF_STATUS_STR(FF_MAX_SPACECRAFT),
+    [FF_ERR_STEPS_RANGE] = "step count out of range: need 2 <= n <= " FF_STATUS_STR(FF_MAX_STEPS),
+    [FF_ERR_MASS_RANGE] = "spacecraft mass out of range: need mass > 0",
+    [FF_ERR_BUFFER_SIZE] = "output buffer too small for the requested output",
 };
 
 /** Text for a value outside the enum. */

@@ -35,6 +35,10 @@ static const FfStatus k_all[] = {
     FF_ERR_NOT_INITIALISED,
     FF_ERR_OUT_OF_RANGE,
     FF_ERR_BAD_MODE,
+    FF_ERR_SPACECRAFT_RANGE,
+    FF_ERR_STEPS_RANGE,
+    FF_ERR_MASS_RANGE,
+    FF_ERR_BUFFER_SIZE,
 };
 
 #define N_ALL ((int)(sizeof(k_all) / sizeof(k_all[0])))

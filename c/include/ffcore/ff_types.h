@@ -46,6 +46,10 @@ typedef enum {
     FF_ERR_NOT_INITIALISED,     /**< object used before successful initialisation */
     FF_ERR_OUT_OF_RANGE,        /**< evaluation point outside the valid interval */
     FF_ERR_BAD_MODE,            /**< enumerated argument not one of its values */
+    FF_ERR_SPACECRAFT_RANGE,    /**< spacecraft count outside [1, FF_MAX_SPACECRAFT] */
+    FF_ERR_STEPS_RANGE,         /**< step count outside [FF_PMP_MIN_STEPS, FF_MAX_STEPS] */
+    FF_ERR_MASS_RANGE,          /**< spacecraft mass not > 0 */
+    FF_ERR_BUFFER_SIZE,         /**< caller buffer smaller than the output it must hold */
     FF_STATUS_COUNT             /**< number of status codes (not a status) */
 } FfStatus;
 
