@@ -16,6 +16,7 @@
 #include "ffcore/ff_eo.h"
 #include "ffcore/ff_clamp.h"
 #include "ffcore/ff_lvlh.h"
+#include "ffcore/ff_pontryagin.h"
 
 /** Library version. */
 #define FFCORE_VERSION_MAJOR 0

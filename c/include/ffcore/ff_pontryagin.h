@@ -1,0 +1,187 @@
+/**
+ * @file ff_pontryagin.h
+ * @brief Pontryagin energy-optimal planner for N spacecraft (Dumitriu, Lima &
+ *        Udrea 2005, eqs. 11-19), with the a-posteriori thrust clamp of eq. (9).
+ *
+ * Problem (LVLH_D frame, d/dtheta velocities, see ff_lvlh.h): for each
+ * spacecraft i = 1..N, from the state a_i at theta1 to the state b_i at theta2,
+ * minimise J = integral of sum_j U_j^2 dtheta (eq. 10 without avoidance; U the
+ * physical acceleration [m/s^2]) subject to eqs. (2)-(3). J in m^2/s^4 per
+ * radian is twice Cho et al.'s 1/2 integral T.T dtheta for the same plan.
+ *
+ * The horizon is cut into n equal steps dtheta = (theta2 - theta1)/n (errata
+ * sign) and the discrete recurrences (15)-(18) are run:
+ *
+ *     X(k+1) = Abar(k) X(k) + Bbar(k) Lambda(k),   Lambda(k+1) = Cbar(k) Lambda(k) + Dbar(k),
+ *     X(k+1) = P(k) X(0) + Q(k) Lambda(0) + S(k),  Lambda(k+1) = N(k) Lambda(0) + V(k),
+ *
+ * then eq. (19) Q(n-1) Lambda(0) = b - P(n-1) a - S(n-1) is solved by Gaussian
+ * elimination and the controls follow from eq. (13). Two discretizations
+ * share this code path (::FfPmpDiscretization): the paper's first-order
+ * ::FF_PMP_EULER and ::FF_PMP_EXACT (default), whose Abar, Bbar, Cbar come
+ * from the closed-form state transition with the control held constant over
+ * each step, so that the plan, propagated exactly with its piecewise-constant
+ * controls, meets its target to round-off. docs/pontryagin.md derives both.
+ *
+ * Structure used: A, Abar, Bbar, Cbar are the same for every spacecraft and
+ * block-diagonal (in-plane 4x4, out-of-plane 2x2); P, Q, N do not involve the
+ * avoidance term. They are therefore computed once per plan on a 4x4 and a
+ * 2x2 block, and eq. (19) splits into N independent 4x4 and 2x2 solves. A plan
+ * costs O(n) block operations plus O(n N) vector operations; nothing is
+ * stored per step except in the optional caller buffers.
+ *
+ * Layouts: spacecraft i's state is [x, x', z, z', y, y'] at offset 6 i of the
+ * problem arrays; the planned trajectory buffer holds (n+1) N states, state
+ * (k, i) at offset 6 (k N + i), k = 0..n (k = 0 is theta1, k = n is theta2);
+ * the control buffers hold n N vectors (u_x, u_y, u_z) in LVLH_D [m/s^2],
+ * vector (k, i) at offset 3 (k N + i), held constant on [theta_k, theta_k+1].
+ */
+#ifndef FFCORE_FF_PONTRYAGIN_H
+#define FFCORE_FF_PONTRYAGIN_H
+
+#include "ffcore/ff_lvlh.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/** Smallest step count: one step has too few controls to reach a 4-dimensional target. */
+#define FF_PMP_MIN_STEPS (2)
+/** Default step count (the closed-form agreement of docs/pontryagin.md is measured at it). */
+#define FF_PMP_DEFAULT_STEPS (2000)
+/** Gauss-Legendre nodes per step of the ::FF_PMP_EXACT input integral Bbar (docs/pontryagin.md). */
+#define FF_PMP_GL_NODES (4)
+/** Reals of a full trajectory buffer: (FF_MAX_STEPS + 1) FF_MAX_SPACECRAFT states. */
+#define FF_PMP_TRAJ_MAX_LEN ((FF_MAX_STEPS + 1) * FF_MAX_SPACECRAFT * FF_STATE_DIM)
+/** Reals of a full control buffer: FF_MAX_STEPS FF_MAX_SPACECRAFT 3-vectors. */
+#define FF_PMP_CONTROL_MAX_LEN (FF_MAX_STEPS * FF_MAX_SPACECRAFT * 3)
+/** Value of FfPmpPlan::valid_marker for a plan made by ff_pmp_plan(). */
+#define FF_PMP_PLAN_VALID_MARKER (0x0FF9A7E5u)
+
+/** Discretization of the state and costate equations (sec. 3.5). */
+typedef enum {
+    /**
+     * Abar = Phi(theta_k+1, theta_k) (closed form), Bbar from the exact input
+     * integral over the step with the control held constant (Gauss-Legendre,
+     * ::FF_PMP_GL_NODES nodes), Cbar = Abar(k+1)^-T (discrete optimality).
+     * Lambda(k) is then the costate at theta_k+1. Default.
+     */
+    FF_PMP_EXACT = 0,
+    /** The paper's Abar = I + dtheta A(theta_k), Bbar = dtheta B^Lambda(theta_k), Cbar = I - dtheta A^T (first order). */
+    FF_PMP_EULER = 1
+} FfPmpDiscretization;
+
+/**
+ * @brief A planning problem. Fill with ff_pmp_problem_init(), then set the
+ *        fields; plain arrays only (CFFI-friendly).
+ */
+typedef struct {
+    int num_spacecraft;                 /**< N, 1..FF_MAX_SPACECRAFT */
+    int steps;                          /**< n, FF_PMP_MIN_STEPS..FF_MAX_STEPS */
+    FfPmpDiscretization discretization; /**< ::FF_PMP_EXACT (default) or ::FF_PMP_EULER */
+    ff_real theta1_rad;                 /**< start true anomaly theta1 [rad] (unwrapped) */
+    ff_real theta2_rad;                 /**< end true anomaly theta2 > theta1 [rad], span <= FF_MAX_SPAN_REV rev */
+    /** a: initial states at theta1, LVLH_D, [x, x', z, z', y, y'] in m and m/rad, 6 per spacecraft */
+    ff_real initial_lvlhd_dth[FF_MAX_SPACECRAFT * FF_STATE_DIM];
+    /** b: target states at theta2, same frame, units and layout */
+    ff_real target_lvlhd_dth[FF_MAX_SPACECRAFT * FF_STATE_DIM];
+    ff_real mass_kg[FF_MAX_SPACECRAFT]; /**< spacecraft masses [kg], > 0 (eq. 9 forces -> accelerations) */
+    ff_real u_min_n;                    /**< per-axis dead band of eq. (9) [N], >= 0 */
+    ff_real u_max_n;                    /**< per-axis saturation of eq. (9) [N], >= u_min_n */
+} FfPmpProblem;
+
+/** @brief Optional outputs of ff_pmp_plan(); any pointer may be NULL (not written). */
+typedef struct {
+    ff_real *traj_lvlhd_dth;  /**< planned states X(k) (eq. 17), LVLH_D, m and m/rad, (n+1) N x 6 */
+    int traj_capacity;        /**< reals available at traj_lvlhd_dth (>= 6 N (n+1) when not NULL) */
+    ff_real *u_lvlhd_mps2;    /**< optimal accelerations U(k) (eq. 13), LVLH_D (x, y, z) [m/s^2], n N x 3 */
+    int u_capacity;           /**< reals available at u_lvlhd_mps2 (>= 3 N n when not NULL) */
+    ff_real *u_clamped_lvlhd_mps2; /**< U(k) clamped per axis by eq. (9) (force limits / mass) [m/s^2], n N x 3 */
+    int u_clamped_capacity;   /**< reals available at u_clamped_lvlhd_mps2 (>= 3 N n when not NULL) */
+} FfPmpOutputs;
+
+/** @brief A plan. Filled only by ff_pmp_plan(); read its fields, never write them. */
+typedef struct {
+    int num_spacecraft;                 /**< N */
+    int steps;                          /**< n */
+    FfPmpDiscretization discretization; /**< discretization used */
+    ff_real theta1_rad;                 /**< theta1 [rad] */
+    ff_real theta2_rad;                 /**< theta2 [rad] */
+    ff_real dtheta_rad;                 /**< step (theta2 - theta1)/n [rad] */
+    /** Lambda(0) solving eq. (19), per spacecraft in state order, in the paper's units:
+     *  velocity costates [m/s^4] (U_j = -1/2 theta_dot^-2 lambda_2j, eq. 13), position
+     *  costates [m/(s^4 rad)]. With ::FF_PMP_EXACT it is the costate at theta1 + dtheta. */
+    ff_real lambda0[FF_MAX_SPACECRAFT * FF_STATE_DIM];
+    ff_real cost_energy;                /**< sum_k dtheta sum_j U_j(k)^2 (J_energy of eq. 10) [m^2/s^4 rad] */
+    ff_real miss_pos_m;                 /**< max over spacecraft of |X_pos(n) - b_pos| of the planned trajectory [m] */
+    ff_real miss_vel_m_rad;             /**< same for the d/dtheta velocities [m/rad] */
+    ff_real cond_xz;                    /**< condition estimate of the equilibrated in-plane Q(n-1) block */
+    ff_real cond_y;                     /**< condition estimate of the equilibrated out-of-plane Q(n-1) block */
+    ff_real max_accel_mps2;             /**< largest |U_j(k)| of the unclamped plan [m/s^2] */
+    ff_real clamped_fraction;           /**< fraction of the 3 N n axis commands changed by eq. (9) */
+    int clamped_count;                  /**< number of axis commands changed by eq. (9) */
+    unsigned int valid_marker;          /**< FF_PMP_PLAN_VALID_MARKER once planned */
+} FfPmpPlan;
+
+/**
+ * @brief Caller-owned scratch of ff_pmp_plan(), sized by compile-time
+ *        constants; no initialisation needed, contents meaningless between calls.
+ */
+typedef struct {
+    ff_real lu[FF_MAT4_LEN];    /**< LU factors of one equilibrated Q block */
+    ff_real q_eq[FF_MAT4_LEN];  /**< equilibrated Q block */
+    ff_real rhs[FF_LVLH_XZ_DIM];  /**< equilibrated right-hand side */
+    ff_real y[FF_LVLH_XZ_DIM];    /**< solution of the equilibrated system */
+    ff_real tmp[FF_LVLH_XZ_DIM];  /**< scratch vector */
+    ff_real tmp2[FF_LVLH_XZ_DIM]; /**< scratch vector */
+    int perm[FF_LVLH_XZ_DIM];     /**< row permutation */
+} FfPmpWork;
+
+/**
+ * @brief Fill a problem with defaults: N = 1, n = ::FF_PMP_DEFAULT_STEPS,
+ *        ::FF_PMP_EXACT, theta1 = theta2 = 0 (to be set), zero states, masses
+ *        1 kg, u_min = 0 N, u_max = 1e30 N (no clamping).
+ * @param[out] problem problem to fill
+ * @return ::FF_OK or ::FF_ERR_NULL_POINTER.
+ */
+FfStatus ff_pmp_problem_init(FfPmpProblem *problem);
+
+/**
+ * @brief Plan the energy-optimal manoeuvre of every spacecraft (eqs. 13-19).
+ *
+ * Two passes over the steps, each O(n) on the shared 4x4/2x2 blocks plus
+ * O(n N) on the spacecraft vectors: the first accumulates P(n-1), Q(n-1)
+ * (eqs. 15-18) and solves eq. (19) per spacecraft and block (row and column
+ * equilibration, then ff_lu_solve); the second propagates Lambda(k), the
+ * controls of eq. (13) and X(k) (eq. 17), clamps them by eq. (9)
+ * (ff_clamp_thrust, per axis, forces / mass) and writes the requested outputs.
+ * @param[in]  orbit   initialised reference orbit
+ * @param[in]  problem problem (see ::FfPmpProblem for each field's range)
+ * @param[in,out] work scratch
+ * @param[out] plan    the plan; zeroed (valid_marker 0) on error
+ * @param[in,out] outputs optional buffers (may be NULL). On error every non-NULL
+ *                 buffer is zeroed over its first min(capacity, maximum length)
+ *                 reals (a negative capacity zeroes nothing)
+ * @return ::FF_OK;
+ *         ::FF_ERR_NULL_POINTER orbit, problem, work or plan NULL;
+ *         ::FF_ERR_NOT_INITIALISED orbit not initialised;
+ *         ::FF_ERR_SPACECRAFT_RANGE N outside [1, FF_MAX_SPACECRAFT];
+ *         ::FF_ERR_STEPS_RANGE n outside [FF_PMP_MIN_STEPS, FF_MAX_STEPS];
+ *         ::FF_ERR_BAD_MODE unknown discretization;
+ *         ::FF_ERR_NOT_FINITE NaN/Inf in an angle, state, mass or limit (or in the result);
+ *         ::FF_ERR_OUT_OF_RANGE |theta| > FF_MAX_ABS_ANGLE_RAD;
+ *         ::FF_ERR_ANGLE_ORDER theta2 <= theta1;
+ *         ::FF_ERR_SPAN_RANGE theta2 - theta1 > FF_MAX_SPAN_REV revolutions;
+ *         ::FF_ERR_MASS_RANGE a mass <= 0;
+ *         ::FF_ERR_THRUST_LIMITS u_min < 0 or u_min > u_max;
+ *         ::FF_ERR_BUFFER_SIZE a non-NULL output buffer with too small a capacity;
+ *         ::FF_ERR_SINGULAR / ::FF_ERR_ILL_CONDITIONED Q(n-1) cannot be trusted.
+ */
+FfStatus ff_pmp_plan(const FfOrbit *orbit, const FfPmpProblem *problem, FfPmpWork *work,
+                     FfPmpPlan *plan, FfPmpOutputs *outputs);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif /* FFCORE_FF_PONTRYAGIN_H */
