@@ -462,3 +462,289 @@ def test_qp_cost_converges_to_closed_form(paper_plan):
     mid = 0.5 * (q.theta[:-1] + q.theta[1:])
     Tc = paper_plan.thrust(mid)
     assert np.abs(q.thrust - Tc).max() < 1e-3 * np.abs(Tc).max()
+
+
+# ----------------------------------------------------------------------------------------------
+# Extended-precision oracle mode (plan(..., precision="extended")) against a 40-digit mpmath truth
+# ----------------------------------------------------------------------------------------------
+# The truth below is written independently of the reference's code paths: Phi~ from eq. (16)
+# literally, Phi~^-1 by mpmath's matrix inverse (no Psi~, no C~^-1), S~f entry by entry with
+# mpmath's tanh-sinh quadrature (not Gauss-Legendre) on pieces of E split at multiples of pi,
+# the 6x6 solve by mpmath's LU, all at 40 significant digits.  Checked: 40 vs 60 digits agree
+# to <= 1e-35 on these cases.  Requires mpmath (test dependency).
+try:
+    import mpmath as mp
+except ImportError:  # pragma: no cover - mpmath is a test dependency
+    mp = None
+needs_mpmath = pytest.mark.skipif(mp is None, reason="mpmath (test dependency) is not installed")
+
+
+def mp_truth(sma, e, mu, th0, thf, xi0, xif, th_samples=(), dps=40):
+    """J, Lambda~0 and T(th_samples) (mpf) of Cho-Park-Choi's closed form at ``dps`` digits."""
+    with mp.workdps(dps):
+        e, mu, a = mp.mpf(float(e)), mp.mpf(float(mu)), mp.mpf(float(sma))
+        th0, thf = mp.mpf(float(th0)), mp.mpf(float(thf))
+        q = 1 - e**2
+        h = mp.sqrt(mu * a * q)
+        G = h**mp.mpf(1.5) / mu
+
+        def E_of(th):
+            k = mp.nint(th / (2 * mp.pi))
+            r = th - 2 * mp.pi * k
+            return 2 * mp.atan2(mp.sqrt(1 - e) * mp.sin(r / 2), mp.sqrt(1 + e) * mp.cos(r / 2)) + 2 * mp.pi * k
+
+        def th_of(E):
+            k = mp.nint(E / (2 * mp.pi))
+            r = E - 2 * mp.pi * k
+            return 2 * mp.atan2(mp.sqrt(1 + e) * mp.sin(r / 2), mp.sqrt(1 - e) * mp.cos(r / 2)) + 2 * mp.pi * k
+
+        def M_of(th):
+            E = E_of(th)
+            return E - e * mp.sin(E)
+
+        M0 = M_of(th0)
+
+        def phi(th, rows=6):
+            ct, st = mp.cos(th), mp.sin(th)
+            rho = 1 + e * ct
+            s, c = rho * st, rho * ct
+            Om = (M_of(th) - M0) / q**mp.mpf(1.5)
+            P = [[0, -c, 0, -s, 3 * e * s * Om - 2, 0],
+                 [1, s * (1 + 1 / rho), 0, -c * (1 + 1 / rho), 3 * rho**2 * Om, 0],
+                 [0, 0, c / rho, 0, 0, s / rho]]
+            if rows == 6:
+                cp, sp = -(st + e * mp.sin(2 * th)), ct + e * mp.cos(2 * th)
+                P += [[0, -cp, 0, -sp, 3 * e * (sp * Om + s / rho**2), 0],
+                      [0, 2 * c - e, 0, 2 * s, 3 * (1 - 2 * e * s * Om), 0],
+                      [0, 0, -s / rho, 0, 0, c / rho]]
+            return mp.matrix(P)
+
+        def to_pseudo(th, x):
+            rho = 1 + e * mp.cos(th)
+            x = [mp.mpf(float(v)) for v in x]
+            r = [rho / G * v for v in x[:3]]
+            return mp.matrix(r + [(G * x[3 + i] - e * mp.sin(th) * r[i]) / rho for i in range(3)])
+
+        cache = {}  # the 21 entry-wise quadratures share their nodes
+
+        def integrand(E):
+            if E not in cache:
+                th = th_of(E)
+                A = phi(th, rows=3)
+                cache[E] = (A.T * A) * (mp.sqrt(q) / (1 - e * mp.cos(E)) / (1 + e * mp.cos(th)) ** 6)
+            return cache[E]
+
+        Ea, Eb = E_of(th0), E_of(thf)
+        cuts = [Ea] + [k * mp.pi for k in range(int(mp.ceil(Ea / mp.pi)), int(mp.floor(Eb / mp.pi)) + 1)
+                       if Ea < k * mp.pi < Eb] + [Eb]
+        S = mp.matrix(6, 6)
+        for i in range(6):
+            for j in range(i, 6):
+                S[i, j] = S[j, i] = mp.quad(lambda E: integrand(E)[i, j], cuts)
+        K = mp.inverse(phi(thf)) * to_pseudo(thf, xif) - mp.inverse(phi(th0)) * to_pseudo(th0, xi0)
+        C = mp.matrix([[0, -e, 0, 0, -1, 0], [e, 0, 0, 1, 0, 0], [0, 0, 0, 0, 0, 1],
+                       [0, -1, 0, 0, -e, 0], [1, 0, 0, e, 0, 0], [0, 0, -1, 0, 0, 0]])  # eq. (23)
+        b = C * K
+        y = mp.lu_solve(S, b)
+        lam = -y / G**6
+        T = []
+        for t in th_samples:
+            t = mp.mpf(float(t))
+            T.append(list(-(G**3 / (1 + e * mp.cos(t)) ** 3) * (phi(t, rows=3) * lam)))
+        return {"J": (b.T * y)[0] / (2 * G**6), "lambda0": list(lam), "T": T}
+
+
+def _ld_to_mp(x):
+    """longdouble -> mpf exactly (64-bit mantissa = double head + double tail)."""
+    x = np.longdouble(x)
+    hi = float(x)
+    return mp.mpf(hi) + mp.mpf(float(x - np.longdouble(hi)))
+
+
+def _rand_states(rng):
+    def one():
+        return rng.normal(size=6) * np.r_[[10 ** rng.uniform(0, 4)] * 3, [10 ** rng.uniform(-3, 0)] * 3]
+    return one(), one()
+
+
+# (sma, e, theta0, span): the hard cases of the brief, plus the paper case
+HARD_CASES = {
+    "e0.9_0.2rad_before_perigee": (7.0e6, 0.9, -0.262, 0.2),
+    "e0.9_0.2rad_at_perigee": (7.0e6, 0.9, 0.0, 0.2),
+    "e0.9_0.05rad_across_perigee": (7.0e6, 0.9, -0.025, 0.05),
+    "e0.9_0.05rad_at_perigee": (7.0e6, 0.9, 0.0, 0.05),
+    "e0.5_0.2rad": (7.0e6, 0.5, 0.3, 0.2),
+    "paper": (A_P, E_P, TH0_P, 2 * np.pi),
+    "e0.7_3rev": (7.78e6, 0.7, 0.3, 6 * np.pi),
+}
+
+
+def hard_case(name):
+    sma, ecc, th0, span = HARD_CASES[name]
+    if name == "paper":
+        xi0, xif = XI0_P, XIF_P
+    else:
+        xi0, xif = _rand_states(np.random.default_rng(sorted(HARD_CASES).index(name)))
+    return sma, ecc, th0, th0 + span, xi0, xif
+
+
+def accuracy(p, tr, th):
+    """(|dJ|/J, max|dT|/max|T|) of a plan against the mpmath truth; extended plans are compared
+    with their longdouble values (cost_ld, thrust_ld), double plans with their float64 ones."""
+    if p.ext is not None:
+        J, T = _ld_to_mp(p.cost_ld), p.thrust_ld(th)
+    else:
+        J, T = mp.mpf(p.cost), p.thrust(th)
+    Tt = tr["T"]
+    tmax = max(abs(v) for row in Tt for v in row)
+    dT = max(abs(_ld_to_mp(T[k, i]) - Tt[k][i]) for k in range(len(Tt)) for i in range(3))
+    return float(abs(J - tr["J"]) / tr["J"]), float(dT / tmax)
+
+
+@pytest.fixture(scope="module")
+def hard_truths():
+    return {}
+
+
+def _truth_of(cache, name, th):
+    if name not in cache:
+        sma, ecc, th0, thf, xi0, xif = hard_case(name)
+        cache[name] = mp_truth(sma, ecc, MU, th0, thf, xi0, xif, th)
+    return cache[name]
+
+
+@needs_mpmath
+def test_extended_platform_constants_and_nodes():
+    # Expected: longdouble is 80-bit extended here (eps 2^-63); pi, sin, cos, arctan2 on
+    # longdouble are extended-accurate (vs mpmath, <= 2 ulp); the longdouble GL rule integrates
+    # x^k exactly for k <= 2n-1 and its nodes are roots of P_n (mpmath) to ~1 ulp.
+    if not np.finfo(np.longdouble).eps < 1e-18:
+        pytest.skip("numpy.longdouble is plain double on this platform")
+        return
+    LD = np.longdouble
+    c = R._ld_constants()
+    assert abs(_ld_to_mp(c["pi"]) - mp.pi) < 2e-19 * mp.pi
+    with mp.workdps(30):
+        for x in ("0.3", "1.7", "-2.9", "17.25"):
+            xl = LD(x)
+            xm = _ld_to_mp(xl)
+            assert abs(_ld_to_mp(np.sin(xl)) - mp.sin(xm)) < 3e-19
+            assert abs(_ld_to_mp(np.cos(xl)) - mp.cos(xm)) < 3e-19
+            assert abs(_ld_to_mp(np.arctan2(xl, LD(1.3))) - mp.atan2(xm, mp.mpf(1.3))) < 5e-19
+    for n in (16, 24):
+        x, w = R._leggauss_ld(n)
+        assert x.dtype == LD and w.dtype == LD
+        for k in range(2 * n):
+            exact = 0.0 if k % 2 else 2.0 / (k + 1)
+            assert abs(float(np.sum(w * x**k)) - exact) < 2e-18
+        with mp.workdps(30):
+            assert max(abs(mp.legendre(n, _ld_to_mp(xi))) for xi in x) < 1e-17 * n
+
+
+@needs_mpmath
+@pytest.mark.parametrize("name", list(HARD_CASES))
+def test_extended_against_mpmath(name, hard_truths):
+    # Expected: the 40-digit mpmath truth (mp_truth).  Tolerance (brief: J <= 1e-13, T <= 1e-12
+    # of max|T|) asserted tighter: J <= 1e-15 relative and the longdouble thrust <= 1e-15 of
+    # max|T| at 11 samples.  Achieved (docs/reference.md): <= 1.1e-16 for J and <= 2e-16 for T.
+    # The double default mode is checked at its own (condition-limited) level: 1e-8 (worst
+    # here 2.9e-9, e = 0.9, 0.05 rad at perigee).
+    sma, ecc, th0, thf, xi0, xif = hard_case(name)
+    th = np.linspace(th0, thf, 11)
+    tr = _truth_of(hard_truths, name, th)
+    pe = R.plan(sma, ecc, MU, th0, thf, xi0, xif, precision="extended")
+    eJ, eT = accuracy(pe, tr, th)
+    assert eJ <= 1e-15 and eT <= 1e-15, (eJ, eT)
+    # the float64 outputs are the longdouble values rounded
+    assert pe.cost == float(pe.cost_ld) and np.array_equal(pe.thrust(th), pe.thrust_ld(th).astype(float))
+    pd = R.plan(sma, ecc, MU, th0, thf, xi0, xif)
+    dJ, dT = accuracy(pd, tr, th)
+    assert dJ <= 1e-8 and dT <= 1e-8, (dJ, dT)
+
+
+@pytest.mark.parametrize("name", list(HARD_CASES))
+def test_extended_state_meets_boundary_conditions(name):
+    # Expected: xi(theta0) = xi0 and xi(thetaf) = xif (eq. 32 in longdouble; the local-basis
+    # path goes through Phi~_m^-1 W(theta) z).  Tolerance 1e-14 of the largest end position
+    # (achieved <= 7e-16) and 1e-12 of the largest end velocity (achieved <= 2.1e-13 at e = 0.9;
+    # the random end velocities are small against n |r|, and Phi~ mixes them).  The double mode
+    # reaches only ~1e-7 of the velocity there.
+    sma, ecc, th0, thf, xi0, xif = hard_case(name)
+    p = R.plan(sma, ecc, MU, th0, thf, xi0, xif, precision="extended")
+    st = p.state_ld(np.array([th0, thf]))
+    for got, want in ((st[0], xi0), (st[1], xif)):
+        assert np.abs(got[:3] - want[:3]).max() <= 1e-14 * np.abs(np.r_[xi0[:3], xif[:3]]).max()
+        assert np.abs(got[3:] - want[3:]).max() <= 1e-12 * np.abs(np.r_[xi0[3:], xif[3:]]).max()
+    assert p.state(th0).shape == (6,) and p.state(np.array([th0, thf])).dtype == np.float64
+
+
+def test_extended_bases_and_defaults():
+    # Expected: basis "auto" picks the midpoint (local) basis for short arcs and the paper basis
+    # where S~f is better conditioned than the midpoint Gramian (e.g. e = 0.85, 2 revolutions
+    # from theta0 = 0.5: cond 7.7e3 against 2.3e7, secular drift); the three bases give the same plan where all are well
+    # conditioned (J to 1e-15, lambda0 to 1e-12 of its max); precision="double" is the default and
+    # bit-identical to it; bad options are rejected.
+    sma, ecc, th0, thf, xi0, xif = hard_case("e0.5_0.2rad")
+    p = R.plan(sma, ecc, MU, th0, thf, xi0, xif, precision="extended")
+    assert p.ext.basis == "local" and p.precision == "extended"
+    pp = R.plan(sma, ecc, MU, th0, thf, xi0, xif, precision="extended", basis="paper")
+    assert float(abs(pp.cost_ld / p.cost_ld - 1)) < 1e-15
+    assert np.abs(pp.lambda0 - p.lambda0).max() < 1e-12 * np.abs(p.lambda0).max()
+    assert np.allclose(p.s_f, pp.s_f, rtol=1e-12, atol=1e-15 * np.abs(pp.s_f).max())
+    assert p.ext.cond[0] < 10 < 1e4 < p.ext.cond[1]
+    pl = R.plan(7e6, 0.85, MU, 0.5, 0.5 + 4 * np.pi, xi0, xif, precision="extended")
+    assert pl.ext.basis == "paper" and pl.ext.cond[1] < pl.ext.cond[0]
+    a = R.plan(A_P, E_P, MU, TH0_P, THF_P, XI0_P, XIF_P)
+    b = R.plan(A_P, E_P, MU, TH0_P, THF_P, XI0_P, XIF_P, precision="double")
+    assert a.cost == b.cost and np.array_equal(a.lambda0, b.lambda0) and a.ext is None
+    with pytest.raises(AttributeError):
+        a.cost_ld
+    with pytest.raises(ValueError):
+        R.plan(A_P, E_P, MU, TH0_P, THF_P, XI0_P, XIF_P, precision="quad")
+    with pytest.raises(ValueError):
+        R.plan(A_P, E_P, MU, TH0_P, THF_P, XI0_P, XIF_P, precision="extended", method="quad")
+    # the paper case in extended precision still reproduces the printed numbers
+    pe = R.plan(A_P, E_P, MU, TH0_P, THF_P, XI0_P, XIF_P, precision="extended")
+    assert pe.cost == pytest.approx(3.61816e-8, rel=1e-5) and pe.cost == pytest.approx(a.cost, rel=1e-13)
+
+
+@needs_mpmath
+@pytest.mark.slow
+def test_extended_random_sweep_against_mpmath():
+    # Expected: mpmath truth on 24 random cases, e in [0, 0.9], span log-uniform in [0.2 rad, 3 rev],
+    # random start, end states of random sizes (the C property test's domain).  Tolerance 1e-15
+    # for J and T (achieved <= 9e-17 and <= 4e-17).  Slow: ~10 s of mpmath.
+    rng = np.random.default_rng(11)
+    for _ in range(24):
+        e = rng.uniform(0, 0.9)
+        th0 = rng.uniform(-np.pi, np.pi)
+        span = np.exp(rng.uniform(np.log(0.2), np.log(6 * np.pi)))
+        xi0, xif = _rand_states(rng)
+        th = np.linspace(th0, th0 + span, 7)
+        tr = mp_truth(7e6, e, MU, th0, th0 + span, xi0, xif, th)
+        p = R.plan(7e6, e, MU, th0, th0 + span, xi0, xif, precision="extended")
+        eJ, eT = accuracy(p, tr, th)
+        assert eJ <= 1e-15 and eT <= 1e-15, (e, th0, span, eJ, eT)
+
+
+def _accuracy_table():  # pragma: no cover - documentation helper
+    import time
+    print("| case | e | theta0 | span | double J | double T | extended J | extended T | ext. basis | ext. ms/plan |")
+    print("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |")
+    for name in HARD_CASES:
+        sma, ecc, th0, thf, xi0, xif = hard_case(name)
+        th = np.linspace(th0, thf, 11)
+        tr = mp_truth(sma, ecc, MU, th0, thf, xi0, xif, th)
+        pd = R.plan(sma, ecc, MU, th0, thf, xi0, xif)
+        pe = R.plan(sma, ecc, MU, th0, thf, xi0, xif, precision="extended")
+        t = time.perf_counter()
+        for _ in range(20):
+            R.plan(sma, ecc, MU, th0, thf, xi0, xif, precision="extended")
+        ms = (time.perf_counter() - t) / 20 * 1e3
+        (dJ, dT), (eJ, eT) = accuracy(pd, tr, th), accuracy(pe, tr, th)
+        print(f"| {name} | {ecc} | {th0:.3f} | {thf - th0:.3f} | {dJ:.1e} | {dT:.1e} | {eJ:.1e} | {eT:.1e} "
+              f"| {pe.ext.basis} | {ms:.2f} |")
+
+
+if __name__ == "__main__":  # pragma: no cover
+    _accuracy_table()
