@@ -25,17 +25,17 @@
 #include "ff_lvlh_kernel.h"
 #include "ff_math.h"
 
-#if FF_PMP_GL_NODES != 4
-#error "FF_PMP_GL_NODES must be 4 (table below)"
-#endif
-/** Gauss-Legendre nodes on [-1, 1], numpy.polynomial.legendre.leggauss(4) printed with %.17e. */
+/* Gauss-Legendre nodes on [-1, 1] and weights, numpy.polynomial.legendre.leggauss(m) printed with %.17e. */
+#if FF_PMP_GL_NODES == 4
 static const ff_real ff_pmp_gl_x[FF_PMP_GL_NODES] = {
     FF_R(-8.61136311594052573e-01), FF_R(-3.39981043584856257e-01),
     FF_R(3.39981043584856257e-01), FF_R(8.61136311594052573e-01)};
-/** Their weights. */
 static const ff_real ff_pmp_gl_w[FF_PMP_GL_NODES] = {
     FF_R(3.47854845137453572e-01), FF_R(6.52145154862546428e-01),
     FF_R(6.52145154862546428e-01), FF_R(3.47854845137453572e-01)};
+#else
+#error "FF_PMP_GL_NODES must be 4 (table above)"
+#endif
 
 /** Step generator: everything needed to produce (Abar(k), G(k), Cbar(k-1)) in order. */
 typedef struct {
@@ -45,8 +45,15 @@ typedef struct {
     ff_real theta1;
     ff_real theta2;
     ff_real dtheta;
+    ff_real inv_eta3;           /* 1 / (1 - e^2)^(3/2) */
     int steps;
     FfLvlhAnomaly ref;          /* anomalies at theta1: origin of Omega (exact) */
+    ff_real sin_k;              /* exact: sin(theta_k) */
+    ff_real cos_k;              /* exact: cos(theta_k) */
+    ff_real gl_off[FF_PMP_GL_NODES];  /* node offsets from theta_k [rad] */
+    ff_real gl_cos[FF_PMP_GL_NODES];  /* their cosines (angle addition: one sin/cos per step) */
+    ff_real gl_sin[FF_PMP_GL_NODES];  /* their sines */
+    ff_real gl_wt[FF_PMP_GL_NODES];   /* weights times dtheta / 2 [rad] */
     ff_real f_xz[FF_MAT4_LEN];  /* exact: F(theta_k) */
     ff_real f_y[FF_MAT2_LEN];
     ff_real fi_xz[FF_MAT4_LEN]; /* exact: F(theta_k)^-1 */
@@ -80,6 +87,7 @@ static ff_real ff_pmp_theta(const FfPmpStepper *st, int k)
 static void ff_pmp_stepper_init(FfPmpStepper *st, const FfOrbit *orbit, FfPmpDiscretization mode,
                                 ff_real theta1, ff_real theta2, int steps)
 {
+    int j;
     st->mode = mode;
     st->ecc = orbit->ecc;
     st->eta = orbit->eta;
@@ -87,7 +95,16 @@ static void ff_pmp_stepper_init(FfPmpStepper *st, const FfOrbit *orbit, FfPmpDis
     st->theta2 = theta2;
     st->steps = steps;
     st->dtheta = (theta2 - theta1) / (ff_real)steps;
+    st->inv_eta3 = FF_R(1.0) / (st->eta * st->eta * st->eta);
     ff_lvlh_kern_anomaly(st->ecc, st->eta, theta1, &st->ref);
+    st->sin_k = st->ref.sin_th;
+    st->cos_k = st->ref.cos_th;
+    for (j = 0; j < FF_PMP_GL_NODES; ++j) {
+        st->gl_off[j] = FF_R(0.5) * st->dtheta * (FF_R(1.0) + ff_pmp_gl_x[j]);
+        st->gl_cos[j] = FF_COS(st->gl_off[j]);
+        st->gl_sin[j] = FF_SIN(st->gl_off[j]);
+        st->gl_wt[j] = FF_R(0.5) * st->dtheta * ff_pmp_gl_w[j];
+    }
     /* exact: F and F^-1 at theta_0 = theta1, where Omega = 0 */
     ff_lvlh_kern_fund(st->ecc, st->ref.sin_th, st->ref.cos_th, FF_R(0.0), st->f_xz, st->f_y);
     ff_lvlh_kern_fund_inv(st->ecc, st->ref.sin_th, st->ref.cos_th, FF_R(0.0), st->fi_xz,
@@ -113,8 +130,8 @@ static void ff_pmp_step_exact(FfPmpStepper *st, int k, FfPmpStep *out)
 {
     const ff_real th0 = ff_pmp_theta(st, k);
     const ff_real th1 = ff_pmp_theta(st, k + 1);
-    const ff_real half = FF_R(0.5) * (th1 - th0);
     FfLvlhAnomaly an;
+    FfLvlhAnomaly an1;
     ff_real f1_xz[FF_MAT4_LEN];
     ff_real f1_y[FF_MAT2_LEN];
     ff_real fi1_xz[FF_MAT4_LEN];
@@ -129,29 +146,34 @@ static void ff_pmp_step_exact(FfPmpStepper *st, int k, FfPmpStep *out)
     int i;
     int j;
 
-    ff_lvlh_kern_anomaly(st->ecc, st->eta, th1, &an);
-    om = ff_lvlh_kern_omega(st->eta, &an, &st->ref);
-    ff_lvlh_kern_fund(st->ecc, an.sin_th, an.cos_th, om, f1_xz, f1_y);
-    ff_lvlh_kern_fund_inv(st->ecc, an.sin_th, an.cos_th, om, fi1_xz, fi1_y);
+    ff_lvlh_kern_anomaly(st->ecc, st->eta, th1, &an1);
+    om = ff_lvlh_kern_omega(st->inv_eta3, &an1, &st->ref);
+    ff_lvlh_kern_fund(st->ecc, an1.sin_th, an1.cos_th, om, f1_xz, f1_y);
+    ff_lvlh_kern_fund_inv(st->ecc, an1.sin_th, an1.cos_th, om, fi1_xz, fi1_y);
 
-    /* H = integral over the step of F(phi)^-1 E rho(phi)^-4 dphi */
+    /* H = integral over the step of F(phi)^-1 E rho(phi)^-4 dphi; sin and cos of the
+     * nodes phi = theta_k + offset by angle addition from those of theta_k */
     for (i = 0; i < 8; ++i) {
         h_xz[i] = FF_R(0.0);
     }
     h_y[0] = FF_R(0.0);
     h_y[1] = FF_R(0.0);
     for (j = 0; j < FF_PMP_GL_NODES; ++j) {
-        ff_real phi = th0 + (half * (FF_R(1.0) + ff_pmp_gl_x[j]));
-        ff_real w = half * ff_pmp_gl_w[j];
-        ff_lvlh_kern_anomaly(st->ecc, st->eta, phi, &an);
-        om = ff_lvlh_kern_omega(st->eta, &an, &st->ref);
-        ff_lvlh_kern_fund_inv_vel(st->ecc, an.sin_th, an.cos_th, om, gv_xz, gv_y);
+        ff_real phi = th0 + st->gl_off[j];
+        ff_real sp = (st->sin_k * st->gl_cos[j]) + (st->cos_k * st->gl_sin[j]);
+        ff_real cp = (st->cos_k * st->gl_cos[j]) - (st->sin_k * st->gl_sin[j]);
+        ff_real w = st->gl_wt[j];
+        ff_lvlh_kern_anomaly_sc(st->ecc, st->eta, phi, sp, cp, &an);
+        om = ff_lvlh_kern_omega(st->inv_eta3, &an, &st->ref);
+        ff_lvlh_kern_fund_inv_vel(st->ecc, sp, cp, om, gv_xz, gv_y);
         for (i = 0; i < 8; ++i) {
             h_xz[i] += w * gv_xz[i];
         }
         h_y[0] += w * gv_y[0];
         h_y[1] += w * gv_y[1];
     }
+    st->sin_k = an1.sin_th;
+    st->cos_k = an1.cos_th;
 
     /* Abar = F(k+1) F(k)^-1 ; Abar^-1 = F(k) F(k+1)^-1 ; G = F(k+1) H */
     ff_lvlh_mul4(f1_xz, st->fi_xz, out->abar_xz);
