@@ -14,3 +14,9 @@ if(FF_BUILD_TESTS)
   # node count misses |dJ|/J <= 1e-12 on any documented case.
   add_test(NAME quad_convergence COMMAND quad_convergence --check)
 endif()
+
+# bench_pontryagin - ff_pmp_plan time against n (250..8000) and N (1..8), and the dense recurrences
+add_executable(bench_pontryagin bench_pontryagin.c)
+target_link_libraries(bench_pontryagin PRIVATE ffcore::ffcore)
+target_compile_options(bench_pontryagin PRIVATE ${FF_WARNINGS})
+target_compile_definitions(bench_pontryagin PRIVATE _POSIX_C_SOURCE=199309L)
