@@ -37,6 +37,9 @@ static const ff_real ff_pmp_gl_w[FF_PMP_GL_NODES] = {
 #error "FF_PMP_GL_NODES must be 4 (table above)"
 #endif
 
+/** Steps between direct evaluations of sin/cos(theta_k) in the exact step (rotation in between). */
+#define FF_PMP_TRIG_ANCHOR (16)
+
 /** Step generator: everything needed to produce (Abar(k), G(k), Cbar(k-1)) in order. */
 typedef struct {
     FfPmpDiscretization mode;
@@ -54,6 +57,8 @@ typedef struct {
     ff_real gl_cos[FF_PMP_GL_NODES];  /* their cosines (angle addition: one sin/cos per step) */
     ff_real gl_sin[FF_PMP_GL_NODES];  /* their sines */
     ff_real gl_wt[FF_PMP_GL_NODES];   /* weights times dtheta / 2 [rad] */
+    ff_real cos_step;           /* cos(dtheta) */
+    ff_real sin_step;           /* sin(dtheta) */
     ff_real f_xz[FF_MAT4_LEN];  /* exact: F(theta_k) */
     ff_real f_y[FF_MAT2_LEN];
     ff_real fi_xz[FF_MAT4_LEN]; /* exact: F(theta_k)^-1 */
@@ -99,6 +104,8 @@ static void ff_pmp_stepper_init(FfPmpStepper *st, const FfOrbit *orbit, FfPmpDis
     ff_lvlh_kern_anomaly(st->ecc, st->eta, theta1, &st->ref);
     st->sin_k = st->ref.sin_th;
     st->cos_k = st->ref.cos_th;
+    st->cos_step = FF_COS(st->dtheta);
+    st->sin_step = FF_SIN(st->dtheta);
     for (j = 0; j < FF_PMP_GL_NODES; ++j) {
         st->gl_off[j] = FF_R(0.5) * st->dtheta * (FF_R(1.0) + ff_pmp_gl_x[j]);
         st->gl_cos[j] = FF_COS(st->gl_off[j]);
@@ -146,7 +153,16 @@ static void ff_pmp_step_exact(FfPmpStepper *st, int k, FfPmpStep *out)
     int i;
     int j;
 
-    ff_lvlh_kern_anomaly(st->ecc, st->eta, th1, &an1);
+    if ((((k + 1) % FF_PMP_TRIG_ANCHOR) == 0) || ((k + 1) >= st->steps)) {
+        ff_lvlh_kern_anomaly(st->ecc, st->eta, th1, &an1);
+    } else {
+        /* sin, cos of theta_k+1 by rotation from theta_k; re-anchored on a direct
+         * evaluation every FF_PMP_TRIG_ANCHOR steps, so the rounding drift stays
+         * below ~FF_PMP_TRIG_ANCHOR ulps */
+        ff_lvlh_kern_anomaly_sc(st->ecc, st->eta, th1,
+                                (st->sin_k * st->cos_step) + (st->cos_k * st->sin_step),
+                                (st->cos_k * st->cos_step) - (st->sin_k * st->sin_step), &an1);
+    }
     om = ff_lvlh_kern_omega(st->inv_eta3, &an1, &st->ref);
     ff_lvlh_kern_fund(st->ecc, an1.sin_th, an1.cos_th, om, f1_xz, f1_y);
     ff_lvlh_kern_fund_inv(st->ecc, an1.sin_th, an1.cos_th, om, fi1_xz, fi1_y);
