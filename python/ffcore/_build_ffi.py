@@ -32,7 +32,8 @@ GENERATED_INCLUDE = os.path.join(_HERE, "_generated", "include")
 # Option -> value substituted into ff_config.h.in. FF_REAL is the only string
 # option; it becomes FF_REAL_IS_FLOAT (as in CMakeLists.txt).
 _CACHE_RE = re.compile(r'^\s*set\(\s*(FF_[A-Z0-9_]+)\s+"([^"]*)"\s+CACHE\s+STRING\b', re.M)
-_INT_OPTIONS = ("FF_MAX_SOLVE_DIM", "FF_MAX_NODES", "FF_DEFAULT_NODES", "FF_MAX_SPAN_REV")
+_INT_OPTIONS = ("FF_MAX_SOLVE_DIM", "FF_MAX_NODES", "FF_DEFAULT_NODES", "FF_MAX_SPAN_REV",
+                "FF_MAX_SPACECRAFT", "FF_MAX_STEPS")
 
 
 def cmake_defaults(cmakelists=os.path.join(ROOT, "CMakeLists.txt")):
