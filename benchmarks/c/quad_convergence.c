@@ -8,11 +8,12 @@
  *        quad_convergence --check  also exit 1 if the default node count
  *                                  misses |dJ|/J <= max(1e-12, kappa eps) on any case
  *
- * kappa is the condition estimate of the equilibrated S~f solve and eps the
+ * kappa is the condition estimate of the equilibrated S' solve (local basis, ff_eo.h) and eps the
  * unit round-off: kappa eps is the first-order bound of the relative error of
- * J caused by relative errors eps in the entries of S~f, i.e. the round-off
- * floor under which no node count can go. Where kappa eps > 1e-12 (short arcs,
- * e >= 0.9) the table shows a flat, N-independent scatter at that floor.
+ * J caused by relative errors eps in the entries of S', i.e. the round-off
+ * floor under which no node count can go. With the paper basis that floor
+ * exceeded 1e-12 on short arcs at e >= 0.9; with the local basis kappa <= 1e4
+ * on every case (docs/quadrature.md, "Conditioning").
  * Node counts are per revolution of eccentric anomaly (ff_th.h).
  *
  * Benchmark/test code: uses stdio. Figures depend only on the arithmetic.

@@ -1,12 +1,26 @@
 /**
  * @file ff_eo.c
  * @brief Closed-form energy-optimal reconfiguration (ff_eo.h), Cho, Park &
- *        Choi (2008) eqs. 25-32.
+ *        Choi (2008) eqs. 25-32, solved in the local basis of the arc midpoint.
  *
- * Plan: K~ = Phi~f^-1 xi~f - Phi~0^-1 xi~0 (eq. 30, Phi~^-1 = C~^-1 Psi~^T),
- * S~f by Gauss-Legendre quadrature in E (eq. 29), g = S~f^-1 C~ K~ by an
- * equilibrated LU solve, Lambda~0 = -g / Gamma^6 (eq. 28),
- * J = (C~ K~)^T g / (2 Gamma^6) (eq. 31). Omega is measured from theta0.
+ * Paper basis (Omega from theta0): K~ = Phi~f^-1 xi~f - Phi~0^-1 xi~0 (eq. 30,
+ * Phi~^-1 = C~^-1 Psi~^T), S~f (eq. 29), Lambda~0 = -S~f^-1 C~ K~ / Gamma^6 (eq. 28),
+ * J = (C~ K~)^T S~f^-1 (C~ K~) / (2 Gamma^6) (eq. 31).
+ *
+ * Local basis: with theta_m = (theta0 + thetaf)/2 and M = Phi~^-1(theta_m; theta0),
+ * Phi~_A(theta; theta0) M = Phi~_A(theta; theta_m) Mm where Mm = Phi~^-1(theta_m; theta_m)
+ * (Omega from theta_m: Phi~(.; theta0) = Phi~(.; theta_m) N, N = I + dOm (3 e1 - 3e e4) e5^T,
+ * dOm = Omega(theta_m; theta0), so M = N^-1 Mm). Then S~f = M^-T S' M^-1 with
+ * S' = integral of (Phi~_A Mm)^T (Phi~_A Mm) / rho^6, and with Lambda~0 = M mu:
+ *   S' mu = -M^T C~ K~ / Gamma^6 = -G^-1 K' / Gamma^6,
+ *   K' = M^-1 K~ = STM(theta_m <- thetaf) xi~f - STM(theta_m <- theta0) xi~0,
+ *   G = M^-1 C~^-1 M^-T = Phi~ C~^-1 Phi~^T = [[0, -I], [I, L]], L = [[0,-2,0],[2,0,0],[0,0,0]]
+ * (G is the same constant integer matrix for every theta and e: C~ is the
+ * invariant of the Hamiltonian flow, checked in tests/c/test_eo.c), and
+ *   J = (G^-1 K')^T S'^-1 (G^-1 K') / (2 Gamma^6),
+ *   xi~(theta) = Phi~(theta; theta_m) Mm [b0 - Gamma^6 G S'(theta) mu], b0 = M^-1 a0.
+ * Phi~, Psi~, C~^-1 and Mm are block diagonal in in-plane {x,y,x',y'} = {0,1,3,4}
+ * and out-of-plane {z,z'} = {2,5}; the quadrature uses that structure.
  */
 #include <stddef.h>
 
@@ -39,8 +53,18 @@ static void ff_eo_zero_plan(FfEoPlan *plan)
         plan->a0[i] = FF_R(0.0);
         plan->sf_inv_ck[i] = FF_R(0.0);
         plan->thrust_coef[i] = FF_R(0.0);
+        plan->a0_mid[i] = FF_R(0.0);
+        plan->mu_local[i] = FF_R(0.0);
     }
     ff_int_zero(plan->s_f, FF_MAT6_LEN);
+    ff_int_zero(plan->basis_m, FF_MAT6_LEN);
+    ff_int_zero(plan->s_local, FF_MAT6_LEN);
+    ff_int_zero(plan->state_map, FF_MAT6_LEN);
+    plan->basis_kind = 0;
+    plan->theta_m_rad = FF_R(0.0);
+    plan->ecc_anomm_rad = FF_R(0.0);
+    plan->meanm_principal_rad = FF_R(0.0);
+    plan->meanm_rev = FF_R(0.0);
     plan->cost_j = FF_R(0.0);
     plan->cond_estimate = FF_R(0.0);
     plan->ecc_anom0_rad = FF_R(0.0);
@@ -73,7 +97,8 @@ static FfStatus ff_eo_check_plan_args(const FfOrbit *orbit, ff_real theta0_rad,
             status = FF_ERR_OUT_OF_RANGE;
         } else if (thetaf_rad <= theta0_rad) {
             status = FF_ERR_ANGLE_ORDER;
-        } else if ((thetaf_rad - theta0_rad) > (FF_TWO_PI * (ff_real)FF_MAX_SPAN_REV)) {
+        } else if (((thetaf_rad - theta0_rad) > (FF_TWO_PI * (ff_real)FF_MAX_SPAN_REV)) ||
+                   ((thetaf_rad - theta0_rad) < FF_R(FF_EO_MIN_SPAN_RAD))) {
             status = FF_ERR_SPAN_RANGE;
         } else {
             status = ff_int_check_nodes(nodes);
@@ -130,32 +155,320 @@ static void ff_eo_to_pseudo(const FfOrbit *orbit, ff_real sin_th, ff_real cos_th
     }
 }
 
+/** Number of distinct non-zero entries of S' (zero pattern of eq. 33). */
+#define FF_EO_S_NNZ (13)
+/** Row-major index of each distinct entry (upper triangle): 11 12 14 15 22 24 25 33 36 44 45 55 66. */
+static const int ff_eo_s_index[FF_EO_S_NNZ] = {0, 1, 3, 4, 7, 9, 10, 14, 17, 21, 22, 28, 35};
+
+/** Mm = Phi~^-1(theta_m; theta_m) = C~^-1 Psi~^T(theta_m) with Omega = 0 (eq. 24). */
+static void ff_eo_local_basis(ff_real ecc, ff_real sin_m, ff_real cos_m, ff_real mb[FF_MAT6_LEN])
+{
+    ff_real psi[FF_MAT6_LEN];
+    ff_real c_inv[FF_MAT6_LEN];
+    ff_real acc;
+    int i;
+    int j;
+    int k;
+    ff_th_psi_kernel(ecc, sin_m, cos_m, FF_R(0.0), psi);
+    ff_th_c_inv_kernel(ecc, c_inv);
+    for (i = 0; i < FF_STATE_DIM; ++i) {
+        for (j = 0; j < FF_STATE_DIM; ++j) {
+            acc = FF_R(0.0);
+            for (k = 0; k < FF_STATE_DIM; ++k) {
+                acc += c_inv[(i * FF_STATE_DIM) + k] * psi[(j * FF_STATE_DIM) + k];
+            }
+            mb[(i * FF_STATE_DIM) + j] = acc;
+        }
+    }
+}
+
+/**
+ * S' = integral from E0 to E1 of (Phi~_A(theta; theta_m) Mm)^T (Phi~_A Mm) / rho^6 dtheta
+ * by the composite Gauss-Legendre rule in E of ff_th_s_kernel() (same panels, the
+ * same q^5 weight, compensated sum over panels). Omega is measured from E_m.
+ * At each node the local basis rows U = Phi~_A Mm use the block structure:
+ * 24 multiplies in-plane (2x4 by 4x4, Phi~_A row 1 has a zero), 4 out-of-plane.
+ */
+static void ff_eo_s_local_kernel(ff_real ecc, ff_real eta, ff_real e0_rad, ff_real e1_rad,
+                                 ff_real em_rad, int nodes, const ff_real mb[FF_MAT6_LEN],
+                                 ff_real s[FF_MAT6_LEN])
+{
+    static const int ip[4] = {0, 1, 3, 4};
+    const int panels = ff_int_panels(nodes, e1_rad - e0_rad);
+    const ff_real one_m_e2 = (FF_R(1.0) - ecc) * (FF_R(1.0) + ecc);
+    const ff_real h = (e1_rad - e0_rad) / (ff_real)panels;
+    const ff_real half_h = FF_R(0.5) * h;
+    const ff_real inv_eta3 = FF_R(1.0) / (eta * eta * eta);
+    const ff_real sin_em = FF_SIN(em_rad);
+    const ff_real d0m = e0_rad - em_rad;
+    ff_real m0[4];
+    ff_real m1[4];
+    ff_real m3[4];
+    ff_real m4[4];
+    ff_real m22 = mb[14];
+    ff_real m25 = mb[17];
+    ff_real m52 = mb[32];
+    ff_real m55 = mb[35];
+    ff_real total[FF_EO_S_NNZ];
+    ff_real comp[FF_EO_S_NNZ];
+    ff_real part[FF_EO_S_NNZ];
+    ff_real ux[4];
+    ff_real uy[4];
+    ff_real uz2;
+    ff_real uz5;
+    ff_real scale;
+    ff_real d_e;
+    ff_real se;
+    ff_real ce;
+    ff_real q;
+    ff_real rho;
+    ff_real sth;
+    ff_real cth;
+    ff_real om;
+    ff_real w;
+    ff_real a12;
+    ff_real a14;
+    ff_real a15;
+    ff_real a22;
+    ff_real a24;
+    ff_real a25;
+    ff_real xg;
+    ff_real wg;
+    ff_real y;
+    ff_real t;
+    int p;
+    int i;
+    int j;
+    int idx;
+
+    for (j = 0; j < 4; ++j) {
+        m0[j] = mb[ip[j]];
+        m1[j] = mb[FF_STATE_DIM + ip[j]];
+        m3[j] = mb[(3 * FF_STATE_DIM) + ip[j]];
+        m4[j] = mb[(4 * FF_STATE_DIM) + ip[j]];
+    }
+    for (j = 0; j < FF_EO_S_NNZ; ++j) {
+        total[j] = FF_R(0.0);
+        comp[j] = FF_R(0.0);
+    }
+    for (p = 0; (p < FF_MAX_QUAD_PANELS) && (p < panels); ++p) {
+        for (j = 0; j < FF_EO_S_NNZ; ++j) {
+            part[j] = FF_R(0.0);
+        }
+        for (i = 0; i < FF_GL_ORDER; ++i) {
+            ff_th_gl_node(i, &xg, &wg);
+            d_e = (h * ((ff_real)p + FF_R(0.5))) + (half_h * xg);
+            se = FF_SIN(e0_rad + d_e);
+            ce = FF_COS(e0_rad + d_e);
+            q = FF_R(1.0) - (ecc * ce);
+            rho = one_m_e2 / q;
+            cth = (ce - ecc) / q;
+            sth = (eta * se) / q;
+            /* Omega from theta_m: (E - Em - e (sin E - sin Em)) / eta^3 */
+            om = ((d0m + d_e) - (ecc * (se - sin_em))) * inv_eta3;
+            /* dtheta / rho^6 = eta q^5 / (1-e^2)^6 dE; constant part in scale */
+            w = wg * (q * q) * (q * q) * q;
+            /* Phi~_A (eq. 16 rows 1-3): a11 = 0, a21 = 1, a33 = cos th, a36 = sin th */
+            a12 = -rho * cth;
+            a14 = -rho * sth;
+            a15 = (FF_R(3.0) * ecc * rho * sth * om) - FF_R(2.0);
+            a22 = (rho * sth) + sth;
+            a24 = -((rho * cth) + cth);
+            a25 = FF_R(3.0) * rho * rho * om;
+            for (j = 0; j < 4; ++j) {
+                ux[j] = (a12 * m1[j]) + (a14 * m3[j]) + (a15 * m4[j]);
+                uy[j] = m0[j] + (a22 * m1[j]) + (a24 * m3[j]) + (a25 * m4[j]);
+            }
+            uz2 = (cth * m22) + (sth * m52);
+            uz5 = (cth * m25) + (sth * m55);
+            part[0] += w * ((ux[0] * ux[0]) + (uy[0] * uy[0]));  /* S'11 */
+            part[1] += w * ((ux[0] * ux[1]) + (uy[0] * uy[1]));  /* S'12 */
+            part[2] += w * ((ux[0] * ux[2]) + (uy[0] * uy[2]));  /* S'14 */
+            part[3] += w * ((ux[0] * ux[3]) + (uy[0] * uy[3]));  /* S'15 */
+            part[4] += w * ((ux[1] * ux[1]) + (uy[1] * uy[1]));  /* S'22 */
+            part[5] += w * ((ux[1] * ux[2]) + (uy[1] * uy[2]));  /* S'24 */
+            part[6] += w * ((ux[1] * ux[3]) + (uy[1] * uy[3]));  /* S'25 */
+            part[7] += w * (uz2 * uz2);                          /* S'33 */
+            part[8] += w * (uz2 * uz5);                          /* S'36 */
+            part[9] += w * ((ux[2] * ux[2]) + (uy[2] * uy[2]));  /* S'44 */
+            part[10] += w * ((ux[2] * ux[3]) + (uy[2] * uy[3])); /* S'45 */
+            part[11] += w * ((ux[3] * ux[3]) + (uy[3] * uy[3])); /* S'55 */
+            part[12] += w * (uz5 * uz5);                         /* S'66 */
+        }
+        /* compensated (Kahan) sum over panels, as ff_th_s_kernel() */
+        for (j = 0; j < FF_EO_S_NNZ; ++j) {
+            y = part[j] - comp[j];
+            t = total[j] + y;
+            comp[j] = (t - total[j]) - y;
+            total[j] = t;
+        }
+    }
+    /* scale = (h/2) eta / (1-e^2)^6 */
+    scale = (half_h * eta) / ((one_m_e2 * one_m_e2 * one_m_e2) * (one_m_e2 * one_m_e2 * one_m_e2));
+    for (j = 0; j < FF_MAT6_LEN; ++j) {
+        s[j] = FF_R(0.0);
+    }
+    for (j = 0; j < FF_EO_S_NNZ; ++j) {
+        idx = ff_eo_s_index[j];
+        s[idx] = scale * total[j];
+        s[((idx % FF_STATE_DIM) * FF_STATE_DIM) + (idx / FF_STATE_DIM)] = s[idx];
+    }
+}
+
+/**
+ * S~f = M^-T S' M^-1 with M^-1 = Phi~(theta_m; theta0) (block diagonal): the
+ * upper triangle is formed and mirrored, the in-plane/out-of-plane cross blocks
+ * are exact zeros (eq. 33).
+ */
+static void ff_eo_paper_gramian(const ff_real phi_m0[FF_MAT6_LEN],
+                                const ff_real s_loc[FF_MAT6_LEN], ff_real s_f[FF_MAT6_LEN])
+{
+    ff_real tmp[FF_MAT6_LEN];
+    ff_real acc;
+    int i;
+    int j;
+    int k;
+    int in_i;
+    int in_j;
+    ff_int_mat6_mul(s_loc, phi_m0, tmp);
+    for (i = 0; i < FF_STATE_DIM; ++i) {
+        for (j = i; j < FF_STATE_DIM; ++j) {
+            in_i = ((i == 2) || (i == 5)) ? 0 : 1;
+            in_j = ((j == 2) || (j == 5)) ? 0 : 1;
+            acc = FF_R(0.0);
+            if (in_i == in_j) {
+                for (k = 0; k < FF_STATE_DIM; ++k) {
+                    acc += phi_m0[(k * FF_STATE_DIM) + i] * tmp[(k * FF_STATE_DIM) + j];
+                }
+            } else {
+                /* cross block: zero by structure */
+            }
+            s_f[(i * FF_STATE_DIM) + j] = acc;
+            s_f[(j * FF_STATE_DIM) + i] = acc;
+        }
+    }
+}
+
+/** One candidate basis B of the solve: Phi~_A(theta; theta_m) B are the columns. */
+typedef struct {
+    ff_real b[FF_MAT6_LEN];      /* B */
+    ff_real b_inv[FF_MAT6_LEN];  /* B^-1 (closed form) */
+    ff_real s[FF_MAT6_LEN];      /* S' in this basis */
+    ff_real rhs[FF_STATE_DIM];   /* B^T C~ K_c = M^T C~ K~ */
+    ff_real g[FF_STATE_DIM];     /* S'^-1 rhs = -Gamma^6 mu */
+    ff_real cond;                /* condition estimate of the equilibrated S' */
+    FfStatus status;             /* status of the solve */
+} FfEoCandidate;
+
+/**
+ * Integrate S' in the basis cand->b, then solve S' g = B^T C~ K_c by the
+ * equilibrated LU (D^-1/2 S' D^-1/2, D = diag S'), K_c in the centred
+ * element basis (Omega from theta_m).
+ */
+static void ff_eo_solve_in_basis(const FfEoPlan *plan, const ff_real ck_c[FF_STATE_DIM],
+                                 FfEoCandidate *cand, FfEoWork *work)
+{
+    ff_real d_scale[FF_STATE_DIM];
+    ff_real s_eq[FF_MAT6_LEN];
+    ff_real b_eq[FF_STATE_DIM];
+    ff_real y[FF_STATE_DIM];
+    ff_real acc;
+    int i;
+    int j;
+
+    cand->status = FF_OK;
+    cand->cond = FF_R(0.0);
+    ff_eo_s_local_kernel(plan->orbit.ecc, plan->orbit.eta, plan->ecc_anom0_rad,
+                         plan->ecc_anomf_rad, plan->ecc_anomm_rad, plan->nodes, cand->b,
+                         cand->s);
+    for (i = 0; i < FF_STATE_DIM; ++i) {
+        acc = FF_R(0.0);
+        for (j = 0; j < FF_STATE_DIM; ++j) {
+            acc += cand->b[(j * FF_STATE_DIM) + i] * ck_c[j];
+        }
+        cand->rhs[i] = acc;
+        cand->g[i] = FF_R(0.0);
+        acc = cand->s[(i * FF_STATE_DIM) + i];
+        if ((ff_is_finite(acc) == 0) || (acc <= FF_R(0.0))) {
+            cand->status = FF_ERR_SINGULAR;
+            d_scale[i] = FF_R(0.0);
+        } else {
+            d_scale[i] = FF_R(1.0) / FF_SQRT(acc);
+        }
+    }
+    if (cand->status == FF_OK) {
+        for (i = 0; i < FF_STATE_DIM; ++i) {
+            for (j = 0; j < FF_STATE_DIM; ++j) {
+                s_eq[(i * FF_STATE_DIM) + j] =
+                    d_scale[i] * cand->s[(i * FF_STATE_DIM) + j] * d_scale[j];
+            }
+            b_eq[i] = d_scale[i] * cand->rhs[i];
+        }
+        cand->status = ff_lu_solve(FF_STATE_DIM, s_eq, b_eq, y, &cand->cond, work->lu,
+                                   work->perm, work->tmp, work->tmp2);
+    } else {
+        /* non-positive or non-finite diagonal: SINGULAR */
+    }
+    if (cand->status == FF_OK) {
+        for (i = 0; i < FF_STATE_DIM; ++i) {
+            cand->g[i] = d_scale[i] * y[i];
+        }
+    } else {
+        /* g stays zero */
+    }
+}
+
+/** 1 if candidate a is usable and better conditioned than b (or b is unusable). */
+static int ff_eo_better(const FfEoCandidate *a, const FfEoCandidate *b)
+{
+    int better = 0;
+    if (a->status != FF_OK) {
+        better = 0;
+    } else if (b->status != FF_OK) {
+        better = 1;
+    } else {
+        better = (a->cond < b->cond) ? 1 : 0;
+    }
+    return better;
+}
+
 FfStatus ff_eo_plan(const FfOrbit *orbit, ff_real theta0_rad, ff_real thetaf_rad,
                     const ff_real xi0_rsw[FF_STATE_DIM], const ff_real xif_rsw[FF_STATE_DIM],
                     int nodes, FfEoPlan *plan, FfEoWork *work)
 {
     FfStatus status = FF_OK;
+    FfEoCandidate cand[2];
+    const FfEoCandidate *use = &cand[0];
     ff_real s0 = FF_R(0.0);
     ff_real c0 = FF_R(0.0);
     ff_real sf = FF_R(0.0);
     ff_real cf = FF_R(0.0);
+    ff_real sm = FF_R(0.0);
+    ff_real cm = FF_R(0.0);
     ff_real m0_p = FF_R(0.0);
     ff_real k0 = FF_R(0.0);
+    ff_real mm_p = FF_R(0.0);
+    ff_real km = FF_R(0.0);
+    ff_real eta3 = FF_R(1.0);
     ff_real omega_f;
+    ff_real om_0m;
+    ff_real om_fm;
+    ff_real d_om = FF_R(0.0);
     ff_real pseudo[FF_STATE_DIM];
     ff_real af[FF_STATE_DIM];
-    ff_real ck[FF_STATE_DIM];
+    ff_real af_c[FF_STATE_DIM];
+    ff_real k_c[FF_STATE_DIM];
+    ff_real ck_c[FF_STATE_DIM];
+    ff_real nu[FF_STATE_DIM];
     ff_real c_mat[FF_MAT6_LEN];
-    ff_real d_scale[FF_STATE_DIM];
-    ff_real s_eq[FF_MAT6_LEN];
-    ff_real b_eq[FF_STATE_DIM];
-    ff_real y[FF_STATE_DIM];
-    ff_real cond = FF_R(0.0);
+    ff_real c_inv[FF_MAT6_LEN];
+    ff_real phi_m0[FF_MAT6_LEN];
     ff_real gam6;
     ff_real gam3;
     ff_real acc;
     int i;
     int j;
+    int k;
 
     status = ff_eo_check_plan_args(orbit, theta0_rad, thetaf_rad, xi0_rsw, xif_rsw, nodes,
                                    plan, work);
@@ -174,82 +487,132 @@ FfStatus ff_eo_plan(const FfOrbit *orbit, ff_real theta0_rad, ff_real thetaf_rad
             plan->xi0_rsw[i] = xi0_rsw[i];
             plan->xif_rsw[i] = xif_rsw[i];
         }
-        /* M(theta0) split, sin/cos of theta0 */
+        eta3 = orbit->eta * orbit->eta * orbit->eta;
+        /* M(theta0), M(theta_m) split; sin/cos of theta0, theta_m, thetaf */
         ff_int_mean_from_true(orbit->ecc, orbit->eta, theta0_rad, &m0_p, &k0, &s0, &c0);
         plan->mean0_principal_rad = m0_p;
         plan->mean0_rev = k0;
+        plan->theta_m_rad = theta0_rad + (FF_R(0.5) * (thetaf_rad - theta0_rad));
+        ff_int_mean_from_true(orbit->ecc, orbit->eta, plan->theta_m_rad, &mm_p, &km, &sm, &cm);
+        plan->meanm_principal_rad = mm_p;
+        plan->meanm_rev = km;
         omega_f = ff_th_omega_kernel(orbit->ecc, orbit->eta, thetaf_rad, theta0_rad, &sf, &cf);
+        om_fm = ff_th_omega_kernel(orbit->ecc, orbit->eta, thetaf_rad, plan->theta_m_rad, &sf,
+                                   &cf);
+        /* Omega(theta0; theta_m) = -Omega(theta_m; theta0) */
+        om_0m = ((m0_p - mm_p) + ((k0 - km) * FF_TWO_PI)) / eta3;
+        d_om = -om_0m;
         plan->ecc_anom0_rad = ff_eo_ecc_anom(orbit->ecc, orbit->eta, theta0_rad);
         plan->ecc_anomf_rad = ff_eo_ecc_anom(orbit->ecc, orbit->eta, thetaf_rad);
+        plan->ecc_anomm_rad = ff_eo_ecc_anom(orbit->ecc, orbit->eta, plan->theta_m_rad);
 
-        /* a0 = Phi~0^-1 xi~0 (Omega(theta0) = 0), af = Phi~f^-1 xi~f, K~ = af - a0 (eq. 30) */
+        /* paper basis: a0 = Phi~0^-1 xi~0 (Omega(theta0) = 0), af = Phi~f^-1 xi~f, K~ (eq. 30) */
         ff_eo_to_pseudo(orbit, s0, c0, xi0_rsw, pseudo);
         ff_eo_phi_inv_apply(orbit->ecc, s0, c0, FF_R(0.0), pseudo, plan->a0);
+        ff_eo_phi_inv_apply(orbit->ecc, s0, c0, om_0m, pseudo, plan->a0_mid);
         ff_eo_to_pseudo(orbit, sf, cf, xif_rsw, pseudo);
         ff_eo_phi_inv_apply(orbit->ecc, sf, cf, omega_f, pseudo, af);
+        ff_eo_phi_inv_apply(orbit->ecc, sf, cf, om_fm, pseudo, af_c);
         for (i = 0; i < FF_STATE_DIM; ++i) {
             plan->k[i] = af[i] - plan->a0[i];
+            /* K_c = N K~: the same difference with Omega from theta_m */
+            k_c[i] = af_c[i] - plan->a0_mid[i];
         }
-
-        /* S~f (eq. 29) */
-        ff_th_s_kernel(orbit->ecc, orbit->eta, plan->ecc_anom0_rad, plan->ecc_anomf_rad, nodes,
-                       plan->s_f);
-
-        /* C~ K~ */
         status = ff_th_c(orbit->ecc, c_mat);
     } else {
         /* argument error: plan zeroed */
     }
 
     if (status == FF_OK) {
-        ff_int_mat6_vec(c_mat, plan->k, ck);
-        /* symmetric diagonal equilibration D^-1/2 S~f D^-1/2, D = diag(S~f) */
-        for (i = 0; i < FF_STATE_DIM; ++i) {
-            acc = plan->s_f[(i * FF_STATE_DIM) + i];
-            if ((ff_is_finite(acc) == 0) || (acc <= FF_R(0.0))) {
-                status = FF_ERR_SINGULAR;
-                d_scale[i] = FF_R(0.0);
+        ff_int_mat6_vec(c_mat, k_c, ck_c);
+        /* candidate 0: STM basis of the midpoint, B = Phi~^-1(theta_m; theta_m) */
+        ff_eo_local_basis(orbit->ecc, sm, cm, cand[0].b);
+        ff_th_phi_kernel(orbit->ecc, sm, cm, FF_R(0.0), cand[0].b_inv);
+        ff_eo_solve_in_basis(plan, ck_c, &cand[0], work);
+        if ((cand[0].status == FF_OK) && (cand[0].cond <= FF_R(FF_EO_STM_BASIS_COND_OK))) {
+            use = &cand[0];
+        } else {
+            /* candidate 1: element basis with Omega from theta_m, B = I; keep the better */
+            for (i = 0; i < FF_MAT6_LEN; ++i) {
+                cand[1].b[i] = ((i % (FF_STATE_DIM + 1)) == 0) ? FF_R(1.0) : FF_R(0.0);
+                cand[1].b_inv[i] = cand[1].b[i];
+            }
+            ff_eo_solve_in_basis(plan, ck_c, &cand[1], work);
+            if (ff_eo_better(&cand[1], &cand[0]) != 0) {
+                use = &cand[1];
+            } else if (cand[0].status == FF_OK) {
+                use = &cand[0];
             } else {
-                d_scale[i] = FF_R(1.0) / FF_SQRT(acc);
+                /* both refused: report the better-conditioned refusal */
+                use = ((cand[1].status == FF_ERR_ILL_CONDITIONED) &&
+                       ((cand[0].status != FF_ERR_ILL_CONDITIONED) ||
+                        (cand[1].cond < cand[0].cond)))
+                          ? &cand[1]
+                          : &cand[0];
             }
         }
+        status = use->status;
     } else {
         /* earlier error reported */
     }
 
     if (status == FF_OK) {
-        for (i = 0; i < FF_STATE_DIM; ++i) {
-            for (j = 0; j < FF_STATE_DIM; ++j) {
-                s_eq[(i * FF_STATE_DIM) + j] =
-                    d_scale[i] * plan->s_f[(i * FF_STATE_DIM) + j] * d_scale[j];
-            }
-            b_eq[i] = d_scale[i] * ck[i];
-        }
-        status = ff_lu_solve(FF_STATE_DIM, s_eq, b_eq, y, &cond, work->lu, work->perm,
-                             work->tmp, work->tmp2);
-    } else {
-        /* earlier error reported */
-    }
-
-    if (status == FF_OK) {
+        plan->basis_kind = (use == &cand[0]) ? FF_EO_BASIS_MIDPOINT_STM
+                                             : FF_EO_BASIS_MIDPOINT_ELEMENTS;
         gam3 = orbit->gamma_s05 * orbit->gamma_s05 * orbit->gamma_s05;
         gam6 = gam3 * gam3;
         acc = FF_R(0.0);
         for (i = 0; i < FF_STATE_DIM; ++i) {
-            plan->sf_inv_ck[i] = d_scale[i] * y[i];
-            plan->lambda0[i] = -plan->sf_inv_ck[i] / gam6;
-            plan->thrust_coef[i] = -gam3 * plan->lambda0[i];
-            acc += ck[i] * plan->sf_inv_ck[i];
+            plan->mu_local[i] = -use->g[i] / gam6;
+            acc += use->rhs[i] * use->g[i];
         }
-        /* J = (C~K~)^T S~f^-1 (C~K~) / (2 Gamma^6) (eq. 31) */
+        for (i = 0; i < FF_MAT6_LEN; ++i) {
+            plan->basis_m[i] = use->b[i];
+            plan->s_local[i] = use->s[i];
+        }
+        /* J = (M^T C~ K~)^T S'^-1 (M^T C~ K~) / (2 Gamma^6) (eq. 31) */
         plan->cost_j = acc / (FF_R(2.0) * gam6);
-        plan->cond_estimate = cond;
+        /* nu = B mu (costate coefficients, Omega from theta_m): T = -Gamma^3 Phi~_A nu / rho^3 */
+        ff_int_mat6_vec(use->b, plan->mu_local, nu);
+        for (i = 0; i < FF_STATE_DIM; ++i) {
+            plan->thrust_coef[i] = -gam3 * nu[i];
+            plan->lambda0[i] = nu[i];
+        }
+        /* Lambda~0 = M mu = N^-1 nu: Omega origin moved from theta_m back to theta0 */
+        plan->lambda0[0] = nu[0] - (FF_R(3.0) * d_om * nu[4]);
+        plan->lambda0[3] = nu[3] + (FF_R(3.0) * orbit->ecc * d_om * nu[4]);
+        for (i = 0; i < FF_STATE_DIM; ++i) {
+            plan->sf_inv_ck[i] = -gam6 * plan->lambda0[i];
+        }
+        /* state map W = C~^-1 B^-T: xi~ = Phi~(theta; theta_m) [a0_mid + W S'(theta) g] */
+        ff_th_c_inv_kernel(orbit->ecc, c_inv);
+        for (i = 0; i < FF_STATE_DIM; ++i) {
+            for (j = 0; j < FF_STATE_DIM; ++j) {
+                acc = FF_R(0.0);
+                for (k = 0; k < FF_STATE_DIM; ++k) {
+                    acc += c_inv[(i * FF_STATE_DIM) + k] * use->b_inv[(j * FF_STATE_DIM) + k];
+                }
+                plan->state_map[(i * FF_STATE_DIM) + j] = acc;
+            }
+        }
+        /* S~f in the paper basis for users: M^-T S' M^-1, M^-1 = B^-1 Phi~(theta_m; theta0)...
+           = B^-1 N; formed as (B^-1 N)^T S' (B^-1 N) */
+        ff_th_phi_kernel(orbit->ecc, sm, cm, d_om, phi_m0);
+        if (use == &cand[0]) {
+            /* B^-1 N = Phi~(theta_m; theta_m) N = Phi~(theta_m; theta0) */
+            ff_eo_paper_gramian(phi_m0, plan->s_local, plan->s_f);
+        } else {
+            /* B = I: M^-1 = N = Phi~^-1(theta_m; theta_m) Phi~(theta_m; theta0) */
+            ff_int_mat6_mul(cand[0].b, phi_m0, c_inv);
+            ff_eo_paper_gramian(c_inv, plan->s_local, plan->s_f);
+        }
+        plan->cond_estimate = use->cond;
         plan->valid_marker = FF_EO_PLAN_VALID_MARKER;
     } else if (plan != NULL) {
         ff_eo_zero_plan(plan);
         if (status == FF_ERR_ILL_CONDITIONED) {
             /* documented: the estimate that caused the refusal is kept */
-            plan->cond_estimate = cond;
+            plan->cond_estimate = use->cond;
         } else {
             /* every field zero */
         }
@@ -282,7 +645,7 @@ static FfStatus ff_eo_check_eval(const FfEoPlan *plan, ff_real theta_rad)
     return status;
 }
 
-/** T = Phi~_A (-Gamma^3 Lambda~0) / rho^3 from sin/cos theta and Omega (eq. 25). */
+/** T = Phi~_A(theta; theta_m) thrust_coef / rho^3 from sin/cos theta and Omega from theta_m (eq. 25). */
 static void ff_eo_thrust_kernel(const FfEoPlan *plan, ff_real sth, ff_real cth, ff_real om,
                                 ff_real thrust_rsw[3])
 {
@@ -321,7 +684,7 @@ FfStatus ff_eo_thrust(const FfEoPlan *plan, ff_real theta_rad, ff_real thrust_rs
     if (status == FF_OK) {
         eta = plan->orbit.eta;
         ff_int_mean_from_true(plan->orbit.ecc, eta, theta_rad, &m_p, &k, &sth, &cth);
-        om = ((m_p - plan->mean0_principal_rad) + ((k - plan->mean0_rev) * FF_TWO_PI)) /
+        om = ((m_p - plan->meanm_principal_rad) + ((k - plan->meanm_rev) * FF_TWO_PI)) /
              (eta * eta * eta);
         ff_eo_thrust_kernel(plan, sth, cth, om, thrust_rsw);
     } else if (thrust_rsw != NULL) {
@@ -338,10 +701,10 @@ FfStatus ff_eo_state(const FfEoPlan *plan, ff_real theta_rad, ff_real state_rsw[
 {
     FfStatus status = FF_OK;
     ff_real s_th[FF_MAT6_LEN];
-    ff_real c_inv[FF_MAT6_LEN];
     ff_real phi[FF_MAT6_LEN];
+    ff_real g[FF_STATE_DIM];
     ff_real tmp[FF_STATE_DIM];
-    ff_real coef[FF_STATE_DIM];
+    ff_real loc[FF_STATE_DIM];
     ff_real pseudo[FF_STATE_DIM];
     ff_real sth = FF_R(0.0);
     ff_real cth = FF_R(0.0);
@@ -349,6 +712,7 @@ FfStatus ff_eo_state(const FfEoPlan *plan, ff_real theta_rad, ff_real state_rsw[
     ff_real om;
     ff_real rho;
     ff_real gam;
+    ff_real gam3;
     ff_real esin;
     int i;
 
@@ -358,28 +722,32 @@ FfStatus ff_eo_state(const FfEoPlan *plan, ff_real theta_rad, ff_real state_rsw[
         status = ff_eo_check_eval(plan, theta_rad);
     }
     if (status == FF_OK) {
-        /* S~(theta) with the plan's nodes; at thetaf this is bit-identical to S~f */
+        /* S'(theta) with the plan's nodes; at thetaf this is bit-identical to the plan's S' */
         if (theta_rad == plan->thetaf_rad) {
             e_anom = plan->ecc_anomf_rad;
         } else {
             e_anom = ff_eo_ecc_anom(plan->orbit.ecc, plan->orbit.eta, theta_rad);
         }
-        ff_th_s_kernel(plan->orbit.ecc, plan->orbit.eta, plan->ecc_anom0_rad, e_anom,
-                       plan->nodes, s_th);
-        /* xi~ = Phi~ (a0 + C~^-1 S~(theta) S~f^-1 C~ K~) (eq. 32) */
-        ff_int_mat6_vec(s_th, plan->sf_inv_ck, tmp);
-        ff_th_c_inv_kernel(plan->orbit.ecc, c_inv);
-        ff_int_mat6_vec(c_inv, tmp, coef);
+        ff_eo_s_local_kernel(plan->orbit.ecc, plan->orbit.eta, plan->ecc_anom0_rad, e_anom,
+                             plan->ecc_anomm_rad, plan->nodes, plan->basis_m, s_th);
+        /* xi~ = Phi~(theta; theta_m) [a0_mid + W S'(theta) (-Gamma^6 mu)], W = C~^-1 B^-T
+           (eq. 32 in the plan's basis) */
+        gam = plan->orbit.gamma_s05;
+        gam3 = gam * gam * gam;
         for (i = 0; i < FF_STATE_DIM; ++i) {
-            coef[i] += plan->a0[i];
+            g[i] = -(gam3 * gam3) * plan->mu_local[i];
         }
-        om = ff_th_omega_kernel(plan->orbit.ecc, plan->orbit.eta, theta_rad, plan->theta0_rad,
+        ff_int_mat6_vec(s_th, g, tmp);
+        ff_int_mat6_vec(plan->state_map, tmp, loc);
+        for (i = 0; i < FF_STATE_DIM; ++i) {
+            loc[i] += plan->a0_mid[i];
+        }
+        om = ff_th_omega_kernel(plan->orbit.ecc, plan->orbit.eta, theta_rad, plan->theta_m_rad,
                                 &sth, &cth);
         ff_th_phi_kernel(plan->orbit.ecc, sth, cth, om, phi);
-        ff_int_mat6_vec(phi, coef, pseudo);
+        ff_int_mat6_vec(phi, loc, pseudo);
         /* eq. (6) / errata of eq. (32): v = (e sin th/Gamma) r~ + (rho/Gamma) r~' */
         rho = FF_R(1.0) + (plan->orbit.ecc * cth);
-        gam = plan->orbit.gamma_s05;
         esin = plan->orbit.ecc * sth;
         for (i = 0; i < 3; ++i) {
             state_rsw[i] = (gam / rho) * pseudo[i];
@@ -399,7 +767,8 @@ FfStatus ff_eo_delta_v(const FfEoPlan *plan, int nodes, ff_real *delta_v_m_s)
     ff_real e0;
     ff_real h;
     ff_real half_h;
-    ff_real sin_e0;
+    ff_real sin_em;
+    ff_real d0m;
     ff_real one_m_e2;
     ff_real gam2;
     ff_real total = FF_R(0.0);
@@ -440,7 +809,9 @@ FfStatus ff_eo_delta_v(const FfEoPlan *plan, int nodes, ff_real *delta_v_m_s)
         one_m_e2 = (FF_R(1.0) - ecc) * (FF_R(1.0) + ecc);
         gam2 = plan->orbit.gamma_s05 * plan->orbit.gamma_s05;
         e0 = plan->ecc_anom0_rad;
-        sin_e0 = FF_SIN(e0);
+        /* Omega from theta_m, as the plan's thrust_coef */
+        sin_em = FF_SIN(plan->ecc_anomm_rad);
+        d0m = e0 - plan->ecc_anomm_rad;
         panels = ff_int_panels(nodes, plan->ecc_anomf_rad - e0);
         h = (plan->ecc_anomf_rad - e0) / (ff_real)panels;
         half_h = FF_R(0.5) * h;
@@ -455,7 +826,7 @@ FfStatus ff_eo_delta_v(const FfEoPlan *plan, int nodes, ff_real *delta_v_m_s)
                 rho = one_m_e2 / q;
                 cth = (ce - ecc) / q;
                 sth = (eta * se) / q;
-                om = (d_e - (ecc * (se - sin_e0))) / (eta * eta * eta);
+                om = ((d0m + d_e) - (ecc * (se - sin_em))) / (eta * eta * eta);
                 ff_eo_thrust_kernel(plan, sth, cth, om, t);
                 /* |T| dt = |T| Gamma^2/rho^2 dtheta, dtheta = eta/q dE */
                 part += wg * FF_SQRT((t[0] * t[0]) + (t[1] * t[1]) + (t[2] * t[2])) *

@@ -21,48 +21,101 @@
 extern "C" {
 #endif
 
+/** FfEoPlan::basis_kind: columns Phi~_A(theta; theta0) Phi~^-1(theta_m; theta0), the STM from theta_m. */
+#define FF_EO_BASIS_MIDPOINT_STM (0)
+/** FfEoPlan::basis_kind: columns Phi~_A(theta; theta_m), the paper's basis with Omega from theta_m. */
+#define FF_EO_BASIS_MIDPOINT_ELEMENTS (1)
+/**
+ * The STM basis is kept without trying the other when its equilibrated S' has a
+ * condition estimate <= this (every arc under ~1 rad at e <= 0.9); above it the
+ * element basis is also solved and the better conditioned of the two is used
+ * (docs/quadrature.md, "Conditioning": the STM basis wins on short arcs, the
+ * element basis on arcs of a revolution or more).
+ */
+#define FF_EO_STM_BASIS_COND_OK (1.0e3)
+
+/**
+ * Shortest arc ff_eo_plan() accepts [rad]. The local basis keeps S' well
+ * conditioned however short the arc (cond_estimate -> 1), but its slope columns
+ * (~ theta - theta_m) are formed from O(1) quantities, so they carry a relative
+ * rounding of about eps / span that cond_estimate cannot see: 2e-10 at this limit
+ * in double (1e-5 in float). Shorter arcs are refused with ::FF_ERR_SPAN_RANGE.
+ */
+#if FF_REAL_IS_FLOAT
+#define FF_EO_MIN_SPAN_RAD (1.0e-2)
+#else
+#define FF_EO_MIN_SPAN_RAD (1.0e-6)
+#endif
+
 /** Value of FfEoPlan::valid_marker for a plan made by ff_eo_plan(). */
 #define FF_EO_PLAN_VALID_MARKER (0x0FFE0A11u)
 
 /**
  * @brief An energy-optimal plan. Filled only by ff_eo_plan(); read its fields
  *        freely, never write them.
+ *
+ * Two bases appear. The PAPER basis (Omega measured from theta0, Phi~(theta;
+ * theta0) of eq. 16) gives lambda0, k, s_f, a0, sf_inv_ck, comparable with the
+ * paper's printed numbers. The LOCAL basis is the one the plan is solved in:
+ * Phi~_A(theta; theta0) M with M = Phi~^-1(theta_m; theta0), theta_m the arc
+ * midpoint, i.e. the upper half of the state transition matrix from theta_m,
+ * computed as Phi~_A(theta; theta_m) basis_m (Omega from theta_m, same matrix).
+ * Over a short arc its columns behave like [1, theta - theta_m] per axis, so
+ * its Gramian s_local is well conditioned after diagonal equilibration where
+ * S~f is not (docs/quadrature.md, "Conditioning"). Lambda~0 = M mu_local.
  */
 typedef struct {
     FfOrbit orbit;                  /**< reference orbit (copy) */
-    ff_real theta0_rad;             /**< start true anomaly [rad], origin of Omega */
+    ff_real theta0_rad;             /**< start true anomaly [rad], origin of Omega (paper basis) */
     ff_real thetaf_rad;             /**< end true anomaly [rad] */
-    int nodes;                      /**< quadrature nodes used for S~f */
+    int nodes;                      /**< quadrature nodes per revolution of E used for S' */
     ff_real xi0_rsw[FF_STATE_DIM];  /**< initial RSW state [m, m/s] */
     ff_real xif_rsw[FF_STATE_DIM];  /**< target RSW state [m, m/s] */
-    ff_real k[FF_STATE_DIM];        /**< K~ = Phi~f^-1 xi~f - Phi~0^-1 xi~0 (eq. 30) */
-    ff_real s_f[FF_MAT6_LEN];       /**< S~f = S~(thetaf) (eq. 29), row-major */
-    ff_real lambda0[FF_STATE_DIM];  /**< Lambda~0 = -S~f^-1 C~ K~ / Gamma^6 (eq. 28) */
-    ff_real a0[FF_STATE_DIM];       /**< Phi~0^-1 xi~0 (homogeneous part of eq. 32) */
+    ff_real k[FF_STATE_DIM];        /**< K~ = Phi~f^-1 xi~f - Phi~0^-1 xi~0 (eq. 30), paper basis */
+    ff_real s_f[FF_MAT6_LEN];       /**< S~f = S~(thetaf) (eq. 29) in the paper basis, row-major,
+                                         formed as M^-T S' M^-1 (not used by the solve) */
+    ff_real lambda0[FF_STATE_DIM];  /**< Lambda~0 = -S~f^-1 C~ K~ / Gamma^6 (eq. 28) = M mu_local */
+    ff_real a0[FF_STATE_DIM];       /**< Phi~0^-1 xi~0 (homogeneous part of eq. 32), paper basis */
     ff_real cost_j;                 /**< J [m^2/s^4] (eq. 31) */
-    ff_real cond_estimate;          /**< 1-norm condition estimate of the (equilibrated) S~f solve */
+    ff_real cond_estimate;          /**< 1-norm condition estimate of the equilibrated S' solve */
     ff_real sf_inv_ck[FF_STATE_DIM];   /**< S~f^-1 C~ K~ = -Gamma^6 Lambda~0 (bracket of eq. 32) */
-    ff_real thrust_coef[FF_STATE_DIM]; /**< -Gamma^3 Lambda~0 [s^(3/2)]: T = Phi~_A thrust_coef / rho^3 (eq. 25) */
+    ff_real thrust_coef[FF_STATE_DIM]; /**< -Gamma^3 basis_m mu_local [s^(3/2)]:
+                                            T = Phi~_A(theta; theta_m) thrust_coef / rho^3 (eq. 25,
+                                            Omega from theta_m) */
     ff_real ecc_anom0_rad;          /**< unwrapped eccentric anomaly at theta0 [rad] */
     ff_real ecc_anomf_rad;          /**< unwrapped eccentric anomaly at thetaf [rad] */
     ff_real mean0_principal_rad;    /**< M(theta0) = mean0_principal_rad + 2 pi mean0_rev [rad] */
     ff_real mean0_rev;              /**< revolution index of M(theta0) (integer-valued) */
+    ff_real theta_m_rad;            /**< arc midpoint (theta0 + thetaf)/2 [rad], origin of the local basis */
+    ff_real ecc_anomm_rad;          /**< unwrapped eccentric anomaly at theta_m [rad] */
+    ff_real meanm_principal_rad;    /**< M(theta_m) = meanm_principal_rad + 2 pi meanm_rev [rad] */
+    ff_real meanm_rev;              /**< revolution index of M(theta_m) (integer-valued) */
+    int basis_kind;                 /**< FF_EO_BASIS_MIDPOINT_STM or FF_EO_BASIS_MIDPOINT_ELEMENTS */
+    ff_real basis_m[FF_MAT6_LEN];   /**< B: the solve's columns are Phi~_A(theta; theta_m) B (Omega
+                                         from theta_m); Phi~^-1(theta_m; theta_m) or the identity */
+    ff_real s_local[FF_MAT6_LEN];   /**< S' = M^T S~f M = integral of (Phi~_A M)^T (Phi~_A M) / rho^6,
+                                         M = N^-1 B = Phi~^-1(theta_m; theta0) for the STM basis */
+    ff_real mu_local[FF_STATE_DIM]; /**< mu = -S'^-1 M^T C~ K~ / Gamma^6, Lambda~0 = M mu */
+    ff_real a0_mid[FF_STATE_DIM];   /**< Phi~^-1(theta0; theta_m) xi~0 (a0 with Omega from theta_m) */
+    ff_real state_map[FF_MAT6_LEN]; /**< W = C~^-1 B^-T: xi~ = Phi~(theta; theta_m) [a0_mid - Gamma^6 W S'(theta) mu] */
     unsigned int valid_marker;      /**< FF_EO_PLAN_VALID_MARKER once planned */
 } FfEoPlan;
 
 /** Caller-owned scratch for ff_eo_plan() (sized for the 6x6 solve only). */
 typedef struct {
-    ff_real lu[FF_MAT6_LEN];        /**< LU factors of the equilibrated S~f */
+    ff_real lu[FF_MAT6_LEN];        /**< LU factors of the equilibrated S' */
     ff_real tmp[FF_STATE_DIM];      /**< scratch vector */
     ff_real tmp2[FF_STATE_DIM];     /**< scratch vector */
     int perm[FF_STATE_DIM];         /**< row permutation */
 } FfEoWork;
 
 /**
- * @brief Compute the energy-optimal plan (K~, S~f, Lambda~0, J).
+ * @brief Compute the energy-optimal plan (K~, S~f, Lambda~0, J; eqs. 28-31),
+ *        solved in the local basis of the arc midpoint.
  * @param[in]  orbit      initialised orbit
  * @param[in]  theta0_rad start true anomaly [rad] (unwrapped)
- * @param[in]  thetaf_rad end true anomaly [rad], > theta0, span <= FF_MAX_SPAN_REV revolutions
+ * @param[in]  thetaf_rad end true anomaly [rad], > theta0, span in
+ *                        [FF_EO_MIN_SPAN_RAD, FF_MAX_SPAN_REV revolutions]
  * @param[in]  xi0_rsw    initial RSW state [m, m/s]
  * @param[in]  xif_rsw    target RSW state [m, m/s]
  * @param[in]  nodes      quadrature nodes per revolution of eccentric anomaly (see
@@ -70,22 +123,42 @@ typedef struct {
  *                        for every span up to FF_MAX_SPAN_REV revolutions
  * @param[out] plan       zeroed (valid_marker 0) on error; with ::FF_ERR_ILL_CONDITIONED
  *                        the refused condition estimate is kept in cond_estimate
- *
- * S~f is solved as D^-1/2 S~f D^-1/2 (D = diag S~f) by ff_lu_solve(); cond_estimate
- * is the 1-norm condition estimate of that equilibrated matrix. Relative errors of
- * J, Lambda~0 and T are bounded by about cond_estimate * machine epsilon (round-off
- * of S~f), which dominates the quadrature error for very short arcs at high e.
  * @param[in,out] work    scratch
+ *
+ * Basis choice: the STM basis of the midpoint (FF_EO_BASIS_MIDPOINT_STM) is solved
+ * first and kept when its cond_estimate <= FF_EO_STM_BASIS_COND_OK; otherwise (arcs
+ * of about a revolution or more) the element basis with Omega from theta_m is also
+ * solved (a second quadrature) and the better conditioned one kept. In both,
+ * M = N^-1 B with N the constant shift of the Omega origin from theta0 to theta_m
+ * (for the STM basis M = Phi~^-1(theta_m; theta0) exactly).
+ *
+ * With M = Phi~^-1(theta_m; theta0) (closed form C~^-1 Psi~^T, no inversion),
+ * theta_m = (theta0 + thetaf)/2: S' = M^T S~f M is integrated directly (Phi~_A M at
+ * every Gauss-Legendre node), S' mu = -M^T C~ K~ / Gamma^6 is solved as
+ * D^-1/2 S' D^-1/2 (D = diag S') by ff_lu_solve(), Lambda~0 = M mu and
+ * J = (M^T C~ K~)^T S'^-1 (M^T C~ K~) / (2 Gamma^6). M^T C~ K~ is formed as
+ * G^-1 K' with K' = M^-1 K~ (both boundary states carried to theta_m by the STM)
+ * and G = Phi~ C~^-1 Phi~^T, a constant integer matrix (independent of theta and e).
+ * cond_estimate is the 1-norm condition estimate of the equilibrated S'; the plan
+ * is refused with ::FF_ERR_ILL_CONDITIONED when it exceeds FF_COND_MAX (as
+ * ff_linsolve()). Relative errors of J, Lambda~0 and T are bounded by about
+ * cond_estimate * machine epsilon plus the rounding of the local basis itself
+ * (about eps / span in rad): measured against 40-digit mpmath, J to <= 7e-14 and
+ * T to <= 7e-13 of max|T| on 0.05-0.2 rad arcs at e = 0.9 (docs/quadrature.md).
  * @return ::FF_OK; ::FF_ERR_NULL_POINTER; ::FF_ERR_NOT_INITIALISED; ::FF_ERR_NOT_FINITE;
- *         ::FF_ERR_ANGLE_ORDER; ::FF_ERR_SPAN_RANGE; ::FF_ERR_NODES_RANGE; ::FF_ERR_OUT_OF_RANGE;
- *         ::FF_ERR_SINGULAR or ::FF_ERR_ILL_CONDITIONED when S~f cannot be trusted.
+ *         ::FF_ERR_ANGLE_ORDER; ::FF_ERR_SPAN_RANGE (span too long or below FF_EO_MIN_SPAN_RAD);
+ *         ::FF_ERR_NODES_RANGE; ::FF_ERR_OUT_OF_RANGE; ::FF_ERR_SINGULAR or
+ *         ::FF_ERR_ILL_CONDITIONED when S' cannot be trusted in either basis (a guard:
+ *         no input of the test suite reaches it since the local basis).
  */
 FfStatus ff_eo_plan(const FfOrbit *orbit, ff_real theta0_rad, ff_real thetaf_rad,
                     const ff_real xi0_rsw[FF_STATE_DIM], const ff_real xif_rsw[FF_STATE_DIM],
                     int nodes, FfEoPlan *plan, FfEoWork *work);
 
 /**
- * @brief Optimal thrust acceleration T(theta) (eq. 25), RSW [m/s^2].
+ * @brief Optimal thrust acceleration T(theta) (eq. 25), RSW [m/s^2]:
+ *        T = -(Gamma^3/rho^3) Phi~_A(theta) Lambda~0, evaluated in the local basis as
+ *        Phi~_A(theta; theta_m) thrust_coef / rho^3 (Omega from theta_m).
  * @param[in]  theta_rad in [theta0, thetaf]
  * @param[out] thrust_rsw 3 components; zeroed on error
  * @return ::FF_OK; ::FF_ERR_NULL_POINTER; ::FF_ERR_NOT_INITIALISED; ::FF_ERR_NOT_FINITE;
@@ -94,9 +167,12 @@ FfStatus ff_eo_plan(const FfOrbit *orbit, ff_real theta0_rad, ff_real thetaf_rad
 FfStatus ff_eo_thrust(const FfEoPlan *plan, ff_real theta_rad, ff_real thrust_rsw[3]);
 
 /**
- * @brief Planned state xi(theta) (eq. 32), RSW [m, m/s]; integrates S~(theta)
- *        with the plan's node count (per revolution of E, so the cost is at most
- *        that of the plan's S~f and bit-identical to it at thetaf).
+ * @brief Planned state xi(theta) (eq. 32), RSW [m, m/s], in the local basis:
+ *        xi~(theta) = Phi~(theta; theta_m) basis_m [b0 - Gamma^6 G S'(theta) mu]
+ *        (equal to eq. 32 since Phi~(theta; theta0) = Phi~(theta; theta_m) basis_m M^-1,
+ *        M^-1 a0 = b0, M^-1 C~^-1 M^-T = G). Integrates S'(theta) with the plan's node
+ *        count (per revolution of E, so the cost is at most that of the plan's S' and
+ *        bit-identical to it at thetaf).
  * @param[out] state_rsw zeroed on error
  * @return as ff_eo_thrust().
  */
