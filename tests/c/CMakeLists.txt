@@ -13,6 +13,17 @@ if(FF_TEST_WITH_LAPACKE)
   endif()
 endif()
 
+# Cross-build plumbing: a toolchain file may name a source file to be built as a shared
+# library and preloaded into every test program under its qemu-user emulator
+# (toolchains/powerpc-linux-gnu.cmake does, for QEMU 7.2's mffs* gap: docs/targets.md).
+set(FF_TEST_ENVIRONMENT "")
+if(FF_QEMU_PRELOAD_SOURCE)
+  add_library(ff_qemu_preload SHARED "${FF_QEMU_PRELOAD_SOURCE}")
+  set_target_properties(ff_qemu_preload PROPERTIES C_EXTENSIONS ON)
+  target_compile_options(ff_qemu_preload PRIVATE ${FF_WARNINGS})
+  set(FF_TEST_ENVIRONMENT "QEMU_SET_ENV=LD_PRELOAD=$<TARGET_FILE:ff_qemu_preload>")
+endif()
+
 file(GLOB FF_TEST_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/test_*.c")
 foreach(_src ${FF_TEST_SOURCES})
   get_filename_component(_name ${_src} NAME_WE)
@@ -22,6 +33,9 @@ foreach(_src ${FF_TEST_SOURCES})
                                               "${PROJECT_SOURCE_DIR}/c/src")
   target_compile_options(${_name} PRIVATE ${FF_WARNINGS})
   add_test(NAME ${_name} COMMAND ${_name})
+  if(FF_TEST_ENVIRONMENT)
+    set_tests_properties(${_name} PROPERTIES ENVIRONMENT "${FF_TEST_ENVIRONMENT}")
+  endif()
 endforeach()
 
 if(FF_TEST_WITH_LAPACKE AND TARGET test_linsolve)
