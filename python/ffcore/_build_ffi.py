@@ -105,6 +105,8 @@ CDEF = r"""
 #define FF_MAX_NODES ...
 #define FF_DEFAULT_NODES ...
 #define FF_MAX_SPAN_REV ...
+#define FF_MAX_SPACECRAFT ...
+#define FF_MAX_STEPS ...
 
 /* ff_types.h */
 typedef float... ff_real;
@@ -126,6 +128,10 @@ typedef enum {
     FF_ERR_NOT_INITIALISED,
     FF_ERR_OUT_OF_RANGE,
     FF_ERR_BAD_MODE,
+    FF_ERR_SPACECRAFT_RANGE,
+    FF_ERR_STEPS_RANGE,
+    FF_ERR_MASS_RANGE,
+    FF_ERR_BUFFER_SIZE,
     FF_STATUS_COUNT,
     ...
 } FfStatus;
@@ -221,6 +227,90 @@ typedef enum {
 } FfClampMode;
 FfStatus ff_clamp_thrust(FfClampMode mode, const ff_real *u_in, ff_real u_min, ff_real u_max,
                          ff_real *u_out, int *clamped);
+
+/* ff_lvlh.h (frame LVLH_D = the GTO paper's; _dt / _dth velocities) */
+#define FF_LVLHD_X ...
+#define FF_LVLHD_XP ...
+#define FF_LVLHD_Z ...
+#define FF_LVLHD_ZP ...
+#define FF_LVLHD_Y ...
+#define FF_LVLHD_YP ...
+#define FF_LVLH_XZ_DIM ...
+#define FF_LVLH_Y_DIM ...
+#define FF_MAT4_LEN ...
+#define FF_MAT2_LEN ...
+FfStatus ff_lvlh_input_scale(const FfOrbit *orbit, ff_real theta_rad, ff_real *scale_s2);
+FfStatus ff_lvlh_a_blocks(ff_real ecc, ff_real theta_rad, ff_real *a_xz, ff_real *a_y);
+FfStatus ff_lvlh_a_matrix(ff_real ecc, ff_real theta_rad, ff_real *a);
+FfStatus ff_lvlh_stm(const FfOrbit *orbit, ff_real theta_rad, ff_real theta0_rad, ff_real *stm);
+FfStatus ff_lvlh_vec_from_rsw(const ff_real *v_rsw, ff_real *v_lvlhd_xyz);
+FfStatus ff_lvlh_vec_to_rsw(const ff_real *v_lvlhd_xyz, ff_real *v_rsw);
+FfStatus ff_lvlh_state_from_rsw_dt(const FfOrbit *orbit, ff_real theta_rad,
+                                   const ff_real *state_rsw_dt, ff_real *state_lvlhd_dth);
+FfStatus ff_lvlh_state_to_rsw_dt(const FfOrbit *orbit, ff_real theta_rad,
+                                 const ff_real *state_lvlhd_dth, ff_real *state_rsw_dt);
+FfStatus ff_lvlh_state_dt_to_dth(const FfOrbit *orbit, ff_real theta_rad,
+                                 const ff_real *state_lvlhd_dt, ff_real *state_lvlhd_dth);
+FfStatus ff_lvlh_state_dth_to_dt(const FfOrbit *orbit, ff_real theta_rad,
+                                 const ff_real *state_lvlhd_dth, ff_real *state_lvlhd_dt);
+
+/* ff_pontryagin.h */
+#define FF_PMP_MIN_STEPS ...
+#define FF_PMP_DEFAULT_STEPS ...
+#define FF_PMP_GL_NODES ...
+#define FF_PMP_TRAJ_MAX_LEN ...
+#define FF_PMP_CONTROL_MAX_LEN ...
+#define FF_PMP_PLAN_VALID_MARKER ...
+typedef enum {
+    FF_PMP_EXACT,
+    FF_PMP_EULER,
+    ...
+} FfPmpDiscretization;
+typedef struct {
+    int num_spacecraft;
+    int steps;
+    FfPmpDiscretization discretization;
+    ff_real theta1_rad;
+    ff_real theta2_rad;
+    ff_real initial_lvlhd_dth[...];
+    ff_real target_lvlhd_dth[...];
+    ff_real mass_kg[...];
+    ff_real u_min_n;
+    ff_real u_max_n;
+    ...;
+} FfPmpProblem;
+typedef struct {
+    ff_real *traj_lvlhd_dth;
+    int traj_capacity;
+    ff_real *u_lvlhd_mps2;
+    int u_capacity;
+    ff_real *u_clamped_lvlhd_mps2;
+    int u_clamped_capacity;
+    ...;
+} FfPmpOutputs;
+typedef struct {
+    int num_spacecraft;
+    int steps;
+    FfPmpDiscretization discretization;
+    ff_real theta1_rad;
+    ff_real theta2_rad;
+    ff_real dtheta_rad;
+    ff_real lambda0[...];
+    ff_real cost_energy;
+    ff_real miss_pos_m;
+    ff_real miss_vel_m_rad;
+    ff_real cond_xz;
+    ff_real cond_y;
+    ff_real max_accel_mps2;
+    ff_real clamped_fraction;
+    int clamped_count;
+    unsigned int valid_marker;
+    ...;
+} FfPmpPlan;
+typedef struct { ...; } FfPmpWork;
+FfStatus ff_pmp_problem_init(FfPmpProblem *problem);
+FfStatus ff_pmp_plan(const FfOrbit *orbit, const FfPmpProblem *problem, FfPmpWork *work,
+                     FfPmpPlan *plan, FfPmpOutputs *outputs);
 
 /* ffcore.h */
 #define FFCORE_VERSION_MAJOR ...

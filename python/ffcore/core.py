@@ -36,9 +36,14 @@ __all__ = [
     "EccentricityRangeError", "GravParameterRangeError", "AngleOrderError", "SpanRangeError",
     "NodesRangeError", "DimensionRangeError", "SingularMatrixError", "IllConditionedError",
     "NoConvergenceError", "ThrustLimitsError", "NotInitialisedError", "OutOfRangeError",
-    "BadModeError", "error_for_status", "check_status", "status_message",
+    "BadModeError", "SpacecraftRangeError", "StepsRangeError", "MassRangeError", "BufferSizeError",
+    "error_for_status", "check_status", "status_message",
     "Orbit", "phi", "psi", "phi_inverse", "stm", "c_matrix", "c_inverse", "s_matrix",
     "physical_to_pseudo", "pseudo_to_physical", "linsolve", "clamp_thrust", "Plan", "plan",
+    "MAX_SPACECRAFT", "MAX_STEPS", "PMP_MIN_STEPS", "PMP_DEFAULT_STEPS",
+    "lvlh_input_scale", "lvlh_a_blocks", "lvlh_a_matrix", "lvlh_stm", "rsw_to_lvlh_vector",
+    "lvlh_to_rsw_vector", "rsw_dt_to_lvlh_dtheta", "lvlh_dtheta_to_rsw_dt", "lvlh_dt_to_dtheta",
+    "lvlh_dtheta_to_dt", "lvlh_xyz_to_paper_order", "lvlh_paper_order_to_xyz", "PmpPlan", "pmp_plan",
 ]
 
 Scalar = Union[float, int, np.floating, np.integer]
@@ -185,31 +190,71 @@ class BadModeError(FfcoreError):
     status_name = "FF_ERR_BAD_MODE"
 
 
+class SpacecraftRangeError(FfcoreError):
+    """FF_ERR_SPACECRAFT_RANGE: spacecraft count outside [1, MAX_SPACECRAFT]."""
+    status_name = "FF_ERR_SPACECRAFT_RANGE"
+
+
+class StepsRangeError(FfcoreError):
+    """FF_ERR_STEPS_RANGE: step count outside [PMP_MIN_STEPS, MAX_STEPS]."""
+    status_name = "FF_ERR_STEPS_RANGE"
+
+
+class MassRangeError(FfcoreError):
+    """FF_ERR_MASS_RANGE: a spacecraft mass is not > 0."""
+    status_name = "FF_ERR_MASS_RANGE"
+
+
+class BufferSizeError(FfcoreError):
+    """FF_ERR_BUFFER_SIZE: a caller buffer is smaller than the output it must hold
+    (a binding bug if seen from the typed layer, which sizes every buffer)."""
+    status_name = "FF_ERR_BUFFER_SIZE"
+
+
 _ERROR_CLASSES: Tuple[Type[FfcoreError], ...] = (
     NullPointerError, NotFiniteError, SemiMajorAxisRangeError, EccentricityRangeError,
     GravParameterRangeError, AngleOrderError, SpanRangeError, NodesRangeError,
     DimensionRangeError, SingularMatrixError, IllConditionedError, NoConvergenceError,
     ThrustLimitsError, NotInitialisedError, OutOfRangeError, BadModeError,
+    SpacecraftRangeError, StepsRangeError, MassRangeError, BufferSizeError,
 )
-#: C status value -> exception class (values come from the compiled header).
+#: C status value -> exception class (values come from the compiled header). A
+#: class whose status the compiled cdef does not declare is left out rather than
+#: breaking the import, and a status value without a class here (one appended to
+#: the C enum after this binding was written) raises the base FfcoreError with
+#: the C message: see :func:`error_for_status`.
 _CLASS_BY_CODE: Dict[int, Type[FfcoreError]] = {
     int(getattr(lib, cls.status_name)): cls for cls in _ERROR_CLASSES
+    if hasattr(lib, cls.status_name)
 }
 
 
 def status_message(code: int) -> str:
     """C message of status ``code`` (``"unknown status"`` for a value outside the enum)."""
+    try:
+        value = int(code)
+    except (TypeError, ValueError):
+        return "unknown status"
     out = ffi.new("const char **")
     # The only non-OK outcome with a valid pointer is FF_ERR_BAD_MODE for an
-    # unknown code, and the message is set then too.
-    lib.ff_status_message(int(code), out)
+    # unknown code, and the message is set then too. A value the enum type
+    # cannot hold (the compiler may make it unsigned) is not a status either.
+    try:
+        lib.ff_status_message(value, out)
+    except OverflowError:
+        return "unknown status"
     if out[0] == ffi.NULL:
         return "unknown status"
     return ffi.string(out[0]).decode("ascii", "replace")
 
 
 def error_for_status(code: int, detail: Optional[str] = None) -> FfcoreError:
-    """Exception instance for a non-OK C status (base class for a code this binding does not know)."""
+    """Exception instance for a non-OK C status.
+
+    A status this binding has no class for (for example one appended to the C
+    enum after the binding was written) gives the base :class:`FfcoreError`
+    carrying the code and the C message, never a crash.
+    """
     cls = _CLASS_BY_CODE.get(int(code), FfcoreError)
     return cls(int(code), status_message(code), detail)
 
@@ -676,3 +721,287 @@ def plan(orbit: Orbit, theta0: Scalar, thetaf: Scalar, initial: npt.ArrayLike,
     check_status(lib.ff_eo_plan(c, th0, thf, x0, xf, n_nodes, cplan, work),
                  "theta0=%r rad, thetaf=%r rad, nodes=%d" % (th0, thf, n_nodes))
     return Plan(orbit, cplan)
+
+
+# ---------------------------------------------------------------------------
+# LVLH_D model and conversions (Dumitriu, Lima & Udrea 2005, eqs. 2-5)
+# ---------------------------------------------------------------------------
+# Frame names used below: "rsw" (x radial, y along-track, z angular momentum)
+# and "lvlh" = the C side's LVLH_D, the GTO paper's frame (x along-track,
+# y = -angular momentum, z nadir). LVLH_D *states* are in the paper's order
+# [x, x', z, z', y, y'] (ff_lvlh.h), RSW states in [x, y, z, vx, vy, vz].
+# Velocity kinds: "dt" (m/s, time derivative in the rotating frame) or
+# "dtheta" (m/rad, derivative with respect to the chief's true anomaly).
+
+#: Largest spacecraft count of one Pontryagin plan (FF_MAX_SPACECRAFT).
+MAX_SPACECRAFT: int = int(lib.FF_MAX_SPACECRAFT)
+#: Largest step count of one Pontryagin plan (FF_MAX_STEPS).
+MAX_STEPS: int = int(lib.FF_MAX_STEPS)
+#: Smallest step count of one Pontryagin plan (FF_PMP_MIN_STEPS).
+PMP_MIN_STEPS: int = int(lib.FF_PMP_MIN_STEPS)
+#: Default step count of a Pontryagin plan (FF_PMP_DEFAULT_STEPS).
+PMP_DEFAULT_STEPS: int = int(lib.FF_PMP_DEFAULT_STEPS)
+
+_DISCRETIZATIONS = {"exact": "FF_PMP_EXACT", "euler": "FF_PMP_EULER"}
+
+
+def lvlh_input_scale(orbit: Orbit, theta_rad: Scalar) -> float:
+    """1/theta_dot^2 = (1-e^2)^3 / ((1 + e cos theta)^4 n^2) [s^2], the input scale of eqs. (2)-(3)."""
+    c = _orbit_c(orbit)
+    th = _scalar(theta_rad, "theta_rad")
+    out = ffi.new("double *")
+    check_status(lib.ff_lvlh_input_scale(c, th, out), "theta=%r rad" % th)
+    return float(out[0])
+
+
+def lvlh_a_blocks(ecc: Scalar, theta_rad: Scalar) -> Tuple[np.ndarray, np.ndarray]:
+    """(A_xz (4, 4) of eq. 4, A_y (2, 2) of eq. 5 with the errata), LVLH_D, d/dtheta velocities."""
+    e, th = _scalar(ecc, "ecc"), _scalar(theta_rad, "theta_rad")
+    a_xz, bxz = _array_out((4, 4))
+    a_y, by = _array_out((2, 2))
+    check_status(lib.ff_lvlh_a_blocks(e, th, bxz, by), "e=%r, theta=%r rad" % (e, th))
+    return a_xz, a_y
+
+
+def lvlh_a_matrix(ecc: Scalar, theta_rad: Scalar) -> np.ndarray:
+    """A(theta) (6, 6) of one spacecraft, LVLH_D, state order [x, x', z, z', y, y'] (eqs. 2-5)."""
+    e, th = _scalar(ecc, "ecc"), _scalar(theta_rad, "theta_rad")
+    out, buf = _array_out((_N6, _N6))
+    check_status(lib.ff_lvlh_a_matrix(e, th, buf), "e=%r, theta=%r rad" % (e, th))
+    return out
+
+
+def lvlh_stm(orbit: Orbit, theta_rad: Scalar, theta0_rad: Scalar) -> np.ndarray:
+    """Closed-form transition Phi_D(theta; theta0) (6, 6) of the LVLH_D d/dtheta state (paper order)."""
+    return _orbit_matrix(lib.ff_lvlh_stm, orbit, theta_rad, theta0_rad)
+
+
+def _batched(cfun, x: npt.ArrayLike, width: int, name: str, detail: str) -> np.ndarray:
+    """Apply a C map of one ``width``-vector to (width,) or (..., width) input."""
+    arr = np.ascontiguousarray(x, dtype=np.float64)
+    if arr.ndim == 0 or arr.shape[-1] != width:
+        raise ValueError("%s must have shape (%d,) or (..., %d), got %s" % (name, width, width, arr.shape))
+    flat = arr.reshape(-1, width)
+    out = np.zeros_like(flat)
+    ibuf = ffi.from_buffer("double[]", flat)
+    obuf = ffi.from_buffer("double[]", out, require_writable=True)
+    for i in range(flat.shape[0]):
+        check_status(cfun(ibuf + i * width, obuf + i * width), detail)
+    return out.reshape(arr.shape)
+
+
+def rsw_to_lvlh_vector(v_rsw: npt.ArrayLike) -> np.ndarray:
+    """3-vector(s) RSW -> LVLH_D components (any unit): (x_D, y_D, z_D) = (y_R, -z_R, -x_R).
+
+    ``v_rsw`` (3,) or (..., 3); same shape out.
+    """
+    return _batched(lib.ff_lvlh_vec_from_rsw, v_rsw, 3, "v_rsw", "rsw -> lvlh vector")
+
+
+def lvlh_to_rsw_vector(v_lvlh: npt.ArrayLike) -> np.ndarray:
+    """3-vector(s) LVLH_D -> RSW components (any unit): (x_R, y_R, z_R) = (-z_D, x_D, -y_D)."""
+    return _batched(lib.ff_lvlh_vec_to_rsw, v_lvlh, 3, "v_lvlh", "lvlh -> rsw vector")
+
+
+def _state_map(cfun, orbit: Orbit, theta_rad: Scalar, x: npt.ArrayLike, name: str) -> np.ndarray:
+    c = _orbit_c(orbit)
+    th = _scalar(theta_rad, "theta_rad")
+    return _batched(lambda i, o: cfun(c, th, i, o), x, _N6, name, "theta=%r rad" % th)
+
+
+def rsw_dt_to_lvlh_dtheta(orbit: Orbit, theta_rad: Scalar, state_rsw_dt: npt.ArrayLike) -> np.ndarray:
+    """RSW state(s) [x, y, z, vx, vy, vz] (m, m/s, d/dt) at the chief's true anomaly theta ->
+    LVLH_D state(s) [x, x', z, z', y, y'] (m, m/rad, d/dtheta). (6,) or (N, 6)."""
+    return _state_map(lib.ff_lvlh_state_from_rsw_dt, orbit, theta_rad, state_rsw_dt, "state_rsw_dt")
+
+
+def lvlh_dtheta_to_rsw_dt(orbit: Orbit, theta_rad: Scalar, state_lvlh_dtheta: npt.ArrayLike) -> np.ndarray:
+    """Inverse of :func:`rsw_dt_to_lvlh_dtheta`: LVLH_D [x, x', z, z', y, y'] (d/dtheta) -> RSW
+    [x, y, z, vx, vy, vz] (d/dt)."""
+    return _state_map(lib.ff_lvlh_state_to_rsw_dt, orbit, theta_rad, state_lvlh_dtheta, "state_lvlh_dtheta")
+
+
+def lvlh_dt_to_dtheta(orbit: Orbit, theta_rad: Scalar, state_lvlh_dt: npt.ArrayLike) -> np.ndarray:
+    """LVLH_D state(s) in paper order with d/dt velocities (m/s, Table 1's kind) -> d/dtheta
+    velocities (m/rad): v' = v / theta_dot. (6,) or (N, 6)."""
+    return _state_map(lib.ff_lvlh_state_dt_to_dth, orbit, theta_rad, state_lvlh_dt, "state_lvlh_dt")
+
+
+def lvlh_dtheta_to_dt(orbit: Orbit, theta_rad: Scalar, state_lvlh_dtheta: npt.ArrayLike) -> np.ndarray:
+    """LVLH_D state(s) in paper order, d/dtheta velocities -> d/dt velocities: v = theta_dot v'."""
+    return _state_map(lib.ff_lvlh_state_dth_to_dt, orbit, theta_rad, state_lvlh_dtheta, "state_lvlh_dtheta")
+
+
+def lvlh_xyz_to_paper_order(state_xyz: npt.ArrayLike) -> np.ndarray:
+    """[x, y, z, vx, vy, vz] -> the paper's (and the C side's) order [x, x', z, z', y, y']."""
+    s = np.asarray(state_xyz, dtype=np.float64)
+    return s[..., [0, 3, 2, 5, 1, 4]].copy()
+
+
+def lvlh_paper_order_to_xyz(state_paper: npt.ArrayLike) -> np.ndarray:
+    """The paper's order [x, x', z, z', y, y'] -> [x, y, z, vx, vy, vz]."""
+    s = np.asarray(state_paper, dtype=np.float64)
+    return s[..., [0, 4, 2, 1, 5, 3]].copy()
+
+
+# ---------------------------------------------------------------------------
+# Pontryagin planner (Dumitriu, Lima & Udrea 2005, eqs. 11-19, clamp eq. 9)
+# ---------------------------------------------------------------------------
+class PmpPlan:
+    """A Pontryagin plan of N spacecraft, the C ``FfPmpPlan`` plus the optional outputs.
+
+    Frame LVLH_D (the GTO paper's), states in paper order [x, x', z, z', y, y']
+    (m, m/rad), controls (u_x, u_y, u_z) in LVLH_D [m/s^2], held constant on
+    [theta_k, theta_k+1] (k = 0..n-1).
+
+    Attributes:
+        orbit: the reference :class:`Orbit`.
+        num_spacecraft, steps: N and n.
+        discretization: ``"exact"`` or ``"euler"``.
+        theta1, theta2, dtheta: start, end and step of the true anomaly [rad].
+        thetas: (n+1,) node anomalies theta1 + k dtheta [rad] (last one is theta2).
+        lambda0: (N, 6) Lambda(0) of eq. (19) in the paper's units (velocity costates
+            [m/s^4]; in exact mode the costate at theta1 + dtheta, see docs/pontryagin.md).
+        cost: J_energy = sum_k dtheta sum_j U_j(k)^2 [m^2/s^4 rad] (= 2 J of Cho et al.).
+        miss_position, miss_velocity: largest |X(n) - b| of the planned trajectory,
+            positions [m] and d/dtheta velocities [m/rad].
+        cond_xz, cond_y: condition estimates of the equilibrated Q(n-1) blocks.
+        max_accel: largest |U_j(k)| of the unclamped plan [m/s^2].
+        clamped_fraction, clamped_count: axis commands changed by eq. (9).
+        trajectory: (n+1, N, 6) planned states X(k) (eq. 17), or None if not kept.
+        controls: (n, N, 3) optimal accelerations U(k) (eq. 13), or None if not kept.
+        controls_clamped: (n, N, 3) controls clamped by eq. (9), or None if not kept.
+    """
+
+    def __init__(self, orbit: Orbit, cplan, trajectory, controls, controls_clamped) -> None:
+        self.orbit = orbit
+        self.num_spacecraft = int(cplan.num_spacecraft)
+        self.steps = int(cplan.steps)
+        self.discretization = "euler" if cplan.discretization == lib.FF_PMP_EULER else "exact"
+        self.theta1 = float(cplan.theta1_rad)
+        self.theta2 = float(cplan.theta2_rad)
+        self.dtheta = float(cplan.dtheta_rad)
+        n_sc = self.num_spacecraft
+        self.lambda0 = _unpack(cplan.lambda0, n_sc * _N6).reshape(n_sc, _N6)
+        self.cost = float(cplan.cost_energy)
+        self.miss_position = float(cplan.miss_pos_m)
+        self.miss_velocity = float(cplan.miss_vel_m_rad)
+        self.cond_xz = float(cplan.cond_xz)
+        self.cond_y = float(cplan.cond_y)
+        self.max_accel = float(cplan.max_accel_mps2)
+        self.clamped_fraction = float(cplan.clamped_fraction)
+        self.clamped_count = int(cplan.clamped_count)
+        self.trajectory = trajectory
+        self.controls = controls
+        self.controls_clamped = controls_clamped
+
+    @property
+    def thetas(self) -> np.ndarray:
+        """(n+1,) node anomalies [rad]; the last is exactly theta2 (as in the C step generator)."""
+        th = self.theta1 + self.dtheta * np.arange(self.steps + 1, dtype=np.float64)
+        th[-1] = self.theta2
+        return th
+
+    def step_index(self, theta_rad: npt.ArrayLike):
+        """Index k of the step [theta_k, theta_k+1) containing theta, clipped to [0, n-1]."""
+        th = np.asarray(theta_rad, dtype=np.float64)
+        k = np.floor((th - self.theta1) / self.dtheta).astype(int)
+        k = np.clip(k, 0, self.steps - 1)
+        return int(k) if k.ndim == 0 else k
+
+    def command(self, theta_rad: Scalar, clamped: bool = True) -> np.ndarray:
+        """(N, 3) control [m/s^2], LVLH_D, of the step containing theta (zero-order hold)."""
+        src = self.controls_clamped if clamped else self.controls
+        if src is None:
+            raise ValueError("controls were not kept (pmp_plan(..., keep_controls=False))")
+        return src[self.step_index(_scalar(theta_rad, "theta_rad"))].copy()
+
+    def __repr__(self) -> str:
+        return "PmpPlan(N=%d, n=%d, %s, theta1=%r, theta2=%r, cost=%r)" % (
+            self.num_spacecraft, self.steps, self.discretization, self.theta1, self.theta2, self.cost)
+
+
+def pmp_plan(orbit: Orbit, theta1: Scalar, theta2: Scalar, initial_lvlh_dtheta: npt.ArrayLike,
+             target_lvlh_dtheta: npt.ArrayLike, masses: npt.ArrayLike, u_min: Scalar = 0.0,
+             u_max: Scalar = 1e30, steps: int = PMP_DEFAULT_STEPS, discretization: str = "exact",
+             keep_trajectory: bool = True, keep_controls: bool = True) -> PmpPlan:
+    """Energy-optimal plan of N spacecraft (Dumitriu et al. 2005, eqs. 13-19; C ``ff_pmp_plan``).
+
+    Args:
+        orbit: reference (chief) orbit.
+        theta1, theta2: start and end true anomaly [rad] (unwrapped, theta2 > theta1).
+        initial_lvlh_dtheta: (N, 6) (or (6,) for N = 1) states at theta1, LVLH_D, paper
+            order [x, x', z, z', y, y'], m and m/rad (d/dtheta; see :func:`lvlh_dt_to_dtheta`).
+        target_lvlh_dtheta: (N, 6) targets at theta2, same frame, order and units.
+        masses: (N,) spacecraft masses [kg] (eq. 9 forces -> accelerations).
+        u_min, u_max: per-axis dead band and saturation of eq. (9) [N]; the defaults
+            (0, 1e30) do not clamp.
+        steps: n, PMP_MIN_STEPS..MAX_STEPS.
+        discretization: ``"exact"`` (default; the plan propagated exactly meets the
+            target) or ``"euler"`` (the paper's first-order scheme).
+        keep_trajectory: also return the (n+1, N, 6) planned states.
+        keep_controls: also return the unclamped and clamped (n, N, 3) controls.
+
+    Raises:
+        SpacecraftRangeError, StepsRangeError, BadModeError, NotFiniteError,
+        OutOfRangeError, AngleOrderError, SpanRangeError, MassRangeError,
+        ThrustLimitsError, SingularMatrixError, IllConditionedError (C statuses);
+        ValueError for inconsistent array shapes.
+    """
+    c = _orbit_c(orbit)
+    if discretization not in _DISCRETIZATIONS:
+        raise error_for_status(lib.FF_ERR_BAD_MODE, "discretization=%r, expected 'exact' or 'euler'"
+                               % (discretization,))
+    n_steps = operator.index(steps)
+    x0 = np.ascontiguousarray(initial_lvlh_dtheta, dtype=np.float64)
+    x0 = x0.reshape(1, _N6) if x0.shape == (_N6,) else x0
+    if x0.ndim != 2 or x0.shape[1] != _N6:
+        raise ValueError("initial_lvlh_dtheta must have shape (N, 6), got %s" % (x0.shape,))
+    n_sc = x0.shape[0]
+    xf = np.ascontiguousarray(target_lvlh_dtheta, dtype=np.float64)
+    xf = xf.reshape(1, _N6) if xf.shape == (_N6,) and n_sc == 1 else xf
+    if xf.shape != (n_sc, _N6):
+        raise ValueError("target_lvlh_dtheta must have shape %s, got %s" % ((n_sc, _N6), xf.shape))
+    m = np.ascontiguousarray(np.broadcast_to(np.asarray(masses, dtype=np.float64).reshape(-1)
+                                             if np.ndim(masses) else np.asarray(masses, dtype=np.float64),
+                                             (n_sc,)))
+    problem = ffi.new("FfPmpProblem *")
+    check_status(lib.ff_pmp_problem_init(problem))
+    problem.num_spacecraft = n_sc
+    problem.steps = n_steps
+    problem.discretization = getattr(lib, _DISCRETIZATIONS[discretization])
+    problem.theta1_rad = _scalar(theta1, "theta1")
+    problem.theta2_rad = _scalar(theta2, "theta2")
+    problem.u_min_n = _scalar(u_min, "u_min")
+    problem.u_max_n = _scalar(u_max, "u_max")
+    # N beyond MAX_SPACECRAFT: leave the arrays alone and let the C side say so.
+    if 1 <= n_sc <= MAX_SPACECRAFT:
+        for i in range(n_sc * _N6):
+            problem.initial_lvlhd_dth[i] = float(x0.flat[i])
+            problem.target_lvlhd_dth[i] = float(xf.flat[i])
+        for i in range(n_sc):
+            problem.mass_kg[i] = float(m[i])
+    outputs = ffi.new("FfPmpOutputs *")
+    traj = u = uc = None
+    keep = []  # keeps the cdata buffers alive until the call returns
+    sizes_ok = 1 <= n_sc <= MAX_SPACECRAFT and PMP_MIN_STEPS <= n_steps <= MAX_STEPS
+    if sizes_ok and keep_trajectory:
+        traj = np.zeros((n_steps + 1, n_sc, _N6))
+        keep.append(ffi.from_buffer("double[]", traj, require_writable=True))
+        outputs.traj_lvlhd_dth = keep[-1]
+        outputs.traj_capacity = traj.size
+    if sizes_ok and keep_controls:
+        u = np.zeros((n_steps, n_sc, 3))
+        uc = np.zeros((n_steps, n_sc, 3))
+        keep.append(ffi.from_buffer("double[]", u, require_writable=True))
+        outputs.u_lvlhd_mps2 = keep[-1]
+        outputs.u_capacity = u.size
+        keep.append(ffi.from_buffer("double[]", uc, require_writable=True))
+        outputs.u_clamped_lvlhd_mps2 = keep[-1]
+        outputs.u_clamped_capacity = uc.size
+    cplan = ffi.new("FfPmpPlan *")
+    work = ffi.new("FfPmpWork *")
+    check_status(lib.ff_pmp_plan(c, problem, work, cplan, outputs),
+                 "N=%d, n=%d, %s, theta1=%r rad, theta2=%r rad"
+                 % (n_sc, n_steps, discretization, float(problem.theta1_rad), float(problem.theta2_rad)))
+    return PmpPlan(orbit, cplan, traj, u, uc)

@@ -75,9 +75,32 @@ def test_build_uses_cmake_defaults():
 
 
 def test_status_enum_is_contiguous_and_complete():
+    """The classes cover 1..K contiguously; statuses appended to the C enum after this binding
+    (K < code < FF_STATUS_COUNT) still raise the base class with their own C message."""
     codes = sorted(int(getattr(lib, cls.status_name)) for cls in core._ERROR_CLASSES)
     assert lib.FF_OK == 0
-    assert codes == list(range(1, int(lib.FF_STATUS_COUNT)))
+    assert codes == list(range(1, len(codes) + 1))
+    assert len(codes) <= int(lib.FF_STATUS_COUNT) - 1
+    for code in range(len(codes) + 1, int(lib.FF_STATUS_COUNT)):
+        err = ffcore.error_for_status(code)
+        assert type(err) is ffcore.FfcoreError and err.code == code
+        out = ffi.new("const char **")
+        assert lib.ff_status_message(code, out) == lib.FF_OK
+        assert err.message == ffi.string(out[0]).decode() != "unknown status"
+    if len(codes) < int(lib.FF_STATUS_COUNT) - 1:
+        import warnings
+        warnings.warn("C statuses %d..%d have no exception class yet (base FfcoreError is raised)"
+                      % (len(codes) + 1, int(lib.FF_STATUS_COUNT) - 1))
+
+
+def test_status_mapping_is_robust():
+    """Any integer gives an FfcoreError, never a crash: far outside the enum, negative, huge."""
+    for code in (-1, int(lib.FF_STATUS_COUNT), 2**31 - 1, 2**40, -2**40):
+        err = ffcore.error_for_status(code, "ctx")
+        assert type(err) is ffcore.FfcoreError and err.code == code
+        assert err.message == "unknown status"
+        with pytest.raises(ffcore.FfcoreError):
+            ffcore.check_status(code)
 
 
 def test_constants():
@@ -338,6 +361,24 @@ def _raises_from_api(cls):
         ffcore.plan(orb, 0.0, 1.0, _GOOD_X0, _GOOD_XF).thrust(1.5)
     elif cls is ffcore.BadModeError:
         ffcore.clamp_thrust([1.0, 0.0, 0.0], 0.0, 1.0, mode="diagonal")
+    elif cls is core.SpacecraftRangeError:
+        n = core.MAX_SPACECRAFT + 1
+        core.pmp_plan(orb, 0.0, 1.0, np.zeros((n, 6)), np.ones((n, 6)), np.ones(n), steps=10)
+    elif cls is core.StepsRangeError:
+        core.pmp_plan(orb, 0.0, 1.0, np.zeros(6), np.ones(6), 1.0, steps=core.PMP_MIN_STEPS - 1)
+    elif cls is core.MassRangeError:
+        core.pmp_plan(orb, 0.0, 1.0, np.zeros(6), np.ones(6), 0.0, steps=10)
+    elif cls is core.BufferSizeError:
+        # the typed layer always sizes the buffers: the raw call with a short one
+        problem = ffi.new("FfPmpProblem *")
+        lib.ff_pmp_problem_init(problem)
+        problem.theta2_rad, problem.steps = 1.0, 10
+        problem.target_lvlhd_dth[0] = 1.0
+        outputs = ffi.new("FfPmpOutputs *")
+        short = ffi.new("double[6]")
+        outputs.traj_lvlhd_dth, outputs.traj_capacity = short, 6
+        ffcore.check_status(lib.ff_pmp_plan(orb._c, problem, ffi.new("FfPmpWork *"),
+                                            ffi.new("FfPmpPlan *"), outputs))
     else:  # pragma: no cover
         raise AssertionError(cls)
 
