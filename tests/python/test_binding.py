@@ -548,3 +548,188 @@ def test_plan_matches_reference(case):
     if ecc <= 0.5:
         assert _rel(x_mine[:, :3], x_ref[:, :3]) <= tol
         assert _rel(x_mine[:, 3:], x_ref[:, 3:]) <= tol
+
+
+# ---------------------------------------------------------------------------
+# LVLH_D model and conversions (ff_lvlh.h) against ffcore.frames (independent numpy)
+# ---------------------------------------------------------------------------
+import sys as _sys  # noqa: E402
+
+_sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import _pmp_dense  # noqa: E402
+from ffcore import frames  # noqa: E402
+from ffcore import scenario as _scenario  # noqa: E402
+
+
+@pytest.mark.parametrize("seed", range(5))
+def test_lvlh_conversions_match_frames(seed):
+    """C conversions vs ffcore.frames (a separate numpy implementation of the same maps).
+    Both are a permutation, a sign and a division by theta_dot: 1e-14 relative (a few ulp)."""
+    rng = np.random.default_rng(seed)
+    ecc = rng.uniform(0.0, 0.9)
+    orb = ffcore.Orbit(rng.uniform(7e6, 4e7), ecc, MU)
+    theta = rng.uniform(-10.0, 10.0)
+    x_rsw = np.hstack([rng.uniform(-5e3, 5e3, (4, 3)), rng.uniform(-1.0, 1.0, (4, 3))])
+    thd = frames.theta_dot_keplerian(orb.sma_m, ecc, theta, MU)
+    expect = frames.to_paper_order(frames.dt_to_dtheta(frames.rsw_to_lvlh(x_rsw), thd))
+    got = core.rsw_dt_to_lvlh_dtheta(orb, theta, x_rsw)
+    assert got.shape == (4, 6)
+    assert _rel(got, expect) <= 1e-14
+    assert _rel(core.lvlh_dtheta_to_rsw_dt(orb, theta, got), x_rsw) <= 1e-14
+    x_lvlh_dt = frames.to_paper_order(frames.rsw_to_lvlh(x_rsw))
+    assert _rel(core.lvlh_dt_to_dtheta(orb, theta, x_lvlh_dt), expect) <= 1e-14
+    assert _rel(core.lvlh_dtheta_to_dt(orb, theta, expect), x_lvlh_dt) <= 1e-14
+    v = rng.normal(size=(5, 3))
+    assert np.array_equal(core.rsw_to_lvlh_vector(v), v @ frames.T_LVLH_FROM_RSW.T)
+    assert np.array_equal(core.lvlh_to_rsw_vector(core.rsw_to_lvlh_vector(v)), v)
+    assert core.rsw_to_lvlh_vector(v[0]).shape == (3,)
+    assert core.lvlh_input_scale(orb, theta) == pytest.approx(1.0 / thd ** 2, rel=1e-14)
+    assert np.array_equal(core.lvlh_xyz_to_paper_order(x_rsw), frames.to_paper_order(x_rsw))
+    assert np.array_equal(core.lvlh_paper_order_to_xyz(frames.to_paper_order(x_rsw)), x_rsw)
+
+
+def test_lvlh_model_matches_paper_and_reference_stm():
+    """A(theta) vs eqs. (4)-(5) (errata A_y) written in tests/python/_pmp_dense.py: same
+    formulas, 1e-15; ff_lvlh_stm vs Cho's numpy Phi~ mapped to LVLH_D: 1e-12 relative
+    (two closed forms; the C test bounds its own error at 2e-15)."""
+    rng = np.random.default_rng(7)
+    for _ in range(10):
+        ecc, th, th0 = rng.uniform(0.0, 0.9), rng.uniform(-4.0, 4.0), rng.uniform(-4.0, 4.0)
+        a = core.lvlh_a_matrix(ecc, th)
+        assert np.max(np.abs(a - _pmp_dense.a_matrix(th, ecc))) <= 1e-15 * max(1.0, np.max(np.abs(a)))
+        a_xz, a_y = core.lvlh_a_blocks(ecc, th)
+        assert np.array_equal(a_xz, a[:4, :4]) and np.array_equal(a_y, a[4:, 4:])
+        orb = ffcore.Orbit(2.0e7, ecc, MU)
+        assert _rel(core.lvlh_stm(orb, th, th0), _pmp_dense.stm(th, th0, ecc)) <= 1e-12
+
+
+def test_lvlh_bad_inputs():
+    orb = ffcore.Orbit(7.78e6, 0.1)
+    with pytest.raises(ffcore.NotFiniteError):
+        core.rsw_dt_to_lvlh_dtheta(orb, 0.0, [1.0, np.nan, 0, 0, 0, 0])
+    with pytest.raises(ffcore.EccentricityRangeError):
+        core.lvlh_a_matrix(1.0, 0.0)
+    with pytest.raises(ffcore.OutOfRangeError):
+        core.lvlh_input_scale(orb, 1e12)
+    with pytest.raises(ValueError):
+        core.lvlh_dt_to_dtheta(orb, 0.0, np.zeros(5))
+
+
+# ---------------------------------------------------------------------------
+# Pontryagin planner (ff_pontryagin.h)
+# ---------------------------------------------------------------------------
+def _gto_problem():
+    sc = _scenario.gto()
+    orb = ffcore.Orbit(sc.orbit.sma, sc.orbit.ecc, sc.mu)
+    th1, th2 = sc.theta1, sc.theta2
+    x0 = core.lvlh_dt_to_dtheta(orb, th1, core.lvlh_xyz_to_paper_order(sc.initial_states("lvlh")))
+    xf = core.lvlh_dt_to_dtheta(orb, th2, core.lvlh_xyz_to_paper_order(sc.final_states("lvlh")))
+    return sc, orb, th1, th2, x0, xf
+
+
+def test_pmp_plan_outputs_and_zoh_command():
+    sc, orb, th1, th2, x0, xf = _gto_problem()
+    p = core.pmp_plan(orb, th1, th2, x0, xf, sc.masses, sc.thrust.u_min, sc.thrust.u_max, steps=400)
+    assert (p.num_spacecraft, p.steps, p.discretization) == (3, 400, "exact")
+    assert p.trajectory.shape == (401, 3, 6) and p.controls.shape == (400, 3, 3)
+    assert p.controls_clamped.shape == (400, 3, 3) and p.lambda0.shape == (3, 6)
+    assert p.thetas[0] == th1 and p.thetas[-1] == th2 and p.dtheta == pytest.approx((th2 - th1) / 400)
+    # the plan starts at a and (exact mode) ends on b to round-off
+    assert np.array_equal(p.trajectory[0], x0)
+    assert np.max(np.abs(p.trajectory[-1] - xf)) <= 1e-8
+    assert p.miss_position <= 1e-8
+    # energy cost of the controls, as documented: sum_k dtheta |U(k)|^2
+    assert p.cost == pytest.approx(p.dtheta * np.sum(p.controls ** 2), rel=1e-12)
+    assert p.max_accel == pytest.approx(np.max(np.abs(p.controls)), rel=1e-15)
+    # ZOH: the command at any theta inside step k is the clamped control of step k
+    k = 123
+    for th in (p.thetas[k], 0.5 * (p.thetas[k] + p.thetas[k + 1]), np.nextafter(p.thetas[k + 1], 0.0)):
+        assert np.array_equal(p.command(th), p.controls_clamped[k])
+    assert np.array_equal(p.command(th2), p.controls_clamped[-1])
+    assert np.array_equal(p.command(th1 - 1.0), p.controls_clamped[0])
+    # nothing kept on request
+    q = core.pmp_plan(orb, th1, th2, x0, xf, sc.masses, steps=400, keep_trajectory=False, keep_controls=False)
+    assert q.trajectory is None and q.controls is None and q.cost == pytest.approx(p.cost, rel=1e-14)
+    with pytest.raises(ValueError):
+        q.command(th1)
+
+
+def test_pmp_plan_clamp_reports_fraction():
+    """Eq. (9) per axis on forces: 1e-5 m/s^2 at 150 kg is 1.5 mN; a 1 mN saturation must bind
+    and every clamped component equals +-u_max/m or 0 (dead band), per the C doc."""
+    sc, orb, th1, th2, x0, xf = _gto_problem()
+    u_min, u_max, m = 0.2e-3, 1e-3, 150.0
+    p = core.pmp_plan(orb, th1, th2, x0, xf, m, u_min, u_max, steps=400)
+    force = p.controls * m
+    expect = np.where(np.abs(force) < u_min, 0.0, np.clip(force, -u_max, u_max)) / m
+    assert np.allclose(p.controls_clamped, expect, rtol=1e-14, atol=0.0)
+    changed = int(np.sum((np.abs(force) < u_min) | (np.abs(force) > u_max)))
+    assert p.clamped_count == changed > 0
+    assert p.clamped_fraction == pytest.approx(changed / p.controls.size)
+
+
+def test_pmp_plan_bad_inputs():
+    sc, orb, th1, th2, x0, xf = _gto_problem()
+    with pytest.raises(ffcore.BadModeError):
+        core.pmp_plan(orb, th1, th2, x0, xf, sc.masses, discretization="rk4")
+    with pytest.raises(ffcore.AngleOrderError):
+        core.pmp_plan(orb, th2, th1, x0, xf, sc.masses, steps=10)
+    with pytest.raises(ffcore.ThrustLimitsError):
+        core.pmp_plan(orb, th1, th2, x0, xf, sc.masses, 2.0, 1.0, steps=10)
+    with pytest.raises(core.MassRangeError):
+        core.pmp_plan(orb, th1, th2, x0, xf, [150.0, -1.0, 150.0], steps=10)
+    with pytest.raises(core.StepsRangeError):
+        core.pmp_plan(orb, th1, th2, x0, xf, sc.masses, steps=core.MAX_STEPS + 1)
+    with pytest.raises(core.SpacecraftRangeError):
+        core.pmp_plan(orb, th1, th2, np.zeros((0, 6)), np.zeros((0, 6)), [], steps=10)
+    with pytest.raises(ffcore.NotFiniteError):
+        core.pmp_plan(orb, th1, th2, np.where(x0 == x0[0, 0], np.nan, x0), xf, sc.masses, steps=10)
+    with pytest.raises(ValueError):
+        core.pmp_plan(orb, th1, th2, x0, xf[:2], sc.masses, steps=10)
+
+
+def test_pmp_converges_to_closed_form():
+    """Avoidance off, each spacecraft's plan is Cho et al.'s energy-optimal one after the frame
+    change (errata). At the default n in exact mode: J_pmp = 2 sum J_cho (eq. 10's integral of
+    sum U^2 against 1/2 int T.T) within 1e-4 relative and the thrust at the step midpoints within
+    1e-4 of max|T| (issue 3 acceptance; docs/pontryagin.md measures 2e-7 .. 2e-6). The
+    reference works in RSW d/dt, the conversion to it is ffcore.frames (not the C one)."""
+    sc, orb, th1, th2, x0, xf = _gto_problem()
+    p = core.pmp_plan(orb, th1, th2, x0, xf, sc.masses, steps=core.PMP_DEFAULT_STEPS)
+    thd1 = frames.theta_dot_keplerian(sc.orbit.sma, sc.orbit.ecc, th1, sc.mu)
+    thd2 = frames.theta_dot_keplerian(sc.orbit.sma, sc.orbit.ecc, th2, sc.mu)
+    mids = 0.5 * (p.thetas[:-1] + p.thetas[1:])
+    j_cho = 0.0
+    for i in range(3):
+        a_rsw = frames.lvlh_to_rsw(frames.dtheta_to_dt(frames.from_paper_order(x0[i]), thd1))
+        b_rsw = frames.lvlh_to_rsw(frames.dtheta_to_dt(frames.from_paper_order(xf[i]), thd2))
+        ref = reference.plan(sc.orbit.sma, sc.orbit.ecc, sc.mu, th1, th2, a_rsw, b_rsw)
+        j_cho += ref.cost
+        t_lvlh = ref.thrust(mids) @ frames.T_LVLH_FROM_RSW.T
+        assert _rel(p.controls[:, i, :], t_lvlh) <= 1e-4, i
+    assert p.cost == pytest.approx(2.0 * j_cho, rel=1e-4)
+
+
+@pytest.mark.parametrize("n_sc", range(1, 9))
+@pytest.mark.parametrize("mode", ["euler", "exact"])
+def test_pmp_matches_dense_oracle(n_sc, mode):
+    """Random scenarios, N = 1..8: the C planner (4x4/2x2 blocks) against the dense (6N)^3
+    recurrences of the paper (tests/python/_pmp_dense.py) to <= 1e-9 relative (issue 3
+    acceptance). n = 60 keeps the dense oracle fast; random orbits e in [0, 0.8], spans
+    0.3..2 rad, km positions and 0.1 m/s-class velocities, at either side of perigee."""
+    rng = np.random.default_rng(100 + 10 * n_sc + (mode == "exact"))
+    sma, ecc = rng.uniform(7e6, 4e7), rng.uniform(0.0, 0.8)
+    orb = ffcore.Orbit(sma, ecc, MU)
+    th1 = rng.uniform(-3.0, 3.0)
+    th2 = th1 + rng.uniform(0.3, 2.0)
+    x0 = np.hstack([rng.uniform(-4e3, 4e3, (n_sc, 3)), rng.uniform(-0.1, 0.1, (n_sc, 3))])
+    xf = np.hstack([rng.uniform(-300, 300, (n_sc, 3)), rng.uniform(-0.05, 0.05, (n_sc, 3))])
+    x0 = core.lvlh_dt_to_dtheta(orb, th1, x0)
+    xf = core.lvlh_dt_to_dtheta(orb, th2, xf)
+    steps = 60
+    c = core.pmp_plan(orb, th1, th2, x0, xf, np.full(n_sc, 100.0), steps=steps, discretization=mode)
+    d = _pmp_dense.plan(sma, ecc, MU, th1, th2, x0, xf, steps, mode)
+    assert _rel(c.controls, d["controls"]) <= 1e-9
+    assert _rel(c.trajectory, d["trajectory"]) <= 1e-9
+    assert _rel(c.lambda0, d["lambda0"]) <= 1e-9
+    assert c.cost == pytest.approx(d["cost"], rel=1e-9)
