@@ -12,6 +12,7 @@
 
 #include "ffcore/ff_config.h"
 #include "ffcore/ff_types.h"
+#include "ffcore/ff_pontryagin.h"
 
 /** Row width of the message table: longest message + NUL must fit. */
 #define FF_STATUS_MSG_LEN 72
@@ -47,6 +48,14 @@ static const char ff_status_messages[][FF_STATUS_MSG_LEN] = {
     [FF_ERR_STEPS_RANGE] = "step count out of range: need 2 <= n <= " FF_STATUS_STR(FF_MAX_STEPS),
     [FF_ERR_MASS_RANGE] = "spacecraft mass out of range: need mass > 0",
     [FF_ERR_BUFFER_SIZE] = "output buffer too small for the requested output",
+    [FF_ERR_RHO_MIN_RANGE] = "avoidance distance out of range: need rho_min > 0",
+    [FF_ERR_WEIGHT_RANGE] = "avoidance weight out of range: need delta0 >= 0 (> 0 in auto mode)",
+    [FF_ERR_RELAXATION_RANGE] = "relaxation factor out of range: need 0 < omega <= 1",
+    [FF_ERR_ITERATIONS_RANGE] = "iteration bound out of range: need 1 <= max <= "
+                                FF_STATUS_STR(FF_PMP_AVOID_MAX_ITER),
+    [FF_ERR_TOLERANCE_RANGE] = "convergence tolerance out of range: need tol > 0",
+    [FF_ERR_CONTINUATION_RANGE] = "weight continuation invalid: need growth > 1, 0 < fraction <= 1",
+    [FF_ERR_SCHEDULE_RANGE] = "guidance schedule invalid: need t2 > t1 and periods > 0",
 };
 
 /** Text for a value outside the enum. */

@@ -39,6 +39,13 @@ static const FfStatus k_all[] = {
     FF_ERR_STEPS_RANGE,
     FF_ERR_MASS_RANGE,
     FF_ERR_BUFFER_SIZE,
+    FF_ERR_RHO_MIN_RANGE,
+    FF_ERR_WEIGHT_RANGE,
+    FF_ERR_RELAXATION_RANGE,
+    FF_ERR_ITERATIONS_RANGE,
+    FF_ERR_TOLERANCE_RANGE,
+    FF_ERR_CONTINUATION_RANGE,
+    FF_ERR_SCHEDULE_RANGE,
 };
 
 #define N_ALL ((int)(sizeof(k_all) / sizeof(k_all[0])))

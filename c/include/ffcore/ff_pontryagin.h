@@ -58,6 +58,21 @@ extern "C" {
 /** Value of FfPmpPlan::valid_marker for a plan made by ff_pmp_plan(). */
 #define FF_PMP_PLAN_VALID_MARKER (0x0FF9A7E5u)
 
+/** Compile-time bound on the plans solved by one ff_pmp_plan_avoid() call (all continuation steps together). */
+#define FF_PMP_AVOID_MAX_ITER 64
+/** Compile-time bound on the weight-continuation steps of ::FF_PMP_AVOID_AUTO. */
+#define FF_PMP_AUTO_MAX_STEPS 24
+/** Reals of a full reference-trajectory buffer: (FF_MAX_STEPS + 1) FF_MAX_SPACECRAFT positions (x, y, z). */
+#define FF_PMP_REF_MAX_LEN ((FF_MAX_STEPS + 1) * FF_MAX_SPACECRAFT * 3)
+/**
+ * Below rho_ij < FF_PMP_COINCIDENT_REL rho_min the pair is treated as coincident:
+ * the separation direction (r_i - r_j)/rho_ij is replaced by +x_D (along-track)
+ * for the lower-indexed spacecraft i < j (and -x_D for j), so no division by a
+ * vanishing distance happens; the penalty gradient 2 delta0 (rho_ij - rho_min)
+ * is bounded by 2 delta0 rho_min anyway.
+ */
+#define FF_PMP_COINCIDENT_REL (1.0e-9)
+
 /** Discretization of the state and costate equations (sec. 3.5). */
 typedef enum {
     /**
@@ -123,6 +138,89 @@ typedef struct {
     unsigned int valid_marker;          /**< FF_PMP_PLAN_VALID_MARKER once planned */
 } FfPmpPlan;
 
+/** Collision-avoidance mode of ff_pmp_plan_avoid() (eq. 10). */
+typedef enum {
+    /** no penalty: the energy-optimal plan of ff_pmp_plan() (bit for bit), plus the closest-approach report */
+    FF_PMP_AVOID_OFF = 0,
+    /** fixed weight delta0, damped fixed-point iteration on the reference trajectory */
+    FF_PMP_AVOID_FIXED = 1,
+    /** automatic weight: bounded geometric continuation of delta0 from its start value until the
+     *  closest approach reaches auto_fraction rho_min (see ::FfPmpAvoidReport::auto_reached) */
+    FF_PMP_AVOID_AUTO = 2,
+    /** one plan with D(k) evaluated on the caller's reference in ::FfPmpAvoidWork::ref_pos_lvlhd_m
+     *  (no iteration, reference left unchanged): for tests and for callers with their own reference */
+    FF_PMP_AVOID_REFERENCE = 3
+} FfPmpAvoidMode;
+
+/**
+ * @brief Collision-avoidance settings (eq. 10). Fill with ff_pmp_avoidance_init().
+ *
+ * Penalty: J_avoidance = integral over [theta1, theta2] of sum over pairs i < j of
+ * delta_ij (rho_ij - rho_min)^2 dtheta, delta_ij = delta0 when rho_ij < rho_min, else 0
+ * (discretised as dtheta sum over the interior nodes k = 1..n-1; the end nodes are fixed).
+ * Its gradient gives the affine costate term D(k) = -dL/dX (eq. 11), which depends on the
+ * trajectory: it is evaluated on a reference trajectory r_m (positions at the nodes), the
+ * plan X_m is solved with that D, and the reference is relaxed,
+ *     r_m+1 = r_m + omega_m (X_m - r_m),
+ * until max_k,i |X_m(k) - r_m(k)| <= tol_rel rho_min. r_1 is the avoidance-free plan.
+ * With adapt_relaxation, omega is halved (down to relaxation / 1024) after any iteration
+ * whose residual did not decrease. omega = 1 without adaptation is the paper's plain
+ * update, which falls into a two-plan oscillation for useful weights (errata).
+ */
+typedef struct {
+    FfPmpAvoidMode mode;      /**< ::FF_PMP_AVOID_OFF (default) .. ::FF_PMP_AVOID_REFERENCE */
+    ff_real rho_min_m;        /**< rho_min [m], > 0 (distance below which the penalty acts) */
+    ff_real delta0;           /**< weight delta0 [1/s^4] (U in m/s^2, rho in m), >= 0; in
+                                   ::FF_PMP_AVOID_AUTO the start weight, > 0. A scale-free start
+                                   is ff_pmp_avoidance_unit_weight() (delta0 Gamma^8 = 1). */
+    ff_real relaxation;       /**< omega_1 of the damped update, in (0, 1]; default 0.5 */
+    int adapt_relaxation;     /**< 1: halve omega when the residual does not decrease (default); 0: fixed omega */
+    int max_iterations;       /**< plans solved after the avoidance-free one, over all continuation
+                                   steps, 1..::FF_PMP_AVOID_MAX_ITER; default 40 */
+    ff_real tol_rel;          /**< convergence when the residual <= tol_rel rho_min; > 0, default 1e-3 */
+    ff_real auto_growth;      /**< ::FF_PMP_AVOID_AUTO: delta0 multiplied by this per step, > 1; default 4 */
+    ff_real auto_fraction;    /**< ::FF_PMP_AVOID_AUTO: success when the closest approach >= this times
+                                   rho_min, in (0, 1]; default 0.9 */
+} FfPmpAvoidance;
+
+/**
+ * @brief Caller-owned reference trajectory of the avoidance iteration, sized by
+ *        compile-time constants: FF_PMP_REF_MAX_LEN reals = (FF_MAX_STEPS + 1) x
+ *        FF_MAX_SPACECRAFT x 3 (1 573 056 bytes in double at the default 8192 / 8).
+ *
+ * Position (x, y, z) in LVLH_D [m] of spacecraft i at node k (theta_k) at offset
+ * 3 (k N + i), k = 0..n. Input only in ::FF_PMP_AVOID_REFERENCE mode; otherwise
+ * scratch that holds, on return, the last relaxed reference (contents meaningless on error).
+ */
+typedef struct {
+    ff_real ref_pos_lvlhd_m[FF_PMP_REF_MAX_LEN]; /**< reference positions, LVLH_D (x, y, z) [m] */
+} FfPmpAvoidWork;
+
+/** @brief What ff_pmp_plan_avoid() did, and the closest approach of the returned plan. */
+typedef struct {
+    FfPmpAvoidMode mode;         /**< mode used */
+    int converged;               /**< 1 if the last damped iteration met tol_rel (1 when no penalty was active) */
+    int iterations;              /**< plans solved after the avoidance-free one, all continuation steps */
+    int auto_steps;              /**< ::FF_PMP_AVOID_AUTO: weights tried (>= 1); else 0 or 1 */
+    int auto_reached;            /**< ::FF_PMP_AVOID_AUTO: 1 if closest_m >= auto_fraction rho_min was
+                                      reached with a converged iteration, else 0 (other modes: 0) */
+    int endpoint_violation;      /**< 1 if a pair is closer than rho_min at theta1 or theta2 (fixed by
+                                      the problem: no weight can help) */
+    ff_real residual_m;          /**< last max_k,i |X_m(k) - r_m(k)| [m] (0 if no iteration) */
+    ff_real relaxation_final;    /**< omega of the last update */
+    ff_real delta0_used;         /**< weight of the returned plan [1/s^4] (0 in ::FF_PMP_AVOID_OFF) */
+    ff_real cost_avoidance;      /**< dtheta sum_k=1..n-1 sum_pairs delta_ij (rho_ij - rho_min)^2 on the
+                                      returned plan [m^2/(s^4 rad)] */
+    ff_real closest_m;           /**< closest approach of the returned plan over the nodes k = 0..n [m]
+                                      (planned, linear model); 0 with N = 1 */
+    int closest_i;               /**< its pair, 0-based, closest_i < closest_j (-1 with N = 1) */
+    int closest_j;               /**< second spacecraft of the pair (-1 with N = 1) */
+    int closest_step;            /**< node k of the closest approach, 0..n (-1 with N = 1) */
+    ff_real closest_theta_rad;   /**< theta_k of the closest approach [rad] */
+    ff_real unprotected_closest_m; /**< closest approach of the avoidance-free plan [m] (mode
+                                      ::FF_PMP_AVOID_REFERENCE: of the given reference) */
+} FfPmpAvoidReport;
+
 /**
  * @brief Caller-owned scratch of ff_pmp_plan(), sized by compile-time
  *        constants; no initialisation needed, contents meaningless between calls.
@@ -179,6 +277,67 @@ FfStatus ff_pmp_problem_init(FfPmpProblem *problem);
  */
 FfStatus ff_pmp_plan(const FfOrbit *orbit, const FfPmpProblem *problem, FfPmpWork *work,
                      FfPmpPlan *plan, FfPmpOutputs *outputs);
+
+/**
+ * @brief Fill avoidance settings with defaults: ::FF_PMP_AVOID_OFF, rho_min 50 m,
+ *        delta0 0, relaxation 0.5 adaptive, 40 iterations, tol_rel 1e-3, auto
+ *        growth 4 and fraction 0.9.
+ * @return ::FF_OK or ::FF_ERR_NULL_POINTER.
+ */
+FfStatus ff_pmp_avoidance_init(FfPmpAvoidance *avoid);
+
+/**
+ * @brief The scale-free weight delta0 = Gamma^-8 = (n^2 / (1 - e^2)^3)^4 [1/s^4] of an
+ *        orbit: with it the penalty has unit weight in the planner's internal scaling
+ *        (positions and d^2/dtheta^2 accelerations both in metres). A useful start of
+ *        ::FF_PMP_AVOID_AUTO for manoeuvres of a fraction of a revolution.
+ * @param[out] delta0 the weight [1/s^4]; 0 on error
+ * @return ::FF_OK; ::FF_ERR_NULL_POINTER; ::FF_ERR_NOT_INITIALISED.
+ */
+FfStatus ff_pmp_avoidance_unit_weight(const FfOrbit *orbit, ff_real *delta0);
+
+/**
+ * @brief Plan with collision avoidance (eqs. 10-19 with D(k)): damped fixed-point
+ *        iteration on the reference trajectory, optional weight continuation.
+ *
+ * Every plan of the iteration solves eq. (19) with its own S(n-1), so each one meets
+ * the targets whatever the convergence; the returned plan is the last one solved.
+ * Q, P, N (and the eq. 19 matrices) are computed once; each iteration is one O(n N^2)
+ * sweep that runs the plan with D from r_m (V, Lambda, U, X), relaxes the reference in
+ * place, and accumulates S(n-1) of the next reference (D is evaluated per node on the
+ * N(N-1)/2 pairs; S and V themselves are O(n N)). Worst case: 2 + max_iterations sweeps.
+ * Non-convergence and an unreached auto target are reported in @p report
+ * (converged = 0, auto_reached = 0), not by the status: the plan is still valid
+ * (meets its targets) and usable.
+ *
+ * Exact mode (docs/pontryagin.md): Lambda(k) = Cbar(k-1) (Lambda(k-1) + dtheta D(r(k)));
+ * euler mode (the paper's eq. 16): Lambda(k) = Cbar(k-1) Lambda(k-1) + dtheta D(r(k-1)).
+ * D(k) for spacecraft i: sum over j with rho_ij < rho_min of
+ * 2 delta0 (rho_min - rho_ij) (r_i - r_j)/rho_ij on its position costates (::FF_PMP_COINCIDENT_REL).
+ *
+ * @param[in]  orbit    initialised reference orbit
+ * @param[in]  problem  problem (as ff_pmp_plan())
+ * @param[in]  avoid    avoidance settings
+ * @param[in,out] work  scratch (as ff_pmp_plan())
+ * @param[in,out] avoid_work reference trajectory; may be NULL only with ::FF_PMP_AVOID_OFF
+ * @param[out] plan     the plan; zeroed on error
+ * @param[out] report   what happened; zeroed on error (closest_i/j/step then 0)
+ * @param[in,out] outputs optional buffers, as ff_pmp_plan() (the returned plan's values)
+ * @return the statuses of ff_pmp_plan(), and
+ *         ::FF_ERR_NULL_POINTER avoid or report NULL, or avoid_work NULL with a penalty;
+ *         ::FF_ERR_BAD_MODE unknown avoidance mode;
+ *         ::FF_ERR_NOT_FINITE NaN/Inf in a setting or in the given reference;
+ *         ::FF_ERR_RHO_MIN_RANGE rho_min <= 0 (modes other than OFF);
+ *         ::FF_ERR_WEIGHT_RANGE delta0 < 0, or delta0 <= 0 in ::FF_PMP_AVOID_AUTO;
+ *         ::FF_ERR_RELAXATION_RANGE relaxation outside (0, 1];
+ *         ::FF_ERR_ITERATIONS_RANGE max_iterations outside [1, FF_PMP_AVOID_MAX_ITER];
+ *         ::FF_ERR_TOLERANCE_RANGE tol_rel <= 0;
+ *         ::FF_ERR_CONTINUATION_RANGE (auto mode) growth <= 1 or fraction outside (0, 1].
+ */
+FfStatus ff_pmp_plan_avoid(const FfOrbit *orbit, const FfPmpProblem *problem,
+                           const FfPmpAvoidance *avoid, FfPmpWork *work,
+                           FfPmpAvoidWork *avoid_work, FfPmpPlan *plan, FfPmpAvoidReport *report,
+                           FfPmpOutputs *outputs);
 
 #ifdef __cplusplus
 }

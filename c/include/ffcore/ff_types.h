@@ -50,6 +50,13 @@ typedef enum {
     FF_ERR_STEPS_RANGE,         /**< step count outside [FF_PMP_MIN_STEPS, FF_MAX_STEPS] */
     FF_ERR_MASS_RANGE,          /**< spacecraft mass not > 0 */
     FF_ERR_BUFFER_SIZE,         /**< caller buffer smaller than the output it must hold */
+    FF_ERR_RHO_MIN_RANGE,       /**< collision-avoidance distance rho_min not > 0 */
+    FF_ERR_WEIGHT_RANGE,        /**< avoidance weight delta0 < 0 (or not > 0 where a start weight is needed) */
+    FF_ERR_RELAXATION_RANGE,    /**< relaxation factor of the damped update outside (0, 1] */
+    FF_ERR_ITERATIONS_RANGE,    /**< iteration bound outside [1, FF_PMP_AVOID_MAX_ITER] */
+    FF_ERR_TOLERANCE_RANGE,     /**< convergence tolerance not > 0 */
+    FF_ERR_CONTINUATION_RANGE,  /**< automatic-weight continuation: growth <= 1 or fraction outside (0, 1] */
+    FF_ERR_SCHEDULE_RANGE,      /**< guidance replan schedule or window invalid */
     FF_STATUS_COUNT             /**< number of status codes (not a status) */
 } FfStatus;
 
