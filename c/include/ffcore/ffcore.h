@@ -17,6 +17,7 @@
 #include "ffcore/ff_clamp.h"
 #include "ffcore/ff_lvlh.h"
 #include "ffcore/ff_pontryagin.h"
+#include "ffcore/ff_guidance.h"
 
 /** Library version. */
 #define FFCORE_VERSION_MAJOR 0

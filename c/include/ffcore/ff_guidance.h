@@ -1,0 +1,203 @@
+/**
+ * @file ff_guidance.h
+ * @brief On-board closed-loop guidance object (Dumitriu, Lima & Udrea 2005,
+ *        sec. 3.5 and 4): the Pontryagin planner of ff_pontryagin.h, replanned
+ *        from the current estimated relative states on a schedule, and asked for
+ *        the clamped command (eq. 9) at any time in between.
+ *
+ * Life cycle: ff_guidance_config_init() fills a configuration with the paper's
+ * schedule; the caller sets the window, spacecraft, targets, limits and
+ * avoidance; ff_guidance_init() validates it once. Then, every control cycle,
+ * ff_guidance_step_lvlhd_dt() takes the time since perigee t [s] and the
+ * estimated states, replans when a scheduled instant has been reached, and
+ * returns the command at t. ff_guidance_replan_lvlhd_dt() forces a replan;
+ * ff_guidance_command_lvlhd() only reads the stored plan.
+ *
+ * Frames and units. States in and targets: LVLH_D (ff_lvlh.h: x along-track,
+ * y = -angular momentum, z nadir) with **d/dt** velocities, the natural output of
+ * a navigation filter, ordered [x, dx/dt, z, dz/dt, y, dy/dt] in m and m/s,
+ * spacecraft i at offset 6 i (converted inside with ff_lvlh_state_dt_to_dth()).
+ * Commands out: clamped accelerations (u_x, u_y, u_z) in LVLH_D [m/s^2],
+ * spacecraft i at offset 3 i (force = mass x acceleration: eq. 9 clamps the
+ * force per axis to [u_min, u_max] N, then divides by the mass).
+ *
+ * Schedule (paper: every 400 s, then every 70 s in the last 30 min). The replan
+ * instants are the union of the coarse grid t1 + k replan_every_s (k >= 0) before
+ * t_f = t2 - final_window_s and the fine grid t_f + m final_replan_every_s
+ * (m >= 0) before t2, minus the instants with less than min_replan_window_s left
+ * before t2. A replan is due at a call with t >= the first instant after the
+ * last replan (or when there is no plan yet); the next instant is then the first
+ * one strictly after t, so a late call never causes a burst of replans.
+ *
+ * Replan window and steps: a replan at t plans over [theta(t), theta2] with
+ * n = ceil(steps (theta2 - theta(t)) / (theta2 - theta1)) steps, at least
+ * ::FF_GUIDANCE_MIN_STEPS and at most steps: the true-anomaly step stays that of
+ * the full-window plan, so late replans are cheap.
+ *
+ * Bounded work: a replan is one ff_pmp_plan_avoid() (at most 2 +
+ * avoidance.max_iterations sweeps of n steps); a command is one Kepler solve
+ * (bounded Newton) and a table look-up.
+ *
+ * Memory: everything lives in the caller-owned ::FfGuidance, sized by
+ * FF_MAX_STEPS and FF_MAX_SPACECRAFT: the stored clamped controls
+ * (FF_PMP_CONTROL_MAX_LEN reals) and the avoidance reference (FF_PMP_REF_MAX_LEN
+ * reals) dominate: about 3.15 MB in double at the default 8192 steps / 8
+ * spacecraft (exact figure: sizeof(FfGuidance), printed by tests/c/test_guidance.c
+ * and given in docs/pontryagin.md). Not re-entrant on one object; distinct objects
+ * are independent (no globals). Plain arrays and enums only (CFFI-friendly).
+ */
+#ifndef FFCORE_FF_GUIDANCE_H
+#define FFCORE_FF_GUIDANCE_H
+
+#include "ffcore/ff_pontryagin.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/** Fewest steps of a replan (>= FF_PMP_MIN_STEPS), whatever the remaining window. */
+#define FF_GUIDANCE_MIN_STEPS (16)
+/** Value of FfGuidance::valid_marker once ff_guidance_init() succeeded. */
+#define FF_GUIDANCE_VALID_MARKER (0x0FF6D1CEu)
+/** Reals of a command vector: 3 per spacecraft slot. */
+#define FF_GUIDANCE_CMD_LEN (FF_MAX_SPACECRAFT * 3)
+
+/** @brief Guidance configuration: fill with ff_guidance_config_init(), then set the fields. */
+typedef struct {
+    ff_real t1_s;                       /**< start of the manoeuvre window, time since perigee [s] */
+    ff_real t2_s;                       /**< end of the window (targets reached) [s], > t1_s, span <= FF_MAX_SPAN_REV rev */
+    int num_spacecraft;                 /**< N, 1..FF_MAX_SPACECRAFT */
+    int steps;                          /**< steps of a plan over the full window [t1, t2], FF_GUIDANCE_MIN_STEPS..FF_MAX_STEPS */
+    FfPmpDiscretization discretization; /**< ::FF_PMP_EXACT (default) or ::FF_PMP_EULER */
+    /** targets at t2: LVLH_D [x, dx/dt, z, dz/dt, y, dy/dt] in m and m/s, 6 per spacecraft */
+    ff_real target_lvlhd_dt[FF_MAX_SPACECRAFT * FF_STATE_DIM];
+    ff_real mass_kg[FF_MAX_SPACECRAFT]; /**< masses [kg], > 0 */
+    ff_real u_min_n;                    /**< per-axis dead band of eq. (9) [N], >= 0 */
+    ff_real u_max_n;                    /**< per-axis saturation of eq. (9) [N], >= u_min_n */
+    FfPmpAvoidance avoidance;           /**< collision avoidance of every replan (ff_pmp_plan_avoid()) */
+    ff_real replan_every_s;             /**< coarse replan period [s], > 0 (paper: 400) */
+    ff_real final_replan_every_s;       /**< fine replan period in the final window [s], > 0 (paper: 70) */
+    ff_real final_window_s;             /**< length of the final window before t2 [s], >= 0 (paper: 1800) */
+    ff_real min_replan_window_s;        /**< no replan with less than this left before t2 [s], > 0 (default 10) */
+} FfGuidanceConfig;
+
+/**
+ * @brief The guidance object. Caller-owned (large: keep it static or in a
+ *        dedicated memory section); filled by ff_guidance_init(); read its fields,
+ *        never write them.
+ */
+typedef struct {
+    FfGuidanceConfig config;            /**< validated copy of the configuration */
+    FfOrbit orbit;                      /**< reference orbit */
+    ff_real theta1_rad;                 /**< theta(t1) [rad], unwrapped */
+    ff_real theta2_rad;                 /**< theta(t2) [rad], unwrapped */
+    ff_real dtheta_nominal_rad;         /**< (theta2 - theta1) / steps: step size kept by replans [rad] */
+    int have_plan;                      /**< 1 once a replan succeeded */
+    int replans;                        /**< successful replans */
+    int failed_replans;                 /**< replans that returned an error (previous plan kept) */
+    FfStatus last_replan_status;        /**< status of the last replan attempt (::FF_OK before any) */
+    ff_real plan_t_s;                   /**< time of the stored plan's start [s] */
+    ff_real plan_theta_rad;             /**< theta at the stored plan's start [rad] */
+    ff_real next_replan_s;              /**< next scheduled replan instant [s] (t2 when none is left) */
+    FfPmpProblem problem;               /**< problem of the stored plan (initial states at plan_theta_rad) */
+    FfPmpPlan plan;                     /**< the stored plan (grid: plan.theta1_rad, plan.dtheta_rad, plan.steps) */
+    FfPmpAvoidReport report;            /**< avoidance report of the stored plan */
+    unsigned int valid_marker;          /**< ::FF_GUIDANCE_VALID_MARKER once initialised */
+    FfPmpWork work;                     /**< planner scratch */
+    FfPmpAvoidWork avoid_work;          /**< avoidance reference trajectory (FF_PMP_REF_MAX_LEN reals) */
+    /** clamped accelerations of the stored plan, LVLH_D (x, y, z) [m/s^2], vector (k, i) at 3 (k N + i) */
+    ff_real u_clamped_lvlhd_mps2[FF_PMP_CONTROL_MAX_LEN];
+} FfGuidance;
+
+/**
+ * @brief Defaults: window 0..0 (to be set), N = 1, steps FF_PMP_DEFAULT_STEPS,
+ *        ::FF_PMP_EXACT, zero targets, masses 1 kg, u_min 0 N, u_max 1e30 N,
+ *        avoidance as ff_pmp_avoidance_init() (off), the paper's schedule 400 s /
+ *        70 s / 1800 s, min_replan_window_s 10 s.
+ * @return ::FF_OK or ::FF_ERR_NULL_POINTER.
+ */
+FfStatus ff_guidance_config_init(FfGuidanceConfig *config);
+
+/**
+ * @brief Validate a configuration and initialise the object (no plan yet; the first
+ *        ff_guidance_step_lvlhd_dt() plans). Work: two Kepler solves.
+ * @param[out] guidance object; on error valid_marker is 0 and the scalar state zeroed
+ *             (the large buffers are not touched)
+ * @param[in]  orbit    initialised reference orbit
+ * @param[in]  config   configuration
+ * @return ::FF_OK; ::FF_ERR_NULL_POINTER; ::FF_ERR_NOT_INITIALISED (orbit);
+ *         ::FF_ERR_NOT_FINITE (any real field); ::FF_ERR_SPACECRAFT_RANGE;
+ *         ::FF_ERR_STEPS_RANGE (steps outside [FF_GUIDANCE_MIN_STEPS, FF_MAX_STEPS]);
+ *         ::FF_ERR_BAD_MODE (discretization or avoidance mode);
+ *         ::FF_ERR_ANGLE_ORDER (t2 <= t1); ::FF_ERR_SPAN_RANGE; ::FF_ERR_OUT_OF_RANGE
+ *         (|theta| too large); ::FF_ERR_MASS_RANGE; ::FF_ERR_THRUST_LIMITS;
+ *         ::FF_ERR_SCHEDULE_RANGE (a period <= 0, final_window_s < 0 or
+ *         min_replan_window_s <= 0 or >= t2 - t1); the avoidance statuses of
+ *         ff_pmp_plan_avoid() (::FF_ERR_RHO_MIN_RANGE ... ::FF_ERR_CONTINUATION_RANGE).
+ */
+FfStatus ff_guidance_init(FfGuidance *guidance, const FfOrbit *orbit,
+                          const FfGuidanceConfig *config);
+
+/**
+ * @brief Replan now from estimated states at t over [theta(t), theta2] (scaled steps,
+ *        see the file comment), and set the next scheduled instant to the first one
+ *        after t.
+ * @param[in,out] guidance initialised object
+ * @param[in]  t_s     time since perigee [s], t1 <= t <= t2 - min_replan_window_s
+ * @param[in]  states_lvlhd_dt estimated states at t, LVLH_D [x, dx/dt, z, dz/dt, y, dy/dt]
+ *                     (m, m/s), 6 per spacecraft (N used)
+ * @return ::FF_OK; ::FF_ERR_NULL_POINTER; ::FF_ERR_NOT_INITIALISED; ::FF_ERR_NOT_FINITE;
+ *         ::FF_ERR_OUT_OF_RANGE (t outside that interval); the statuses of
+ *         ff_pmp_plan_avoid() (e.g. ::FF_ERR_ILL_CONDITIONED). On error the previous
+ *         plan (if any) is kept unchanged and failed_replans counts it.
+ */
+FfStatus ff_guidance_replan_lvlhd_dt(FfGuidance *guidance, ff_real t_s,
+                                     const ff_real states_lvlhd_dt[FF_MAX_SPACECRAFT * FF_STATE_DIM]);
+
+/**
+ * @brief One guidance cycle: replan from the estimated states if a replan is due
+ *        (or there is no plan yet) and at least min_replan_window_s remains, then
+ *        return the clamped command at t (as ff_guidance_command_lvlhd()).
+ * @param[in,out] guidance initialised object
+ * @param[in]  t_s     time since perigee [s], >= t1
+ * @param[in]  states_lvlhd_dt estimated states at t (as ff_guidance_replan_lvlhd_dt());
+ *                     read only when a replan happens
+ * @param[out] cmd_lvlhd_mps2 clamped accelerations (u_x, u_y, u_z) LVLH_D [m/s^2], 3 per
+ *                     spacecraft, unused slots 0; zeroed after t2 and on error, except
+ *                     that a failed replan returns its status with the command of the
+ *                     previous plan (when there is one)
+ * @param[out] replanned 1 if a replan succeeded in this call, else 0 (may be NULL)
+ * @return ::FF_OK; ::FF_ERR_NULL_POINTER; ::FF_ERR_NOT_INITIALISED (object, or no plan
+ *         and none possible); ::FF_ERR_NOT_FINITE; ::FF_ERR_OUT_OF_RANGE (t < t1, or t
+ *         before the stored plan's start); a failed replan's status.
+ */
+FfStatus ff_guidance_step_lvlhd_dt(FfGuidance *guidance, ff_real t_s,
+                                   const ff_real states_lvlhd_dt[FF_MAX_SPACECRAFT * FF_STATE_DIM],
+                                   ff_real cmd_lvlhd_mps2[FF_GUIDANCE_CMD_LEN], int *replanned);
+
+/**
+ * @brief The stored plan's clamped command at t: the control of the step
+ *        [theta_k, theta_k+1) that contains theta(t), zero from t2 on. No replan.
+ * @param[in]  guidance initialised object with a plan
+ * @param[in]  t_s      time since perigee [s], >= the stored plan's start
+ * @param[out] cmd_lvlhd_mps2 as ff_guidance_step_lvlhd_dt(); zeroed on error
+ * @return ::FF_OK; ::FF_ERR_NULL_POINTER; ::FF_ERR_NOT_INITIALISED (object or no plan);
+ *         ::FF_ERR_NOT_FINITE; ::FF_ERR_OUT_OF_RANGE (t before the plan's start).
+ */
+FfStatus ff_guidance_command_lvlhd(const FfGuidance *guidance, ff_real t_s,
+                                   ff_real cmd_lvlhd_mps2[FF_GUIDANCE_CMD_LEN]);
+
+/**
+ * @brief First scheduled replan instant strictly after t (pure: the schedule only).
+ * @param[in]  guidance initialised object
+ * @param[in]  t_s      time since perigee [s]
+ * @param[out] next_s   the instant [s]; t2 when none is left (0 on error)
+ * @return ::FF_OK; ::FF_ERR_NULL_POINTER; ::FF_ERR_NOT_INITIALISED; ::FF_ERR_NOT_FINITE.
+ */
+FfStatus ff_guidance_next_replan_s(const FfGuidance *guidance, ff_real t_s, ff_real *next_s);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif /* FFCORE_FF_GUIDANCE_H */
