@@ -116,6 +116,12 @@ configure_file(cmake/ffcore.pc.in "${CMAKE_CURRENT_BINARY_DIR}/ffcore.pc" @ONLY)
 install(FILES "${CMAKE_CURRENT_BINARY_DIR}/ffcore.pc"
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
 
+if(CMAKE_SYSTEM_NAME STREQUAL "Generic" AND (FF_BUILD_TESTS OR FF_BUILD_BENCH))
+  message(FATAL_ERROR "FF_BUILD_TESTS and FF_BUILD_BENCH need an operating system: bare-metal "
+                      "(Generic) builds take -DFF_BUILD_TESTS=OFF -DFF_BUILD_BENCH=OFF (the "
+                      "toolchains/cortex-m*.cmake files default them so); their test is the "
+                      "firmware image (firmware/, docs/targets.md)")
+endif()
 if(FF_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests/c)
@@ -123,3 +129,5 @@ endif()
 if(FF_BUILD_BENCH)
   add_subdirectory(benchmarks/c)
 endif()
+# Validation dump: firmware image on bare metal, ff_validation_dump elsewhere (firmware/).
+add_subdirectory(firmware)

@@ -23,6 +23,7 @@ if(FF_QEMU_PRELOAD_SOURCE)
   target_compile_options(ff_qemu_preload PRIVATE ${FF_WARNINGS})
   set(FF_TEST_ENVIRONMENT "QEMU_SET_ENV=LD_PRELOAD=$<TARGET_FILE:ff_qemu_preload>")
 endif()
+set(FF_TEST_ENVIRONMENT "${FF_TEST_ENVIRONMENT}" PARENT_SCOPE) # firmware/ validation_dump
 
 file(GLOB FF_TEST_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/test_*.c")
 foreach(_src ${FF_TEST_SOURCES})
