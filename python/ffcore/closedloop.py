@@ -1,0 +1,487 @@
+"""Closed-loop guidance of a formation: the C planner/guidance against the truth simulation.
+
+This is the closed loop of Dumitriu, Lima & Udrea (2005), section 3.5 and 4: at scheduled
+instants the guidance replans from the navigation states (what
+:meth:`ffcore.truth.TruthSim.measured_relative_states` returns) to the targets at t2; between
+replans the command of the plan step that contains the current true anomaly is held (zero-order
+hold) while the truth (:class:`ffcore.truth.TruthSim`, brahe, every perturbation) advances.
+
+Who decides. Two guidance back ends run the same schedule and the same plans:
+
+* ``"c"`` (default when the extension has it): the on-board guidance object of
+  ``ff_guidance.h`` (``ff_guidance_step_lvlhd_dt``): the C code decides when to replan, what to
+  plan and which command to apply; Python only moves data between it and the truth.
+* ``"python"``: the same schedule written in Python around ``ff_pmp_plan`` (the C planner), kept
+  as the reference the C object is tested against, and as the fallback when the extension was
+  built without ``ff_guidance.h``.
+
+Schedule (both back ends, the C header's rule): replan instants are t1 + k replan_every before
+t_f = t2 - final_window, then t_f + m final_replan_every before t2, minus those with less than
+``min_replan_window`` (10 s) left. A replan at t plans over [theta(t), theta2] with
+n = ceil(steps (theta2 - theta(t)) / (theta2 - theta1)) steps (at least 16): the step in true
+anomaly stays that of the full-window plan. theta(t) is the nominal Keplerian anomaly of time t
+(Kepler's equation on board; the truth's osculating anomaly differs by the perturbations, which
+the replanning absorbs).
+
+Truth steps (``dt``, default 10 s). The truth advances in steps of at most ``dt``, cut at the
+replan instants so that every replan sees the state at its own instant; the command is the
+clamped control of the plan step containing theta at the START of each truth step, held
+constant in the chief's rotating LVLH frame for that truth step (TruthSim's convention). The
+plan's steps are about 7 s long at the gto orbit's apogee (n = 2000 over 4 h), so with
+dt = 10 s a truth step spans one or two plan steps and applies only the first one's command:
+this sampling is what an on-board controller with a 10 s cycle does, and its error (the plan's
+thrust changes slowly, about 1e-9 m/s^2 per step) is corrected at the next replan. A smaller dt
+follows the plan more closely at a proportional cost in truth calls (docs/truth.md: the truth
+costs about 0.08 s per simulated hour per spacecraft at 10 s steps); a larger one (60 s)
+still converges but leaves larger errors at t2 (see tests/python/test_closedloop.py).
+
+Outputs (:class:`ClosedLoopResult`): histories at every truth-step boundary (time, true
+relative states in LVLH with d/dt velocities, applied commands, pair distances), final
+position/velocity errors of each spacecraft against its target, delta-v actually applied
+(sum of |u| h), clamped fraction of the applied axis commands, the closest approach (pair,
+time; refined between samples by cubic Hermite interpolation of the true positions and
+velocities), the replan count, and the runtime.
+
+Frames: "lvlh" is the GTO paper's (x along-track, y = -angular momentum, z nadir); states
+``[x, y, z, vx, vy, vz]`` (m, m/s, d/dt in the rotating frame) unless said otherwise; the C
+side's paper order [x, x', z, z', y, y'] is used only at the interface.
+"""
+from __future__ import annotations
+
+import math
+import sys
+import time as _time
+from dataclasses import dataclass, field
+from typing import Callable, List, Optional, Tuple
+
+import numpy as np
+
+from . import core
+from . import scenario as _scn
+from ._ffcore_cffi import ffi, lib
+
+__all__ = ["ClosedLoopResult", "run", "replan_instants", "has_c_guidance", "has_c_avoidance",
+           "DEFAULT_DT", "MIN_REPLAN_WINDOW", "GUIDANCE_MIN_STEPS"]
+
+#: Default truth step [s] (see the module docstring for its effect).
+DEFAULT_DT = 10.0
+#: No replan with less than this left before t2 [s] (ff_guidance.h default).
+MIN_REPLAN_WINDOW = 10.0
+#: Fewest steps of a replan (FF_GUIDANCE_MIN_STEPS).
+GUIDANCE_MIN_STEPS = 16
+
+
+def has_c_guidance() -> bool:
+    """True when the compiled extension has the on-board guidance object (ff_guidance.h)."""
+    return hasattr(lib, "ff_guidance_init")
+
+
+def has_c_avoidance() -> bool:
+    """True when the compiled extension has the collision-avoiding planner (ff_pmp_plan_avoid)."""
+    return hasattr(lib, "ff_pmp_plan_avoid")
+
+
+def replan_instants(t1: float, t2: float, replan_every: float, final_replan_every: float,
+                    final_window: float, min_replan_window: float = MIN_REPLAN_WINDOW) -> np.ndarray:
+    """The replan instants [s] of the schedule (module docstring; ff_guidance.h's rule)."""
+    t_f = t2 - final_window
+    coarse = t1 + replan_every * np.arange(int(math.ceil(max(t_f - t1, 0.0) / replan_every)) + 1)
+    coarse = coarse[coarse < t_f]
+    start = max(t_f, t1)
+    fine = start + final_replan_every * np.arange(int(math.ceil((t2 - start) / final_replan_every)) + 1)
+    fine = fine[fine < t2]
+    out = np.union1d(coarse, fine)
+    return out[out <= t2 - min_replan_window]
+
+
+# ---------------------------------------------------------------------------------- guidance
+class _PythonGuidance:
+    """The schedule of ff_guidance.h in Python around ff_pmp_plan (see the module docstring)."""
+
+    name = "python"
+
+    def __init__(self, orbit: core.Orbit, sc: _scn.Scenario, targets_paper_dt: np.ndarray,
+                 avoidance: bool) -> None:
+        if avoidance:
+            raise NotImplementedError("the Python guidance has no collision avoidance")
+        g = sc.guidance
+        self.orbit, self.sc = orbit, sc
+        self.t1, self.t2 = sc.window.t1, sc.window.t2
+        self.theta1, self.theta2 = sc.theta1, sc.theta2
+        self.instants = replan_instants(self.t1, self.t2, g.replan_every, g.final_replan_every,
+                                        g.final_window)
+        self.targets = core.lvlh_dt_to_dtheta(orbit, self.theta2, targets_paper_dt)
+        self.plan: Optional[core.PmpPlan] = None
+        self.next_replan = float(self.instants[0]) if self.instants.size else self.t2
+        self.replans = 0
+        self.last_plan_info: dict = {}
+
+    def replan_due(self, t: float) -> bool:
+        return self.plan is None or (t >= self.next_replan and t <= self.t2 - MIN_REPLAN_WINDOW)
+
+    def step(self, t: float, states_paper_dt: Optional[np.ndarray]) -> Tuple[np.ndarray, bool]:
+        replanned = False
+        if self.replan_due(t):
+            self._replan(t, states_paper_dt)
+            replanned = True
+        return self.command(t), replanned
+
+    def _replan(self, t: float, states_paper_dt: np.ndarray) -> None:
+        g = self.sc.guidance
+        theta = float(self.orbit.time_to_true(t))
+        frac = (self.theta2 - theta) / (self.theta2 - self.theta1)
+        n = min(g.steps, max(GUIDANCE_MIN_STEPS, int(math.ceil(g.steps * frac - 1e-9))))
+        x0 = core.lvlh_dt_to_dtheta(self.orbit, theta, states_paper_dt)
+        self.plan = core.pmp_plan(self.orbit, theta, self.theta2, x0, self.targets, self.sc.masses,
+                                  self.sc.thrust.u_min, self.sc.thrust.u_max, steps=n,
+                                  discretization=g.discretization, keep_trajectory=False)
+        self.replans += 1
+        later = self.instants[self.instants > t]
+        self.next_replan = float(later[0]) if later.size else self.t2
+        self.last_plan_info = {"steps": n, "cost": self.plan.cost, "closest": None}
+
+    def command(self, t: float) -> np.ndarray:
+        if t >= self.t2:
+            return np.zeros((self.sc.n_spacecraft, 3))
+        return self.plan.command(float(self.orbit.time_to_true(t)))
+
+
+class _CGuidance:
+    """The on-board guidance object of ff_guidance.h (the C code decides)."""
+
+    name = "c"
+
+    def __init__(self, orbit: core.Orbit, sc: _scn.Scenario, targets_paper_dt: np.ndarray,
+                 avoidance: bool) -> None:
+        g = sc.guidance
+        n_sc = sc.n_spacecraft
+        self.n_sc = n_sc
+        self.orbit = orbit
+        self.t2 = sc.window.t2
+        cfg = ffi.new("FfGuidanceConfig *")
+        core.check_status(lib.ff_guidance_config_init(cfg))
+        cfg.t1_s, cfg.t2_s = sc.window.t1, sc.window.t2
+        cfg.num_spacecraft = n_sc
+        cfg.steps = g.steps
+        cfg.discretization = lib.FF_PMP_EULER if g.discretization == "euler" else lib.FF_PMP_EXACT
+        flat = np.asarray(targets_paper_dt, dtype=float).reshape(-1)
+        for i, v in enumerate(flat):
+            cfg.target_lvlhd_dt[i] = float(v)
+        for i, m in enumerate(sc.masses):
+            cfg.mass_kg[i] = float(m)
+        cfg.u_min_n, cfg.u_max_n = sc.thrust.u_min, sc.thrust.u_max
+        cfg.replan_every_s = g.replan_every
+        cfg.final_replan_every_s = g.final_replan_every
+        cfg.final_window_s = g.final_window
+        cfg.min_replan_window_s = MIN_REPLAN_WINDOW
+        if avoidance:
+            av = sc.avoidance
+            cfg.avoidance.rho_min_m = av.rho_min
+            if av.weight == "auto":
+                cfg.avoidance.mode = lib.FF_PMP_AVOID_AUTO
+                w = ffi.new("double *")
+                core.check_status(lib.ff_pmp_avoidance_unit_weight(orbit._c, w))
+                cfg.avoidance.delta0 = float(w[0])
+            else:
+                cfg.avoidance.mode = lib.FF_PMP_AVOID_FIXED
+                cfg.avoidance.delta0 = float(av.weight)
+        self._g = ffi.new("FfGuidance *")  # ~3 MB, zero-initialised by CFFI
+        core.check_status(lib.ff_guidance_init(self._g, orbit._c, cfg), "guidance configuration")
+        self._states = ffi.new("double[]", lib.FF_MAX_SPACECRAFT * 6)
+        self._cmd = ffi.new("double[]", lib.FF_GUIDANCE_CMD_LEN)
+        self._replanned = ffi.new("int *")
+        self.last_plan_info: dict = {}
+
+    @property
+    def replans(self) -> int:
+        return int(self._g.replans)
+
+    @property
+    def next_replan(self) -> float:
+        return float(self._g.next_replan_s)
+
+    def replan_due(self, t: float) -> bool:
+        return (not self._g.have_plan) or (t >= self._g.next_replan_s and t <= self.t2 - MIN_REPLAN_WINDOW)
+
+    def step(self, t: float, states_paper_dt: Optional[np.ndarray]) -> Tuple[np.ndarray, bool]:
+        if states_paper_dt is not None:
+            for i, v in enumerate(np.asarray(states_paper_dt, dtype=float).reshape(-1)):
+                self._states[i] = float(v)
+        core.check_status(lib.ff_guidance_step_lvlhd_dt(self._g, t, self._states, self._cmd,
+                                                        self._replanned), "guidance step at t=%r s" % t)
+        replanned = bool(self._replanned[0])
+        if replanned:
+            rep = self._g.report
+            self.last_plan_info = {"steps": int(self._g.plan.steps), "cost": float(self._g.plan.cost_energy),
+                                   "closest": float(rep.closest_m), "converged": bool(rep.converged)}
+        return np.array(ffi.unpack(self._cmd, 3 * self.n_sc)).reshape(self.n_sc, 3), replanned
+
+
+# ---------------------------------------------------------------------------------- results
+@dataclass
+class ClosedLoopResult:
+    """What :func:`run` returns. Arrays: K samples (truth-step boundaries, t1 .. t2), N spacecraft.
+
+    Attributes:
+        names: spacecraft names.
+        time: (K,) [s since perigee].
+        states: (K, N, 6) true relative states, LVLH, [x, y, z, vx, vy, vz] (m, m/s, d/dt).
+        commands: (K-1, N, 3) applied accelerations on [time[k], time[k+1]), LVLH [m/s^2].
+        targets: (N, 6) target states at t2 (same frame and order as ``states``).
+        target_history: (K, N, 6) the targets' free linear motion (the final formation's
+            relative orbit through the targets, ff_lvlh_stm) at each sample.
+        final_position_error, final_velocity_error: (N,) |r(t2) - r_target| [m],
+            |v(t2) - v_target| [m/s].
+        delta_v: (N,) sum |u| h applied [m/s].
+        clamped_fraction: (N,) time-weighted fraction of the applied axis commands changed
+            by eq. (9) (exactly 0 from the dead band or +-u_max/m from saturation).
+        min_distance, min_distance_pair, min_distance_time: closest approach [m], the pair
+            (names), its time [s].
+        distances: (K, P) pair distances [m], pairs in ``pairs`` order.
+        pairs: list of (i, j), i < j.
+        replans, replan_times: count and instants [s].
+        guidance: ``"c"`` or ``"python"``; avoidance: whether the plans avoided collisions.
+        dt: truth step [s]; runtime_s: wall time of the loop [s].
+        micrometeoroid_hits: number of hits applied by the truth.
+    """
+
+    names: List[str]
+    time: np.ndarray
+    states: np.ndarray
+    commands: np.ndarray
+    targets: np.ndarray
+    target_history: np.ndarray
+    final_position_error: np.ndarray
+    final_velocity_error: np.ndarray
+    delta_v: np.ndarray
+    clamped_fraction: np.ndarray
+    min_distance: float
+    min_distance_pair: Tuple[str, str]
+    min_distance_time: float
+    distances: np.ndarray
+    pairs: List[Tuple[int, int]]
+    replans: int
+    replan_times: List[float]
+    guidance: str
+    avoidance: bool
+    dt: float
+    runtime_s: float
+    micrometeoroid_hits: int
+    plan_info: List[dict] = field(default_factory=list)
+
+    def summary(self) -> dict:
+        """The JSON object of ``ffcore gc --json`` (issue 3), plus run information."""
+        return {
+            "spacecraft": [{"name": n, "final_position_error": float(p), "final_velocity_error": float(v),
+                            "delta_v": float(d), "clamped_fraction": float(c)}
+                           for n, p, v, d, c in zip(self.names, self.final_position_error,
+                                                    self.final_velocity_error, self.delta_v,
+                                                    self.clamped_fraction)],
+            "min_distance": float(self.min_distance),
+            "min_distance_pair": list(self.min_distance_pair),
+            "min_distance_time": float(self.min_distance_time),
+            "replans": int(self.replans),
+            "avoidance": bool(self.avoidance),
+            "guidance": self.guidance,
+            "dt": float(self.dt),
+            "runtime_s": float(self.runtime_s),
+        }
+
+
+def _closest_approach(time: np.ndarray, states: np.ndarray, pairs):
+    """Closest approach over the samples, refined on the two intervals around the sampled
+    minimum of each pair by cubic Hermite interpolation of the relative position (positions and
+    d/dt velocities at both ends; rotating frame, so exact for cubic motion)."""
+    best = (math.inf, pairs[0] if pairs else (0, 0), float(time[0]))
+    for (i, j) in pairs:
+        rel = states[:, j, :] - states[:, i, :]
+        d = np.linalg.norm(rel[:, :3], axis=1)
+        k = int(np.argmin(d))
+        cand = [(float(d[k]), float(time[k]))]
+        for a in (k - 1, k):
+            if a < 0 or a + 1 >= len(time):
+                continue
+            h = time[a + 1] - time[a]
+            s = np.linspace(0.0, 1.0, 201)[:, None]
+            h00, h10 = 2 * s ** 3 - 3 * s ** 2 + 1, s ** 3 - 2 * s ** 2 + s
+            h01, h11 = -2 * s ** 3 + 3 * s ** 2, s ** 3 - s ** 2
+            p = (h00 * rel[a, :3] + h10 * h * rel[a, 3:] + h01 * rel[a + 1, :3] + h11 * h * rel[a + 1, 3:])
+            dd = np.linalg.norm(p, axis=1)
+            m = int(np.argmin(dd))
+            cand.append((float(dd[m]), float(time[a] + s[m, 0] * h)))
+        dmin, tmin = min(cand)
+        if dmin < best[0]:
+            best = (dmin, (i, j), tmin)
+    return best
+
+
+class _Progress:
+    """tqdm on stderr when it is installed, else a simple one-line bar (no new dependency)."""
+
+    def __init__(self, total: float, enabled: bool, desc: str = "gc") -> None:
+        self.enabled, self.total, self.done, self._bar = enabled, total, 0.0, None
+        self._last = -1
+        if not enabled:
+            return
+        try:
+            from tqdm import tqdm  # optional
+            self._bar = tqdm(total=round(total), desc=desc, unit="s", file=sys.stderr, leave=False)
+        except ImportError:
+            self._bar = None
+        self.desc = desc
+
+    def update(self, amount: float, note: str = "") -> None:
+        if not self.enabled:
+            return
+        self.done += amount
+        if self._bar is not None:
+            self._bar.update(round(self.done) - self._bar.n)
+            if note:
+                self._bar.set_postfix_str(note, refresh=False)
+            return
+        pct = int(100.0 * self.done / self.total) if self.total > 0 else 100
+        tty = sys.stderr.isatty()
+        if not tty:
+            pct = 10 * (pct // 10)  # a log, not a terminal: one line per 10 %
+        if pct != self._last:
+            self._last = pct
+            filled = pct // 4
+            sys.stderr.write("%s%s [%s%s] %3d%% %s%s" % ("\r" if tty else "", self.desc, "#" * filled,
+                                                         "." * (25 - filled), pct, note, "" if tty else "\n"))
+            sys.stderr.flush()
+
+    def close(self) -> None:
+        if not self.enabled:
+            return
+        if self._bar is not None:
+            self._bar.close()
+        elif sys.stderr.isatty():
+            sys.stderr.write("\r" + " " * 60 + "\r")
+            sys.stderr.flush()
+
+
+# ---------------------------------------------------------------------------------- the loop
+def run(sc: _scn.Scenario, dt: float = DEFAULT_DT, avoidance: Optional[bool] = None,
+        guidance: Optional[str] = None, progress: bool = False, window: Optional[Tuple[float, float]] = None,
+        truth_overrides: Optional[dict] = None,
+        callback: Optional[Callable[[float], None]] = None) -> ClosedLoopResult:
+    """Run the closed loop of scenario ``sc``.
+
+    Args:
+        sc: the scenario (``ffcore.scenario.load`` / ``gto()``).
+        dt: largest truth step [s] (module docstring).
+        avoidance: None = as the scenario says (if the C planner has avoidance); False = off;
+            True = on (NotImplementedError if the C core lacks it).
+        guidance: ``"c"`` (the on-board object, default when compiled), ``"python"``.
+        progress: progress bar on stderr.
+        window: (t1, t2) overriding the scenario's (for cheaper test variants): the scenario's
+            initial states are then taken at the new t1 and its targets at the new t2 (a
+            different, still valid problem).
+        truth_overrides: extra :class:`ffcore.truth.TruthOptions` fields (e.g. sigmas).
+        callback: called with the time after every truth step.
+
+    Returns:
+        :class:`ClosedLoopResult`.
+    """
+    from .truth import TruthSim
+
+    if not dt > 0.0:
+        raise ValueError("dt must be > 0, got %r" % (dt,))
+    if window is not None:
+        from dataclasses import replace
+        sc = replace(sc, window=_scn.Window(float(window[0]), float(window[1])))
+    want_avoid = sc.avoidance is not None if avoidance is None else bool(avoidance)
+    if want_avoid and sc.avoidance is None:
+        raise ValueError("avoidance requested but the scenario has no 'avoidance' block")
+    if want_avoid and not has_c_avoidance():
+        if avoidance:
+            raise NotImplementedError("collision avoidance is not in the C core yet")
+        want_avoid = False  # scenario asks for it, the core cannot: run without, and say so
+    if guidance is None:
+        guidance = "c" if has_c_guidance() else "python"
+    if guidance == "c" and not has_c_guidance():
+        raise NotImplementedError("the extension was built without ff_guidance.h")
+    if guidance not in ("c", "python"):
+        raise ValueError("guidance must be 'c' or 'python', got %r" % (guidance,))
+
+    orbit = core.Orbit(sc.orbit.sma, sc.orbit.ecc, sc.mu)
+    t1, t2 = sc.window.t1, sc.window.t2
+    n_sc = sc.n_spacecraft
+    targets_xyz = sc.final_states("lvlh")
+    targets_paper = core.lvlh_xyz_to_paper_order(targets_xyz)
+    g = (_CGuidance if guidance == "c" else _PythonGuidance)(orbit, sc, targets_paper, want_avoid)
+    opts = sc.truth_options(**(truth_overrides or {}))
+    t_wall = _time.perf_counter()
+    sim = TruthSim(sc.orbit, sc.masses, sc.initial_states("lvlh"), t0=t1, frame="lvlh",
+                   options=opts, seed=sc.truth.seed, mu=sc.mu)
+
+    times = [t1]
+    states = [sim.relative_states("lvlh")]
+    cmds: List[np.ndarray] = []
+    replan_times: List[float] = []
+    plan_info: List[dict] = []
+    bar = _Progress(t2 - t1, progress)
+    t = t1
+    eps = 1e-6
+    u_max_acc = sc.thrust.u_max / sc.masses
+    clamped_time = np.zeros(n_sc)
+    try:
+        while t < t2 - eps:
+            meas = None
+            if g.replan_due(t):
+                meas = core.lvlh_xyz_to_paper_order(sim.measured_relative_states("lvlh"))
+            cmd, replanned = g.step(t, meas)
+            if replanned:
+                replan_times.append(t)
+                plan_info.append(dict(g.last_plan_info, t=t))
+            t_next = min(t + dt, t2)
+            nxt = g.next_replan
+            if t < nxt < t_next - eps:
+                t_next = nxt
+            h = t_next - t
+            sim.propagate(h, cmd, "lvlh")
+            cmds.append(cmd)
+            at_limit = (cmd == 0.0) | np.isclose(np.abs(cmd), u_max_acc[:, None], rtol=1e-12, atol=0.0)
+            clamped_time += h * at_limit.sum(axis=1) / 3.0
+            t = t_next
+            times.append(t)
+            states.append(sim.relative_states("lvlh"))
+            bar.update(h, "replans %d" % g.replans)
+            if callback is not None:
+                callback(t)
+    finally:
+        bar.close()
+    runtime = _time.perf_counter() - t_wall
+
+    time_arr = np.array(times)
+    st = np.array(states)
+    cm = np.array(cmds)
+    hs = np.diff(time_arr)
+    delta_v = np.sum(np.linalg.norm(cm, axis=2) * hs[:, None], axis=0)
+    err = st[-1] - targets_xyz
+    pairs = [(i, j) for i in range(n_sc) for j in range(i + 1, n_sc)]
+    dist = (np.array([np.linalg.norm(st[:, j, :3] - st[:, i, :3], axis=1) for i, j in pairs]).T
+            if pairs else np.zeros((len(time_arr), 0)))
+    if pairs:
+        dmin, (pi, pj), tmin = _closest_approach(time_arr, st, pairs)
+        pair_names = (sc.spacecraft[pi].name, sc.spacecraft[pj].name)
+    else:
+        dmin, pair_names, tmin = math.inf, ("", ""), t1
+    # free linear motion of the final formation through the targets, for the error history
+    theta2 = sc.theta2
+    b = core.lvlh_dt_to_dtheta(orbit, theta2, targets_paper)
+    thetas = orbit.time_to_true(time_arr)
+    hist = np.empty_like(st)
+    for k, th in enumerate(thetas):
+        phi = core.lvlh_stm(orbit, th, theta2)
+        hist[k] = core.lvlh_paper_order_to_xyz(core.lvlh_dtheta_to_dt(orbit, th, b @ phi.T))
+    return ClosedLoopResult(
+        names=[s.name for s in sc.spacecraft], time=time_arr, states=st, commands=cm,
+        targets=targets_xyz, target_history=hist,
+        final_position_error=np.linalg.norm(err[:, :3], axis=1),
+        final_velocity_error=np.linalg.norm(err[:, 3:], axis=1),
+        delta_v=delta_v, clamped_fraction=clamped_time / (t2 - t1),
+        min_distance=dmin, min_distance_pair=pair_names, min_distance_time=tmin,
+        distances=dist, pairs=pairs, replans=g.replans, replan_times=replan_times,
+        guidance=g.name, avoidance=want_avoid, dt=float(dt), runtime_s=runtime,
+        micrometeoroid_hits=len(sim.micrometeoroid_log), plan_info=plan_info)

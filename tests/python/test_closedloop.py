@@ -1,0 +1,145 @@
+"""Closed loop on the built-in gto scenario (issue 3 acceptance): the C planner/guidance against
+the brahe truth with every perturbation on (EGM2008 8x8, Sun/Moon, SRP, drag, micrometeoroids).
+
+The full 4 h gto closed loop takes about 1.6 s here (truth at 10 s steps: docs/truth.md), so the
+acceptance case runs by default; nothing needs a cheaper variant.
+"""
+
+import math
+
+import numpy as np
+import pytest
+
+from ffcore import closedloop, core, scenario
+
+# Paper (Dumitriu et al. 2005, sec. 4): final error "of the order of 0.1 m for position
+# components and of 0.05 mm/s for velocities".
+PAPER_POS_M = 0.1
+PAPER_VEL_MPS = 0.05e-3
+# Navigation error of the nav-error case: 5 cm and 0.01 mm/s (1 sigma per component), the
+# class of a relative RF/GNSS-carrier-phase sensor; see test_gto_with_navigation_error.
+NAV_POS_SIGMA_M = 0.05
+NAV_VEL_SIGMA_MPS = 1e-5
+
+
+@pytest.fixture(scope="module")
+def gto():
+    return scenario.gto()
+
+
+@pytest.fixture(scope="module")
+def gto_run(gto):
+    return closedloop.run(gto, avoidance=False)
+
+
+def test_gto_meets_paper_targets(gto_run):
+    """Every perturbation on, no navigation error, avoidance off: each spacecraft ends within
+    the paper's 0.1 m and 0.05 mm/s of its target (measured ~2e-5 m and ~1e-6 m/s)."""
+    r = gto_run
+    assert r.names == ["SC1", "SC2", "SC3"]
+    assert np.all(r.final_position_error < PAPER_POS_M), r.final_position_error
+    assert np.all(r.final_velocity_error < PAPER_VEL_MPS), r.final_velocity_error
+    assert r.micrometeoroid_hits > 0  # the perturbation is really there (seed 0: 20 hits)
+    assert r.time[0] == gto_run.time[0] and r.time[-1] == pytest.approx(28816.94, abs=1e-9)
+    print("\ngto closed loop, no nav error: pos err %s m, vel err %s m/s, dv %s m/s, "
+          "closest %.2f m %s at %.0f s, replans %d, %.2f s"
+          % (r.final_position_error, r.final_velocity_error, r.delta_v, r.min_distance,
+             r.min_distance_pair, r.min_distance_time, r.replans, r.runtime_s))
+
+
+def test_gto_delta_v_and_conjunction_match_open_loop_plan(gto_run):
+    """The closed loop only corrects decimetre-level perturbations, so its delta-v and its
+    unprotected conjunction are those of the open-loop energy-optimal plans (docs/scenario.md:
+    delta-v 0.61, 0.64, 0.61 m/s; SC1-SC2 at 51.0 m, t ~ 26900 s): 2 % and 1 m / 60 s."""
+    r = gto_run
+    assert r.delta_v == pytest.approx([0.61, 0.64, 0.61], rel=0.02)
+    assert r.min_distance_pair == ("SC1", "SC2")
+    assert r.min_distance == pytest.approx(51.0, abs=1.0)
+    assert r.min_distance < 100.0  # violates rho_min without avoidance
+    assert r.min_distance_time == pytest.approx(26900.0, abs=60.0)
+    # and it is the minimum of the sampled distances up to the Hermite refinement (<= 0.5 m)
+    assert r.min_distance <= r.distances.min() <= r.min_distance + 0.5
+
+
+def test_gto_schedule_and_bookkeeping(gto, gto_run):
+    """Replans at the paper's instants (32 every 400 s, then 26 every 70 s in the last 1800 s,
+    none in the last 10 s), delta-v = sum |u| h of the applied commands, clamp never binds
+    at 150 kg (plans peak at 22 % of u_max, docs/scenario.md)."""
+    r = gto_run
+    g = gto.guidance
+    expect = closedloop.replan_instants(gto.window.t1, gto.window.t2, g.replan_every,
+                                        g.final_replan_every, g.final_window)
+    assert r.replans == len(expect) == 58
+    assert np.allclose(r.replan_times, expect, rtol=0.0, atol=1e-6)
+    hs = np.diff(r.time)
+    assert np.all(hs <= r.dt + 1e-9) and np.all(hs > 0.0)
+    assert r.delta_v == pytest.approx(np.sum(np.linalg.norm(r.commands, axis=2) * hs[:, None], axis=0),
+                                      rel=1e-12)
+    assert np.all(r.clamped_fraction == 0.0)
+    assert r.plan_info[-1]["steps"] == closedloop.GUIDANCE_MIN_STEPS  # last replan, 50 s left
+    assert r.plan_info[0]["steps"] == g.steps
+    # commands are the zero-order hold of plans that never exceed u_max / m
+    assert np.max(np.abs(r.commands)) <= gto.thrust.u_max / 150.0
+    assert np.all(np.isfinite(r.states)) and r.states.shape == (len(r.time), 3, 6)
+
+
+def test_gto_with_navigation_error(gto):
+    """Same case with a navigation error (5 cm, 0.01 mm/s per component). Reported, with
+    bounds from the mechanism: the last replan (50 s before t2) steers the *measured* state onto
+    the target, so the final position error is about the position noise (sqrt(3) sigma = 0.09 m)
+    and the velocity error about that divided by the last horizon (0.09 m / 50 s ~ 2 mm/s):
+    asserted at 5x those (0.45 m, 1e-2 m/s). The paper's 0.05 mm/s is out of reach with this
+    sensor and a 50 s last horizon (measured: 0.09-0.21 m, 1.4-3.7 mm/s)."""
+    r = closedloop.run(gto, avoidance=False,
+                       truth_overrides=dict(position_sigma=NAV_POS_SIGMA_M, velocity_sigma=NAV_VEL_SIGMA_MPS))
+    print("\ngto closed loop, nav error %g m / %g m/s: pos err %s m, vel err %s m/s, dv %s m/s, "
+          "closest %.2f m %s, replans %d" % (NAV_POS_SIGMA_M, NAV_VEL_SIGMA_MPS, r.final_position_error,
+                                             r.final_velocity_error, r.delta_v, r.min_distance,
+                                             r.min_distance_pair, r.replans))
+    assert np.all(r.final_position_error < 5 * math.sqrt(3) * NAV_POS_SIGMA_M)
+    assert np.all(r.final_velocity_error < 1e-2)
+    assert r.delta_v == pytest.approx([0.61, 0.64, 0.61], rel=0.05)
+    assert r.replans == 58
+
+
+def test_gto_coarse_truth_step_still_converges(gto):
+    """dt = 60 s (commands held 8x longer than a plan step): the replanning absorbs the
+    sampling error; the paper's targets still hold (measured ~1.5e-5 m, ~1e-6 m/s)."""
+    r = closedloop.run(gto, dt=60.0, avoidance=False)
+    assert np.all(r.final_position_error < PAPER_POS_M)
+    assert np.all(r.final_velocity_error < PAPER_VEL_MPS)
+
+
+def test_python_and_c_guidance_agree(gto, gto_run):
+    """When the extension has the on-board guidance object, it must decide exactly what the
+    Python schedule around ff_pmp_plan decides: same replans, same commands (the same C
+    planner on the same inputs: 1e-12 relative), same final errors."""
+    if not closedloop.has_c_guidance():
+        pytest.skip("the extension has no ff_guidance.h yet")
+    other = "python" if gto_run.guidance == "c" else "c"
+    r = closedloop.run(gto, avoidance=False, guidance=other)
+    assert r.replans == gto_run.replans
+    assert np.allclose(r.replan_times, gto_run.replan_times, rtol=0.0, atol=1e-9)
+    scale = np.max(np.abs(gto_run.commands))
+    assert np.max(np.abs(r.commands - gto_run.commands)) <= 1e-12 * scale
+    assert np.allclose(r.final_position_error, gto_run.final_position_error, rtol=1e-6, atol=1e-9)
+
+
+def test_bad_arguments(gto):
+    with pytest.raises(ValueError):
+        closedloop.run(gto, dt=0.0)
+    with pytest.raises(ValueError):
+        closedloop.run(gto, guidance="fortran")
+    if not closedloop.has_c_avoidance():
+        with pytest.raises(NotImplementedError):
+            closedloop.run(gto, avoidance=True)
+    with pytest.raises(core.StepsRangeError):
+        from dataclasses import replace
+        closedloop.run(replace(gto, guidance=replace(gto.guidance, steps=core.MAX_STEPS + 1)))
+
+
+def test_replan_instants_rule():
+    """The schedule rule of ff_guidance.h on a small example: coarse grid before t2 - final
+    window, fine grid after, nothing in the last min_replan_window."""
+    got = closedloop.replan_instants(0.0, 1000.0, 300.0, 70.0, 200.0)
+    assert np.allclose(got, [0.0, 300.0, 600.0, 800.0, 870.0, 940.0])
