@@ -5,8 +5,13 @@ Subcommands:
 * ``plan``: one energy-optimal reconfiguration (Cho, Park & Choi 2008) from the
   command line, as a readable summary or one JSON object (``--json``).
 * ``validate``: the validation cases (the paper's worked example and
-  independent checks against the numpy/scipy reference), as a table or JSON;
+  independent checks against the numpy/scipy reference, and the closed-loop
+  ``gto`` case of Dumitriu, Lima & Udrea 2005), as a table or JSON;
   ``--plots DIR`` writes the paper-like figures.
+* ``gc``: the closed-loop guidance of a scenario (built-in ``gto`` or a JSON
+  file) against the truth simulation, with a progress bar on stderr; a summary
+  or one JSON object (``--json``); ``--plots DIR`` writes the paper's Figs. 2-4
+  and the final-error history.
 
 Exit status: 0 success; 1 a validation check failed; 2 a bad argument, with
 one line on stderr naming the argument (also for errors the C core reports,
@@ -79,6 +84,13 @@ def _real(text: str) -> float:
         raise argparse.ArgumentTypeError("invalid number: %r" % text) from None
 
 
+def _positive_real(text: str) -> float:
+    value = _real(text)
+    if not (math.isfinite(value) and value > 0.0):
+        raise argparse.ArgumentTypeError("must be a finite number > 0, got %r" % text)
+    return value
+
+
 def _integer(text: str) -> int:
     try:
         return int(text)
@@ -135,6 +147,25 @@ def build_parser() -> argparse.ArgumentParser:
                        help="write the paper-like figures (PNG) into DIR (created if missing)")
     p_val.add_argument("--json", action="store_true", help="print one JSON object instead of a table")
     p_val.set_defaults(handler=_cmd_validate)
+
+    p_gc = sub.add_parser(
+        "gc", help="run the closed-loop guidance of a scenario against the truth simulation",
+        description="Closed-loop guidance and control (Dumitriu, Lima & Udrea 2005): the C planner "
+                    "replans from the navigation states on the scenario's schedule and its clamped "
+                    "commands drive the nonlinear truth simulation (brahe, every perturbation the "
+                    "scenario enables). Prints the final errors, delta-v, clamped fraction, closest "
+                    "approach and replan count. Progress on stderr.")
+    p_gc.add_argument("--scenario", required=True, metavar="gto|FILE",
+                      help="built-in scenario name (gto) or a JSON scenario file (docs/scenario.md)")
+    p_gc.add_argument("--json", action="store_true", help="print one JSON object instead of a summary")
+    p_gc.add_argument("--plots", metavar="DIR", default=None,
+                      help="write the figures (PNG) into DIR (created if missing)")
+    p_gc.add_argument("--no-avoidance", action="store_true",
+                      help="plan without collision avoidance even if the scenario asks for it")
+    p_gc.add_argument("--dt", type=_positive_real, default=None, metavar="S",
+                      help="largest truth step [s] (default 10; commands are held over each step)")
+    p_gc.add_argument("--no-progress", action="store_true", help="no progress bar on stderr")
+    p_gc.set_defaults(handler=_cmd_gc)
     return parser
 
 
@@ -262,7 +293,13 @@ class Check:
 
     ``kind`` is "rel" (|computed - expected| / |expected|) or "abs"
     (|computed - expected|, for quantities that are zero or whose scale is given
-    by ``scale``: |computed - expected| / scale when scale is set).
+    by ``scale``: |computed - expected| / scale when scale is set), or a bound:
+    "min" passes when computed >= expected, "max" when computed < expected
+    (difference = computed - expected; tolerance unused, 0).
+
+    ``pending`` (a reason) marks a check that cannot be evaluated yet (for
+    example, a capability the C core does not have): it never counts as passed,
+    is shown as PENDING in the table and JSON, and is counted separately.
     """
 
     quantity: str
@@ -273,9 +310,12 @@ class Check:
     kind: str = "rel"
     scale: Optional[float] = None
     note: str = ""
+    pending: Optional[str] = None
 
     @property
     def difference(self) -> float:
+        if self.kind in ("min", "max"):
+            return self.computed - self.expected
         diff = abs(self.computed - self.expected)
         if self.kind == "rel":
             return diff / abs(self.expected) if self.expected != 0.0 else math.inf
@@ -285,6 +325,12 @@ class Check:
 
     @property
     def passed(self) -> bool:
+        if self.pending is not None:
+            return False
+        if self.kind == "min":
+            return bool(np.isfinite(self.computed) and self.computed >= self.expected)
+        if self.kind == "max":
+            return bool(np.isfinite(self.computed) and self.computed < self.expected)
         return bool(np.isfinite(self.difference) and self.difference <= self.tolerance)
 
     def as_dict(self) -> dict:
@@ -295,7 +341,7 @@ class Check:
         return {"quantity": self.quantity, "source": self.source, "expected": num(self.expected),
                 "computed": num(self.computed), "difference": num(self.difference), "kind": self.kind,
                 "scale": self.scale, "tolerance": self.tolerance, "passed": self.passed,
-                "note": self.note}
+                "pending": self.pending, "note": self.note}
 
 
 @dataclass
@@ -308,7 +354,13 @@ class CaseResult:
 
     @property
     def passed(self) -> bool:
-        return self.error is None and bool(self.checks) and all(c.passed for c in self.checks)
+        """No error and every check passed, pending checks apart (they are reported, see Check)."""
+        return self.error is None and bool(self.checks) and all(
+            c.passed for c in self.checks if c.pending is None)
+
+    @property
+    def pending(self) -> List[Check]:
+        return [c for c in self.checks if c.pending is not None]
 
 
 @dataclass
@@ -461,9 +513,95 @@ def _run_cho2008(plots_dir: Optional[str]) -> CaseResult:
     return res
 
 
+# Dumitriu, Lima & Udrea (2005), section 4: printed anomalies and closed-loop accuracy.
+DUMITRIU2005 = {"theta1_deg": 165.5566, "theta2_deg": 194.4434,
+                "final_position_error_m": 0.1, "final_velocity_error_mps": 0.05e-3,
+                "min_distance_fraction": 0.85}
+AVOIDANCE_PENDING = "avoidance not in C yet"
+
+
+def write_gc_plots(plots_dir: str, sc, result, prefix: str = "gc") -> List[str]:
+    """The closed-loop figures (paper's Figs. 2-4 and the final-error history) into plots_dir."""
+    from ffcore import core, frames, plots
+
+    orbit = core.Orbit(sc.orbit.sma, sc.orbit.ecc, sc.mu)
+    thetas = orbit.time_to_true(result.time)
+    inc, raan, argp = (math.radians(sc.orbit.inc_deg), math.radians(sc.orbit.raan_deg),
+                       math.radians(sc.orbit.argp_deg))
+    rot = np.array([frames.lvlh_rotation_eci(raan, inc, argp, th) for th in thetas])  # (K, 3, 3)
+    pos_ipq = np.einsum("kab,knb->kna", rot, result.states[:, :, :3])
+    tgt_ipq = result.targets[:, :3] @ rot[-1].T
+    out = [plots.plot_gc_trajectories_xy(os.path.join(plots_dir, prefix + "_fig2_trajectories_xy.png"),
+                                         pos_ipq, result.names, tgt_ipq)]
+    labels = ["%s-%s" % (result.names[i], result.names[j]) for i, j in result.pairs]
+    rho_min = sc.avoidance.rho_min if sc.avoidance is not None else None
+    if result.pairs:
+        out.append(plots.plot_gc_distances(
+            os.path.join(plots_dir, prefix + "_fig3_distances.png"), result.time, result.distances, labels,
+            rho_min, "Inter-spacecraft distances (avoidance %s)" % ("on" if result.avoidance else "off")))
+    k = 1 if len(result.names) > 1 else 0  # SC2, as in the paper's Fig. 4
+    u_ipq = np.einsum("kab,kb->ka", rot[:-1], result.commands[:, k, :])
+    out.append(plots.plot_gc_controls(
+        os.path.join(plots_dir, prefix + "_fig4_controls_%s.png" % result.names[k]), result.time, u_ipq,
+        ("u_x IPQ [m/s^2]", "u_y IPQ [m/s^2]", "u_z IPQ [m/s^2]"),
+        "%s applied control accelerations (IPQ axes)" % result.names[k]))
+    err = result.states - result.target_history
+    out.append(plots.plot_gc_error_history(
+        os.path.join(plots_dir, prefix + "_final_error_history.png"), result.time,
+        np.linalg.norm(err[:, :, :3], axis=2), np.linalg.norm(err[:, :, 3:], axis=2), result.names))
+    return out
+
+
+def _run_gto(plots_dir: Optional[str]) -> CaseResult:
+    """Closed loop on the built-in gto scenario: every perturbation on, no navigation error."""
+    from ffcore import closedloop, core, scenario
+
+    res = CaseResult("gto", "Dumitriu, Lima & Udrea (2005) GTO formation acquisition, closed loop")
+    sc = scenario.gto()
+    paper = DUMITRIU2005
+    # theta1/theta2 from t1/t2 through the C Kepler solver (eq. 1); the paper's half period
+    # differs from ours by 0.03 s, hence 1e-3 deg (papers/README.md errata).
+    orbit = core.Orbit(sc.orbit.sma, sc.orbit.ecc, sc.mu)
+    for label, t, key in (("theta1 [deg]", sc.window.t1, "theta1_deg"), ("theta2 [deg]", sc.window.t2, "theta2_deg")):
+        res.checks.append(Check(label, "paper sec. 4", paper[key], math.degrees(orbit.time_to_true(t)),
+                                1e-3, kind="abs", note="errata: half period"))
+    avoid_in_c = closedloop.has_c_avoidance()
+    runs = {}
+    runs["off"] = closedloop.run(sc, avoidance=False)
+    if avoid_in_c:
+        runs["on"] = closedloop.run(sc, avoidance=True)
+    main = runs["on"] if avoid_in_c else runs["off"]
+    for i, name in enumerate(main.names):
+        res.checks.append(Check("%s final position error [m]" % name, "paper sec. 4: 0.1 m",
+                                paper["final_position_error_m"], float(main.final_position_error[i]), 0.0,
+                                kind="max", note="avoidance %s" % ("on" if main.avoidance else "off")))
+        res.checks.append(Check("%s final velocity error [m/s]" % name, "paper sec. 4: 0.05 mm/s",
+                                paper["final_velocity_error_mps"], float(main.final_velocity_error[i]), 0.0,
+                                kind="max", note="delta-v %.4f m/s" % main.delta_v[i]))
+    rho_min = sc.avoidance.rho_min
+    off = runs["off"]
+    res.checks.append(Check("closest approach, no avoidance [m]", "scenario: violates rho_min", rho_min,
+                            off.min_distance, 0.0, kind="max",
+                            note="%s-%s at t = %.0f s" % (off.min_distance_pair + (off.min_distance_time,))))
+    if avoid_in_c:
+        on = runs["on"]
+        res.checks.append(Check("closest approach, avoidance [m]", "issue 3: >= 0.85 rho_min",
+                                paper["min_distance_fraction"] * rho_min, on.min_distance, 0.0, kind="min",
+                                note="%s-%s at t = %.0f s" % (on.min_distance_pair + (on.min_distance_time,))))
+    else:
+        res.checks.append(Check("closest approach, avoidance [m]", "issue 3: >= 0.85 rho_min",
+                                paper["min_distance_fraction"] * rho_min, math.nan, 0.0, kind="min",
+                                pending=AVOIDANCE_PENDING))
+    if plots_dir is not None:
+        for key, r in runs.items():
+            res.plots.extend(write_gc_plots(plots_dir, sc, r, prefix="gto_avoid_%s" % key))
+    return res
+
+
 #: The validation cases, run in order by ``ffcore validate``.
 CASES: List[ValidationCase] = [
     ValidationCase("cho2008", "Cho, Park & Choi (2008) worked example", _run_cho2008),
+    ValidationCase("gto", "Dumitriu, Lima & Udrea (2005) GTO formation acquisition, closed loop", _run_gto),
 ]
 
 
@@ -490,15 +628,20 @@ def _format_table(results: Sequence[CaseResult]) -> str:
             continue
         lines.append(header)
         for chk in res.checks:
+            verdict = ("PENDING: %s" % chk.pending) if chk.pending is not None else (
+                "pass" if chk.passed else "FAIL")
             lines.append("%-34s %-30s %15.6e %15.6e %10.2e %8.0e  %s%s" % (
                 chk.quantity, chk.source, chk.expected, chk.computed, chk.difference, chk.tolerance,
-                "pass" if chk.passed else "FAIL", ("  (%s)" % chk.note) if chk.note else ""))
+                verdict, ("  (%s)" % chk.note) if chk.note else ""))
         for path in res.plots:
             lines.append("wrote %s" % path)
     passed = all(r.passed for r in results)
-    lines.append("%s: %d case(s), %d check(s) failed" % (
+    n_pending = sum(len(r.pending) for r in results)
+    lines.append("%s: %d case(s), %d check(s) failed%s" % (
         "PASS" if passed else "FAIL", len(results),
-        sum(1 for r in results for c in r.checks if not c.passed) + sum(1 for r in results if r.error)))
+        sum(1 for r in results for c in r.checks if not c.passed and c.pending is None)
+        + sum(1 for r in results if r.error),
+        (", %d PENDING (not passed, not failed)" % n_pending) if n_pending else ""))
     return "\n".join(lines)
 
 
@@ -515,12 +658,87 @@ def _cmd_validate(args: argparse.Namespace) -> int:
     if args.json:
         print(json.dumps({
             "passed": passed,
+            "pending": [{"case": r.name, "quantity": c.quantity, "reason": c.pending}
+                        for r in results for c in r.pending],
             "cases": [{"name": r.name, "title": r.title, "passed": r.passed, "error": r.error,
+                       "pending": len(r.pending),
                        "checks": [c.as_dict() for c in r.checks], "plots": r.plots} for r in results],
         }, allow_nan=False))
     else:
         print(_format_table(results))
     return 0 if passed else 1
+
+
+# ---------------------------------------------------------------------------
+# gc: the closed loop of a scenario
+# ---------------------------------------------------------------------------
+_SCENARIO_FIELD_OF_ERROR = {
+    "SpacecraftRangeError": "spacecraft",
+    "StepsRangeError": "guidance.steps",
+    "MassRangeError": "spacecraft[].mass",
+    "ThrustLimitsError": "thrust",
+    "SpanRangeError": "window",
+    "AngleOrderError": "window",
+    "OutOfRangeError": "window",
+    "BadModeError": "guidance.discretization",
+}
+
+
+def gc_result(result) -> dict:
+    """The JSON object of ``ffcore gc --json`` (issue 3's fields, then run information)."""
+    return result.summary()
+
+
+def _format_gc(sc, result) -> str:
+    lines = ["ffcore gc: scenario %r, %d spacecraft, window %.2f .. %.2f s, guidance %s, avoidance %s, dt %g s"
+             % (sc.name, sc.n_spacecraft, sc.window.t1, sc.window.t2, result.guidance,
+                "on" if result.avoidance else "off", result.dt),
+             "%-10s %22s %22s %14s %16s" % ("spacecraft", "final pos. error [m]", "final vel. error [m/s]",
+                                            "delta-v [m/s]", "clamped fraction")]
+    for i, name in enumerate(result.names):
+        lines.append("%-10s %22.6e %22.6e %14.6f %16.6f" % (
+            name, result.final_position_error[i], result.final_velocity_error[i], result.delta_v[i],
+            result.clamped_fraction[i]))
+    lines.append("closest approach %.3f m (%s-%s) at t = %.1f s" % (
+        (result.min_distance,) + tuple(result.min_distance_pair) + (result.min_distance_time,)))
+    lines.append("replans %d, micrometeoroid hits %d, runtime %.2f s" % (
+        result.replans, result.micrometeoroid_hits, result.runtime_s))
+    return "\n".join(lines)
+
+
+def _cmd_gc(args: argparse.Namespace) -> int:
+    from ffcore import closedloop, core, scenario
+
+    try:
+        sc = scenario.load(args.scenario)
+    except scenario.ScenarioError as err:
+        raise UsageError("--scenario", str(err)) from None
+    if args.plots is not None and os.path.exists(args.plots) and not os.path.isdir(args.plots):
+        raise UsageError("--plots", "not a directory: %r" % args.plots)
+    avoidance = False if args.no_avoidance else None
+    try:
+        result = closedloop.run(sc, dt=closedloop.DEFAULT_DT if args.dt is None else args.dt,
+                                avoidance=avoidance, progress=not args.no_progress)
+    except core.FfcoreError as err:
+        # problems the scenario loader leaves to the C core (FF_MAX_SPACECRAFT, FF_MAX_STEPS, ...)
+        where = _SCENARIO_FIELD_OF_ERROR.get(type(err).__name__, "(scenario)")
+        raise UsageError("--scenario", "%s: %s [%s]" % (where, err, err.status_name or "code %d" % err.code)) from None
+    plots_written: List[str] = []
+    if args.plots is not None:
+        try:
+            os.makedirs(args.plots, exist_ok=True)
+        except OSError as err:
+            raise UsageError("--plots", "cannot create %r: %s" % (args.plots, err.strerror)) from None
+        plots_written = write_gc_plots(args.plots, sc, result)
+    if args.json:
+        out = gc_result(result)
+        out["plots"] = plots_written
+        print(json.dumps(out, allow_nan=False))
+    else:
+        print(_format_gc(sc, result))
+        for path in plots_written:
+            print("wrote %s" % path)
+    return 0
 
 
 # ---------------------------------------------------------------------------

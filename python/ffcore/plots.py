@@ -94,3 +94,102 @@ def plot_thrust_difference(path: str, theta_rad: np.ndarray, difference_rsw: np.
     """Fig. 3 replacement: closed-form minus numerical thrust, per RSW axis [m/s^2]."""
     return _three_panels(path, theta_rad, difference_rsw,
                          ("dTx [m/s^2]", "dTy [m/s^2]", "dTz [m/s^2]"), title)
+
+
+# ---------------------------------------------------------------------------
+# Closed-loop figures of ``ffcore gc --plots`` (Dumitriu, Lima & Udrea 2005, Figs. 2-4)
+# ---------------------------------------------------------------------------
+def plot_gc_trajectories_xy(path: str, positions_ipq: np.ndarray, names: Sequence[str],
+                            targets_ipq: np.ndarray = None, title: str = "") -> str:
+    """Fig. 2: relative trajectories projected on the x-y plane of the inertial IPQ (ECI) axes.
+
+    Args:
+        positions_ipq: (K, N, >=2) positions relative to the LVLH origin [m], IPQ axes.
+        names: N labels.
+        targets_ipq: optional (N, >=2) final target positions [m], IPQ axes (crosses).
+    """
+    pos = np.asarray(positions_ipq, dtype=float)
+    fig = Figure(figsize=(7.0, 6.0))
+    ax = fig.add_subplot()
+    for i, name in enumerate(names):
+        line, = ax.plot(pos[:, i, 0], pos[:, i, 1], lw=1.2, label=name)
+        ax.plot(pos[0, i, 0], pos[0, i, 1], "s", color=line.get_color(), ms=5)
+        ax.plot(pos[-1, i, 0], pos[-1, i, 1], "o", color=line.get_color(), ms=5, mfc="none")
+        if targets_ipq is not None:
+            ax.plot(targets_ipq[i, 0], targets_ipq[i, 1], "x", color=line.get_color(), ms=8)
+    ax.plot([0.0], [0.0], "k+", ms=10, label="LVLH origin (VSC4)")
+    ax.set_xlabel("x_IPQ [m]")
+    ax.set_ylabel("y_IPQ [m]")
+    ax.set_aspect("equal", adjustable="datalim")
+    ax.grid(True, lw=0.3)
+    ax.legend(fontsize="small")
+    ax.set_title(title or "Relative trajectories, x-y projection in IPQ (square: start, circle: end)")
+    return _save(fig, path)
+
+
+def plot_gc_distances(path: str, time_s: np.ndarray, distances_m: np.ndarray,
+                      labels: Sequence[str], rho_min_m: float = None, title: str = "") -> str:
+    """Fig. 3: inter-spacecraft distances [m] against time [s], with rho_min if given."""
+    t = np.asarray(time_s, dtype=float)
+    d = np.asarray(distances_m, dtype=float)
+    fig = Figure(figsize=(7.0, 4.5))
+    ax = fig.add_subplot()
+    for k, label in enumerate(labels):
+        ax.plot(t, d[:, k], lw=1.2, label=label)
+    if rho_min_m is not None:
+        ax.axhline(rho_min_m, color="k", ls=":", lw=1.0, label="rho_min = %g m" % rho_min_m)
+    ax.set_xlabel("time since perigee [s]")
+    ax.set_ylabel("distance [m]")
+    ax.set_yscale("log")
+    ax.grid(True, which="both", lw=0.3)
+    ax.legend(fontsize="small")
+    ax.set_title(title or "Inter-spacecraft distances")
+    fig.tight_layout()
+    return _save(fig, path)
+
+
+def plot_gc_controls(path: str, time_s: np.ndarray, controls_mps2: np.ndarray, axes_names: Sequence[str],
+                     title: str = "") -> str:
+    """Fig. 4: one spacecraft's applied control accelerations [m/s^2] against time (step plot).
+
+    Args:
+        time_s: (K,) truth-step boundaries [s]; controls_mps2: (K-1, 3) held on each interval.
+    """
+    t = np.asarray(time_s, dtype=float)
+    u = np.asarray(controls_mps2, dtype=float)
+    fig = Figure(figsize=(7.0, 7.0))
+    axes = fig.subplots(3, 1, sharex=True)
+    for i, ax in enumerate(axes):
+        ax.step(t[:-1], u[:, i], where="post", lw=0.9)
+        ax.set_ylabel(axes_names[i])
+        ax.grid(True, lw=0.3)
+        ax.ticklabel_format(axis="y", style="sci", scilimits=(-3, 3))
+    axes[-1].set_xlabel("time since perigee [s]")
+    axes[0].set_title(title)
+    fig.tight_layout()
+    return _save(fig, path)
+
+
+def plot_gc_error_history(path: str, time_s: np.ndarray, position_error_m: np.ndarray,
+                          velocity_error_mps: np.ndarray, names: Sequence[str], title: str = "") -> str:
+    """Final-error history: each spacecraft's distance to its target relative orbit [m] and the
+    velocity difference [m/s] against time (log scale), ending at the final errors."""
+    t = np.asarray(time_s, dtype=float)
+    ep = np.asarray(position_error_m, dtype=float)
+    ev = np.asarray(velocity_error_mps, dtype=float)
+    fig = Figure(figsize=(7.0, 6.0))
+    ax1, ax2 = fig.subplots(2, 1, sharex=True)
+    for i, name in enumerate(names):
+        ax1.plot(t, np.maximum(ep[:, i], 1e-12), lw=1.1, label=name)
+        ax2.plot(t, np.maximum(ev[:, i], 1e-15), lw=1.1, label=name)
+    ax1.axhline(0.1, color="k", ls=":", lw=1.0, label="0.1 m (paper)")
+    ax2.axhline(0.05e-3, color="k", ls=":", lw=1.0, label="0.05 mm/s (paper)")
+    for ax, lab in ((ax1, "position error [m]"), (ax2, "velocity error [m/s]")):
+        ax.set_yscale("log")
+        ax.set_ylabel(lab)
+        ax.grid(True, which="both", lw=0.3)
+        ax.legend(fontsize="small")
+    ax2.set_xlabel("time since perigee [s]")
+    ax1.set_title(title or "Error against the target relative orbit")
+    fig.tight_layout()
+    return _save(fig, path)

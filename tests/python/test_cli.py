@@ -10,6 +10,7 @@ import numpy as np
 import pytest
 
 import ffcore
+from ffcore import closedloop
 
 PAPER_ARGS = ["--sma", "7.78e6", "--ecc", "0.1", "--theta0", "0", "--thetaf", repr(2.0 * math.pi),
               "--initial", "250,0,500,0,-0.539385,0", "--final", "500,0,1000,0,-1.07876,0"]
@@ -170,7 +171,11 @@ def test_validate_writes_plots(tmp_path):
     for quantity in ("J [m^2/s^4]", "lambda~1", "lambda~2", "lambda~3", "lambda~4", "lambda~5", "lambda~6"):
         assert quantity in res.stdout
     pngs = sorted(p.name for p in plots.iterdir())
-    assert len(pngs) == 3, pngs
+    # 3 figures of Cho et al.; 4 closed-loop figures of the gto case per run (without
+    # avoidance; and with it once the C core has avoidance)
+    assert len([p for p in pngs if p.startswith("cho2008_")]) == 3, pngs
+    n_runs = 2 if closedloop.has_c_avoidance() else 1
+    assert len([p for p in pngs if p.startswith("gto_")]) == 4 * n_runs, pngs
     for name in pngs:
         data = (plots / name).read_bytes()
         assert data[:8] == b"\x89PNG\r\n\x1a\n" and len(data) > 10000
@@ -216,3 +221,113 @@ def test_validate_plots_not_a_directory(tmp_path):
     res = run("validate", "--plots", str(target))
     assert res.returncode == 2 and res.stdout == ""
     assert len(res.stderr.splitlines()) == 1 and "--plots" in res.stderr
+
+
+# ---------------------------------------------------------------------------
+# validate: the gto closed-loop case
+# ---------------------------------------------------------------------------
+def test_validate_gto_case(capsys):
+    """The gto case reports theta1/theta2 vs the paper (1e-3 deg, errata), the final errors vs
+    the paper's 0.1 m / 0.05 mm/s, the unprotected violation of rho_min, and the avoidance
+    check: evaluated when the C core has avoidance, otherwise PENDING -- never a silent pass."""
+    from ffcore import cli
+    (case,) = [c for c in cli.CASES if c.name == "gto"]
+    res = case.run(None)
+    assert res.error is None
+    checks = {c.quantity: c for c in res.checks}
+    assert checks["theta1 [deg]"].expected == 165.5566 and checks["theta1 [deg]"].passed
+    assert checks["theta2 [deg]"].expected == 194.4434 and checks["theta2 [deg]"].passed
+    for name in ("SC1", "SC2", "SC3"):
+        assert checks["%s final position error [m]" % name].passed
+        assert checks["%s final velocity error [m/s]" % name].passed
+    assert checks["closest approach, no avoidance [m]"].passed
+    avoid = checks["closest approach, avoidance [m]"]
+    if closedloop.has_c_avoidance():
+        assert avoid.pending is None
+    else:
+        assert avoid.pending == "avoidance not in C yet"
+        assert not avoid.passed and avoid.as_dict()["passed"] is False
+        table = cli._format_table([res])
+        assert "PENDING: avoidance not in C yet" in table and "1 PENDING" in table
+
+
+def test_validate_json_lists_pending():
+    res = run("validate", "--json")
+    assert res.returncode == 0, res.stdout + res.stderr
+    data = json.loads(res.stdout)
+    (gto,) = [c for c in data["cases"] if c["name"] == "gto"]
+    if not closedloop.has_c_avoidance():
+        assert data["pending"] == [{"case": "gto", "quantity": "closest approach, avoidance [m]",
+                                    "reason": "avoidance not in C yet"}]
+        assert gto["pending"] == 1
+
+
+# ---------------------------------------------------------------------------
+# gc
+# ---------------------------------------------------------------------------
+def test_gc_json_shape_and_plots(tmp_path):
+    """ffcore gc --json: one object with issue 3's fields; --plots writes the 4 figures."""
+    plots = tmp_path / "figs"
+    res = run("gc", "--scenario", "gto", "--json", "--no-progress", "--plots", str(plots))
+    assert res.returncode == 0, res.stderr
+    data = json.loads(res.stdout)
+    assert [s["name"] for s in data["spacecraft"]] == ["SC1", "SC2", "SC3"]
+    for sc in data["spacecraft"]:
+        assert set(sc) == {"name", "final_position_error", "final_velocity_error", "delta_v",
+                           "clamped_fraction"}
+        assert all(isinstance(sc[k], float) for k in sc if k != "name")
+        # the paper's figures (sec. 4), every perturbation on and no navigation error
+        assert sc["final_position_error"] < 0.1 and sc["final_velocity_error"] < 0.05e-3
+        assert 0.0 <= sc["clamped_fraction"] <= 1.0 and sc["delta_v"] > 0.0
+    assert isinstance(data["min_distance"], float)
+    assert isinstance(data["min_distance_pair"], list) and len(data["min_distance_pair"]) == 2
+    assert isinstance(data["min_distance_time"], float)
+    assert data["replans"] == 58  # 32 at 400 s, 26 at 70 s in the last 1800 s (the paper's schedule)
+    names = sorted(p.name for p in plots.iterdir())
+    assert names == ["gc_fig2_trajectories_xy.png", "gc_fig3_distances.png", "gc_fig4_controls_SC2.png",
+                     "gc_final_error_history.png"]
+    assert sorted(os.path.basename(p) for p in data["plots"]) == names
+
+
+def test_gc_summary_and_progress():
+    res = run("gc", "--scenario", "gto", "--dt", "60", "--no-avoidance")
+    assert res.returncode == 0, res.stderr
+    assert "closest approach" in res.stdout and "SC2" in res.stdout and "replans 58" in res.stdout
+    assert "100%" in res.stderr  # progress bar on stderr, not on stdout
+    assert "%" not in res.stdout
+
+
+@pytest.mark.parametrize("mutate, field", [
+    (lambda d: d["spacecraft"][1].update(initial=[1, 2, 3, 4, 5]), "spacecraft[1].initial"),
+    (lambda d: d["orbit"].update(ecc=1.5), "orbit.ecc"),
+    (lambda d: d["guidance"].update(discretization="rk4"), "guidance.discretization"),
+    (lambda d: d.pop("thrust"), "thrust"),
+    (lambda d: d["guidance"].update(steps=10 ** 6), "guidance.steps"),  # left to the C planner
+])
+def test_gc_bad_scenario(tmp_path, mutate, field):
+    """A malformed scenario: exit 2, one stderr line naming the field, nothing on stdout, and
+    no output files (the plots directory is not even created)."""
+    from ffcore import scenario
+    d = scenario.gto().to_dict()
+    mutate(d)
+    path = tmp_path / "bad.json"
+    path.write_text(json.dumps(d))
+    plots = tmp_path / "figs"
+    res = run("gc", "--scenario", str(path), "--json", "--plots", str(plots), "--no-progress")
+    assert res.returncode == 2, res.stdout + res.stderr
+    assert res.stdout == ""
+    assert len(res.stderr.splitlines()) == 1, res.stderr
+    assert "--scenario" in res.stderr and field in res.stderr
+    assert not plots.exists()
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["bad.json"]
+
+
+def test_gc_bad_arguments(tmp_path):
+    for args, name in ((["--scenario", str(tmp_path / "missing.json")], "--scenario"),
+                       (["--scenario", "gto", "--dt", "0"], "--dt"),
+                       (["--scenario", "gto", "--dt", "x"], "--dt"),
+                       (["--scenario", "nope"], "--scenario"),
+                       ([], "--scenario")):
+        res = run("gc", *args)
+        assert res.returncode == 2 and res.stdout == "", args
+        assert len(res.stderr.splitlines()) == 1 and name in res.stderr, (args, res.stderr)
