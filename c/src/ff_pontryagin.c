@@ -592,21 +592,256 @@ static void ff_pmp_apply(const ff_real *m_xz, const ff_real *m_y, ff_real s[FF_S
     }
 }
 
+/** Avoidance part of a sweep (NULL for the energy-only plan of ff_pmp_plan()). */
+typedef struct {
+    int forcing;        /* the plan's costate gets D from ref (eq. 16 with Dbar) */
+    int update;         /* 1: relax ref in place towards the plan, ref += omega (X - ref); 2: ref = X */
+    int next_sv;        /* accumulate S(n-1) of the (updated) ref: zero start, D forcing only */
+    int stats_ref;      /* closest-approach statistics of ref instead of the plan */
+    int n_sc;
+    FfPmpDiscretization mode;
+    ff_real omega;      /* relaxation of the update */
+    ff_real delta_int;  /* Gamma^8 delta0: the weight in the internal scaling */
+    ff_real rho_min;    /* [m] */
+    ff_real *ref;       /* (n+1) N positions (x, y, z) LVLH_D [m], 3 (k N + i) */
+    /* results */
+    ff_real residual;   /* max |X(k) - ref(k)| before the update [m] */
+    ff_real closest2;   /* squared closest approach [m^2] */
+    int ci;
+    int cj;
+    int ck;
+    ff_real pen_sum;    /* sum over interior nodes of sum_pairs (rho - rho_min)^2 [m^2] (plan or ref) */
+    int next_active;    /* a pair of the updated ref is closer than rho_min at an interior node */
+    ff_real s[FF_MAX_SPACECRAFT * FF_STATE_DIM];  /* S recurrence state X part (internal) */
+    ff_real w[FF_MAX_SPACECRAFT * FF_STATE_DIM];  /* V recurrence state Lambda part (internal) */
+    ff_real dp_prev[FF_MAX_SPACECRAFT * FF_STATE_DIM]; /* euler: D(ref(k-1)) of the plan */
+    ff_real dn_prev[FF_MAX_SPACECRAFT * FF_STATE_DIM]; /* euler: D(ref(k-1)) of the next S/V */
+} FfPmpAvoidCtx;
+
+/** Position (x, y, z) LVLH_D of a state [x, x', z, z', y, y']. */
+static void ff_pmp_pos(const ff_real s[FF_STATE_DIM], ff_real p[3])
+{
+    p[0] = s[FF_LVLHD_X];
+    p[1] = s[FF_LVLHD_Y];
+    p[2] = s[FF_LVLHD_Z];
+}
+
 /**
- * Second pass: Lambda(k), U(k) (eq. 13), X(k) (eq. 15 = eq. 17), clamp (eq. 9),
- * outputs, cost and planned miss.
+ * D = -dL/dX of the avoidance penalty at one node (internal scaling), on the position
+ * slots of each state: for each pair i < j with rho_ij < rho_min,
+ * D_i += 2 delta (rho_min - rho_ij) e_ij, D_j -= the same, e_ij = (r_i - r_j)/rho_ij, or
+ * +x_D when rho_ij < FF_PMP_COINCIDENT_REL rho_min (no division by a vanishing distance).
+ * Returns 1 if any pair is active.
+ */
+static int ff_pmp_avoid_d(const ff_real *pos, int n_sc, ff_real rho_min, ff_real delta,
+                          ff_real d[FF_MAX_SPACECRAFT * FF_STATE_DIM])
+{
+    const ff_real rho_min2 = rho_min * rho_min;
+    const ff_real eps = FF_R(FF_PMP_COINCIDENT_REL) * rho_min;
+    int active = 0;
+    int i;
+    int j;
+    for (i = 0; i < (FF_MAX_SPACECRAFT * FF_STATE_DIM); ++i) {
+        d[i] = FF_R(0.0);
+    }
+    for (i = 0; (i < FF_MAX_SPACECRAFT) && (i < n_sc); ++i) {
+        for (j = i + 1; (j < FF_MAX_SPACECRAFT) && (j < n_sc); ++j) {
+            ff_real dx = pos[(i * 3) + 0] - pos[(j * 3) + 0];
+            ff_real dy = pos[(i * 3) + 1] - pos[(j * 3) + 1];
+            ff_real dz = pos[(i * 3) + 2] - pos[(j * 3) + 2];
+            ff_real r2 = (dx * dx) + (dy * dy) + (dz * dz);
+            if (r2 < rho_min2) {
+                ff_real r = FF_SQRT(r2);
+                ff_real gx;
+                ff_real gy;
+                ff_real gz;
+                ff_real mag = FF_R(2.0) * delta * (rho_min - r);
+                if (r > eps) {
+                    gx = mag * (dx / r);
+                    gy = mag * (dy / r);
+                    gz = mag * (dz / r);
+                } else {
+                    gx = mag; /* coincident: +x_D for i, -x_D for j */
+                    gy = FF_R(0.0);
+                    gz = FF_R(0.0);
+                }
+                d[(i * FF_STATE_DIM) + FF_LVLHD_X] += gx;
+                d[(i * FF_STATE_DIM) + FF_LVLHD_Y] += gy;
+                d[(i * FF_STATE_DIM) + FF_LVLHD_Z] += gz;
+                d[(j * FF_STATE_DIM) + FF_LVLHD_X] -= gx;
+                d[(j * FF_STATE_DIM) + FF_LVLHD_Y] -= gy;
+                d[(j * FF_STATE_DIM) + FF_LVLHD_Z] -= gz;
+                active = 1;
+            } else {
+                /* pair inactive */
+            }
+        }
+    }
+    return active;
+}
+
+/** Closest pair and penalty sum (interior nodes only) of N positions at node k. */
+static void ff_pmp_avoid_stats(const ff_real *pos, int k, int steps, FfPmpAvoidCtx *av)
+{
+    const ff_real rho_min2 = av->rho_min * av->rho_min;
+    int i;
+    int j;
+    for (i = 0; (i < FF_MAX_SPACECRAFT) && (i < av->n_sc); ++i) {
+        for (j = i + 1; (j < FF_MAX_SPACECRAFT) && (j < av->n_sc); ++j) {
+            ff_real dx = pos[(i * 3) + 0] - pos[(j * 3) + 0];
+            ff_real dy = pos[(i * 3) + 1] - pos[(j * 3) + 1];
+            ff_real dz = pos[(i * 3) + 2] - pos[(j * 3) + 2];
+            ff_real r2 = (dx * dx) + (dy * dy) + (dz * dz);
+            if ((av->ci < 0) || (r2 < av->closest2)) {
+                av->closest2 = r2;
+                av->ci = i;
+                av->cj = j;
+                av->ck = k;
+            } else {
+                /* not closer */
+            }
+            if ((r2 < rho_min2) && (k > 0) && (k < steps)) {
+                ff_real e = av->rho_min - FF_SQRT(r2);
+                av->pen_sum += e * e;
+            } else {
+                /* outside the penalty */
+            }
+        }
+    }
+}
+
+/**
+ * Node k of a sweep, before step k: statistics, residual and relaxation of ref(k),
+ * and the D(k) of the plan (from ref(k) before its update) and of the next S/V
+ * (from ref(k) after it). x holds the plan's X(k) (NULL when no plan is swept).
+ */
+static void ff_pmp_avoid_node(FfPmpAvoidCtx *av, const ff_real *x, int k, int steps,
+                              ff_real dp[FF_MAX_SPACECRAFT * FF_STATE_DIM],
+                              ff_real dn[FF_MAX_SPACECRAFT * FF_STATE_DIM])
+{
+    ff_real *ref = (av->ref != NULL) ? &av->ref[k * av->n_sc * 3] : NULL;
+    ff_real pos[FF_MAX_SPACECRAFT * 3];
+    int i;
+    int c;
+    for (i = 0; i < (FF_MAX_SPACECRAFT * 3); ++i) {
+        pos[i] = FF_R(0.0);
+    }
+    if (ref == NULL) {
+        /* ::FF_PMP_AVOID_OFF: statistics of the plan only (forcing, update, next_sv all 0) */
+        ref = pos;
+    } else {
+        /* reference given */
+    }
+    if (av->forcing != 0) {
+        (void)ff_pmp_avoid_d(ref, av->n_sc, av->rho_min, av->delta_int, dp);
+    } else {
+        /* plan without penalty */
+    }
+    if (x != NULL) {
+        for (i = 0; (i < FF_MAX_SPACECRAFT) && (i < av->n_sc); ++i) {
+            ff_pmp_pos(&x[i * FF_STATE_DIM], &pos[i * 3]);
+        }
+    } else {
+        /* no plan */
+    }
+    if ((av->stats_ref != 0) || (x == NULL)) {
+        ff_pmp_avoid_stats(ref, k, steps, av);
+    } else {
+        ff_pmp_avoid_stats(pos, k, steps, av);
+    }
+    if ((av->update != 0) && (x != NULL)) {
+        for (i = 0; (i < FF_MAX_SPACECRAFT) && (i < av->n_sc); ++i) {
+            ff_real e2 = FF_R(0.0);
+            ff_real e;
+            for (c = 0; c < 3; ++c) {
+                ff_real dd = pos[(i * 3) + c] - ref[(i * 3) + c];
+                if (av->update == 2) {
+                    ref[(i * 3) + c] = pos[(i * 3) + c]; /* first reference: a copy of the plan */
+                    dd = FF_R(0.0);
+                } else {
+                    ref[(i * 3) + c] += av->omega * dd;
+                }
+                e2 += dd * dd;
+            }
+            e = FF_SQRT(e2);
+            av->residual = (e > av->residual) ? e : av->residual;
+        }
+    } else {
+        /* reference kept */
+    }
+    if (av->next_sv != 0) {
+        int act = ff_pmp_avoid_d(ref, av->n_sc, av->rho_min, av->delta_int, dn);
+        if ((act != 0) && (k > 0) && (k < steps)) {
+            av->next_active = 1;
+        } else {
+            /* inactive, or an end node */
+        }
+    } else {
+        /* no next S/V */
+    }
+}
+
+/**
+ * Costate step with the avoidance term for k >= 1: exact: lam = Cbar (lam + dth D(k));
+ * euler: lam = Cbar lam + dth D(k-1) (eq. 16, Dbar = dtheta D).
+ */
+static void ff_pmp_avoid_costate(FfPmpDiscretization mode, const FfPmpStep *step, ff_real dth,
+                                 const ff_real d_k[FF_STATE_DIM], const ff_real d_km1[FF_STATE_DIM],
+                                 ff_real lam[FF_STATE_DIM])
+{
+    int j;
+    if (mode == FF_PMP_EULER) {
+        ff_pmp_apply(step->cbar_xz, step->cbar_y, lam);
+        for (j = 0; j < FF_STATE_DIM; ++j) {
+            lam[j] += dth * d_km1[j];
+        }
+    } else {
+        for (j = 0; j < FF_STATE_DIM; ++j) {
+            lam[j] += dth * d_k[j];
+        }
+        ff_pmp_apply(step->cbar_xz, step->cbar_y, lam);
+    }
+}
+
+/** v = -G^T Lambda / (2 dtheta) and X(k+1) = Abar X(k) + G v for one spacecraft. */
+static void ff_pmp_advance(const FfPmpStep *step, ff_real bscale, const ff_real lam[FF_STATE_DIM],
+                           ff_real x[FF_STATE_DIM], ff_real v[3])
+{
+    int j;
+    /* (v_x, v_z) in-plane, v_y out-of-plane */
+    v[0] = bscale * ((step->g_xz[0] * lam[0]) + (step->g_xz[2] * lam[1]) +
+                     (step->g_xz[4] * lam[2]) + (step->g_xz[6] * lam[3]));
+    v[1] = bscale * ((step->g_xz[1] * lam[0]) + (step->g_xz[3] * lam[1]) +
+                     (step->g_xz[5] * lam[2]) + (step->g_xz[7] * lam[3]));
+    v[2] = bscale * ((step->g_y[0] * lam[4]) + (step->g_y[1] * lam[5]));
+    ff_pmp_apply(step->abar_xz, step->abar_y, x);
+    for (j = 0; j < 4; ++j) {
+        x[j] += (step->g_xz[j * 2] * v[0]) + (step->g_xz[(j * 2) + 1] * v[1]);
+    }
+    x[4] += step->g_y[0] * v[2];
+    x[5] += step->g_y[1] * v[2];
+}
+
+/**
+ * Second pass (one sweep of the steps): Lambda(k), U(k) (eq. 13), X(k) (eq. 15 = eq. 17),
+ * clamp (eq. 9), outputs, cost and planned miss; with av, also the avoidance term of the
+ * plan, the relaxation of the reference and the S(n-1) of the next reference (av->s).
+ * With do_plan = 0 only the avoidance part runs (S/V of a given reference).
  */
 static FfStatus ff_pmp_pass_controls(FfPmpStepper *st, const FfPmpProblem *pb, ff_real gamma4,
-                                     FfPmpSweep *sw, FfPmpPlan *plan, FfPmpOutputs *outputs)
+                                     FfPmpSweep *sw, FfPmpPlan *plan, FfPmpOutputs *outputs,
+                                     FfPmpAvoidCtx *av, int do_plan)
 {
     FfStatus status = FF_OK;
     FfPmpStep step;
     const int n_sc = pb->num_spacecraft;
     const int n = pb->steps;
     const ff_real bscale = FF_R(-0.5) / st->dtheta;
-    ff_real *traj = (outputs != NULL) ? outputs->traj_lvlhd_dth : NULL;
-    ff_real *u_out = (outputs != NULL) ? outputs->u_lvlhd_mps2 : NULL;
-    ff_real *uc_out = (outputs != NULL) ? outputs->u_clamped_lvlhd_mps2 : NULL;
+    ff_real *traj = ((outputs != NULL) && (do_plan != 0)) ? outputs->traj_lvlhd_dth : NULL;
+    ff_real *u_out = ((outputs != NULL) && (do_plan != 0)) ? outputs->u_lvlhd_mps2 : NULL;
+    ff_real *uc_out = ((outputs != NULL) && (do_plan != 0)) ? outputs->u_clamped_lvlhd_mps2 : NULL;
+    ff_real dp[FF_MAX_SPACECRAFT * FF_STATE_DIM];
+    ff_real dn[FF_MAX_SPACECRAFT * FF_STATE_DIM];
     ff_real cost = FF_R(0.0);
     ff_real umax = FF_R(0.0);
     int clamped = 0;
@@ -621,9 +856,33 @@ static FfStatus ff_pmp_pass_controls(FfPmpStepper *st, const FfPmpProblem *pb, f
     } else {
         /* trajectory not requested */
     }
+    if (av != NULL) {
+        av->residual = FF_R(0.0);
+        av->closest2 = FF_R(0.0);
+        av->ci = -1;
+        av->cj = -1;
+        av->ck = -1;
+        av->pen_sum = FF_R(0.0);
+        av->next_active = 0;
+        for (i = 0; i < (FF_MAX_SPACECRAFT * FF_STATE_DIM); ++i) {
+            av->s[i] = FF_R(0.0);
+            av->w[i] = FF_R(0.0);
+            av->dp_prev[i] = FF_R(0.0);
+            av->dn_prev[i] = FF_R(0.0);
+            dp[i] = FF_R(0.0);
+            dn[i] = FF_R(0.0);
+        }
+    } else {
+        /* energy-only plan */
+    }
     for (k = 0; (k < FF_MAX_STEPS) && (k < n); ++k) {
         ff_pmp_step(st, k, &step);
-        for (i = 0; (i < FF_MAX_SPACECRAFT) && (i < n_sc); ++i) {
+        if (av != NULL) {
+            ff_pmp_avoid_node(av, (do_plan != 0) ? sw->x : NULL, k, n, dp, dn);
+        } else {
+            /* no avoidance */
+        }
+        for (i = 0; (i < FF_MAX_SPACECRAFT) && (i < n_sc) && (do_plan != 0); ++i) {
             ff_real *x = &sw->x[i * FF_STATE_DIM];
             ff_real *lam = &sw->lam[i * FF_STATE_DIM];
             ff_real v[3];
@@ -632,24 +891,15 @@ static FfStatus ff_pmp_pass_controls(FfPmpStepper *st, const FfPmpProblem *pb, f
             ff_real fc[3];
             ff_real inv_m = FF_R(1.0) / pb->mass_kg[i];
             FfStatus cs;
-            if (k > 0) {
+            if ((k > 0) && (av != NULL) && (av->forcing != 0)) {
+                ff_pmp_avoid_costate(st->mode, &step, st->dtheta, &dp[i * FF_STATE_DIM],
+                                     &av->dp_prev[i * FF_STATE_DIM], lam);
+            } else if (k > 0) {
                 ff_pmp_apply(step.cbar_xz, step.cbar_y, lam); /* Lambda(k) = Cbar(k-1) Lambda(k-1) */
             } else {
                 /* Lambda(0) from eq. (19) */
             }
-            /* v = -G^T Lambda / (2 dtheta): (v_x, v_z) in-plane, v_y out-of-plane */
-            v[0] = bscale * ((step.g_xz[0] * lam[0]) + (step.g_xz[2] * lam[1]) +
-                             (step.g_xz[4] * lam[2]) + (step.g_xz[6] * lam[3]));
-            v[1] = bscale * ((step.g_xz[1] * lam[0]) + (step.g_xz[3] * lam[1]) +
-                             (step.g_xz[5] * lam[2]) + (step.g_xz[7] * lam[3]));
-            v[2] = bscale * ((step.g_y[0] * lam[4]) + (step.g_y[1] * lam[5]));
-            /* X(k+1) = Abar X(k) + G v */
-            ff_pmp_apply(step.abar_xz, step.abar_y, x);
-            for (j = 0; j < 4; ++j) {
-                x[j] += (step.g_xz[j * 2] * v[0]) + (step.g_xz[(j * 2) + 1] * v[1]);
-            }
-            x[4] += step.g_y[0] * v[2];
-            x[5] += step.g_y[1] * v[2];
+            ff_pmp_advance(&step, bscale, lam, x, v);
             /* physical U in LVLH_D (x, y, z) [m/s^2] */
             u[0] = v[0] / gamma4;
             u[1] = v[2] / gamma4;
@@ -695,35 +945,69 @@ static FfStatus ff_pmp_pass_controls(FfPmpStepper *st, const FfPmpProblem *pb, f
                 /* not requested */
             }
         }
-    }
-    /* planned miss X(n) - b */
-    plan->miss_pos_m = FF_R(0.0);
-    plan->miss_vel_m_rad = FF_R(0.0);
-    for (i = 0; (i < FF_MAX_SPACECRAFT) && (i < n_sc); ++i) {
-        ff_real dp = FF_R(0.0);
-        ff_real dv = FF_R(0.0);
-        for (j = 0; j < FF_STATE_DIM; j += 2) {
-            ff_real ep = sw->x[(i * FF_STATE_DIM) + j] - pb->target_lvlhd_dth[(i * FF_STATE_DIM) + j];
-            ff_real ev = sw->x[(i * FF_STATE_DIM) + j + 1] -
-                         pb->target_lvlhd_dth[(i * FF_STATE_DIM) + j + 1];
-            dp += ep * ep;
-            dv += ev * ev;
+        if ((av != NULL) && (av->next_sv != 0)) {
+            /* S(k) = Abar S(k-1) + Bbar V(k-1), V(k-1) = Cbar V(k-2) + Dbar: zero start */
+            for (i = 0; (i < FF_MAX_SPACECRAFT) && (i < n_sc); ++i) {
+                ff_real v[3];
+                if (k > 0) {
+                    ff_pmp_avoid_costate(st->mode, &step, st->dtheta, &dn[i * FF_STATE_DIM],
+                                         &av->dn_prev[i * FF_STATE_DIM], &av->w[i * FF_STATE_DIM]);
+                } else {
+                    /* V(-1) = 0 */
+                }
+                ff_pmp_advance(&step, bscale, &av->w[i * FF_STATE_DIM], &av->s[i * FF_STATE_DIM], v);
+            }
+        } else {
+            /* no next S/V */
         }
-        dp = FF_SQRT(dp);
-        dv = FF_SQRT(dv);
-        plan->miss_pos_m = (dp > plan->miss_pos_m) ? dp : plan->miss_pos_m;
-        plan->miss_vel_m_rad = (dv > plan->miss_vel_m_rad) ? dv : plan->miss_vel_m_rad;
+        if (av != NULL) {
+            for (i = 0; i < (FF_MAX_SPACECRAFT * FF_STATE_DIM); ++i) {
+                av->dp_prev[i] = dp[i];
+                av->dn_prev[i] = dn[i];
+            }
+        } else {
+            /* no avoidance */
+        }
     }
-    plan->cost_energy = cost;
-    plan->max_accel_mps2 = umax;
-    plan->clamped_count = clamped;
-    plan->clamped_fraction = (ff_real)clamped / ((ff_real)3 * (ff_real)n_sc * (ff_real)n);
-    if ((status == FF_OK) &&
-        ((ff_is_finite(cost) == 0) || (ff_is_finite(plan->miss_pos_m) == 0) ||
-         (ff_is_finite(plan->miss_vel_m_rad) == 0))) {
-        status = FF_ERR_NOT_FINITE;
+    if (av != NULL) {
+        /* node n (theta2): statistics, residual and update only (D not used) */
+        ff_pmp_avoid_node(av, (do_plan != 0) ? sw->x : NULL, n, n, dp, dn);
     } else {
-        /* finite, or an earlier error */
+        /* no avoidance */
+    }
+    if (do_plan != 0) {
+        /* planned miss X(n) - b */
+        plan->miss_pos_m = FF_R(0.0);
+        plan->miss_vel_m_rad = FF_R(0.0);
+        for (i = 0; (i < FF_MAX_SPACECRAFT) && (i < n_sc); ++i) {
+            ff_real dpos = FF_R(0.0);
+            ff_real dvel = FF_R(0.0);
+            for (j = 0; j < FF_STATE_DIM; j += 2) {
+                ff_real ep = sw->x[(i * FF_STATE_DIM) + j] -
+                             pb->target_lvlhd_dth[(i * FF_STATE_DIM) + j];
+                ff_real ev = sw->x[(i * FF_STATE_DIM) + j + 1] -
+                             pb->target_lvlhd_dth[(i * FF_STATE_DIM) + j + 1];
+                dpos += ep * ep;
+                dvel += ev * ev;
+            }
+            dpos = FF_SQRT(dpos);
+            dvel = FF_SQRT(dvel);
+            plan->miss_pos_m = (dpos > plan->miss_pos_m) ? dpos : plan->miss_pos_m;
+            plan->miss_vel_m_rad = (dvel > plan->miss_vel_m_rad) ? dvel : plan->miss_vel_m_rad;
+        }
+        plan->cost_energy = cost;
+        plan->max_accel_mps2 = umax;
+        plan->clamped_count = clamped;
+        plan->clamped_fraction = (ff_real)clamped / ((ff_real)3 * (ff_real)n_sc * (ff_real)n);
+        if ((status == FF_OK) &&
+            ((ff_is_finite(cost) == 0) || (ff_is_finite(plan->miss_pos_m) == 0) ||
+             (ff_is_finite(plan->miss_vel_m_rad) == 0))) {
+            status = FF_ERR_NOT_FINITE;
+        } else {
+            /* finite, or an earlier error */
+        }
+    } else {
+        /* S/V only */
     }
     return status;
 }
@@ -824,7 +1108,7 @@ FfStatus ff_pmp_plan(const FfOrbit *orbit, const FfPmpProblem *problem, FfPmpWor
         }
         ff_pmp_stepper_init(&st, orbit, problem->discretization, problem->theta1_rad,
                             problem->theta2_rad, problem->steps);
-        status = ff_pmp_pass_controls(&st, problem, gamma4, &sw, plan, outputs);
+        status = ff_pmp_pass_controls(&st, problem, gamma4, &sw, plan, outputs, NULL, 1);
     } else {
         /* earlier error reported */
     }
@@ -855,6 +1139,506 @@ FfStatus ff_pmp_plan(const FfOrbit *orbit, const FfPmpProblem *problem, FfPmpWor
         } else {
             /* no outputs */
         }
+    }
+    return status;
+}
+
+FfStatus ff_pmp_avoidance_init(FfPmpAvoidance *avoid)
+{
+    FfStatus status = FF_OK;
+    if (avoid == NULL) {
+        status = FF_ERR_NULL_POINTER;
+    } else {
+        avoid->mode = FF_PMP_AVOID_OFF;
+        avoid->rho_min_m = FF_R(50.0);
+        avoid->delta0 = FF_R(0.0);
+        avoid->relaxation = FF_R(0.5);
+        avoid->adapt_relaxation = 1;
+        avoid->max_iterations = FF_PMP_AVOID_MAX_ITER;
+        avoid->tol_rel = FF_R(1.0e-3);
+        avoid->auto_growth = FF_R(4.0);
+        avoid->auto_fraction = FF_R(0.9);
+    }
+    return status;
+}
+
+/** Gamma^4 = (1-e^2)^3 / n^2 [s^2] of an initialised orbit. */
+static ff_real ff_pmp_gamma4(const FfOrbit *orbit)
+{
+    ff_real g = (orbit->eta * orbit->eta * orbit->eta) / orbit->n_rad_s;
+    return g * g;
+}
+
+FfStatus ff_pmp_avoidance_unit_weight(const FfOrbit *orbit, ff_real *delta0)
+{
+    FfStatus status = FF_OK;
+    if (delta0 != NULL) {
+        *delta0 = FF_R(0.0);
+    } else {
+        /* reported below */
+    }
+    if ((orbit == NULL) || (delta0 == NULL)) {
+        status = FF_ERR_NULL_POINTER;
+    } else {
+        status = ff_orbit_check(orbit);
+    }
+    if (status == FF_OK) {
+        ff_real g4 = ff_pmp_gamma4(orbit);
+        *delta0 = FF_R(1.0) / (g4 * g4);
+    } else {
+        /* error reported */
+    }
+    return status;
+}
+
+/** Argument checks of the avoidance settings (after the problem checks). */
+static FfStatus ff_pmp_check_avoid(const FfPmpAvoidance *av, const FfPmpAvoidWork *aw,
+                                   const FfPmpProblem *pb)
+{
+    FfStatus status = FF_OK;
+    const FfPmpAvoidMode m = av->mode;
+    if ((m != FF_PMP_AVOID_OFF) && (m != FF_PMP_AVOID_FIXED) && (m != FF_PMP_AVOID_AUTO) &&
+        (m != FF_PMP_AVOID_REFERENCE)) {
+        status = FF_ERR_BAD_MODE;
+    } else if (m == FF_PMP_AVOID_OFF) {
+        status = FF_OK; /* settings ignored */
+    } else if (aw == NULL) {
+        status = FF_ERR_NULL_POINTER;
+    } else if ((ff_is_finite(av->rho_min_m) == 0) || (ff_is_finite(av->delta0) == 0) ||
+               (ff_is_finite(av->relaxation) == 0) || (ff_is_finite(av->tol_rel) == 0) ||
+               (ff_is_finite(av->auto_growth) == 0) || (ff_is_finite(av->auto_fraction) == 0)) {
+        status = FF_ERR_NOT_FINITE;
+    } else if (av->rho_min_m <= FF_R(0.0)) {
+        status = FF_ERR_RHO_MIN_RANGE;
+    } else if ((av->delta0 < FF_R(0.0)) ||
+               ((m == FF_PMP_AVOID_AUTO) && (av->delta0 <= FF_R(0.0)))) {
+        status = FF_ERR_WEIGHT_RANGE;
+    } else if ((av->relaxation <= FF_R(0.0)) || (av->relaxation > FF_R(1.0))) {
+        status = FF_ERR_RELAXATION_RANGE;
+    } else if ((av->max_iterations < 1) || (av->max_iterations > FF_PMP_AVOID_MAX_ITER)) {
+        status = FF_ERR_ITERATIONS_RANGE;
+    } else if (av->tol_rel <= FF_R(0.0)) {
+        status = FF_ERR_TOLERANCE_RANGE;
+    } else if ((m == FF_PMP_AVOID_AUTO) &&
+               ((av->auto_growth <= FF_R(1.0)) || (av->auto_fraction <= FF_R(0.0)) ||
+                (av->auto_fraction > FF_R(1.0)))) {
+        status = FF_ERR_CONTINUATION_RANGE;
+    } else if ((m == FF_PMP_AVOID_REFERENCE) &&
+               (ff_pmp_all_finite(aw->ref_pos_lvlhd_m,
+                                  (pb->steps + 1) * pb->num_spacecraft * 3) == 0)) {
+        status = FF_ERR_NOT_FINITE;
+    } else {
+        status = FF_OK;
+    }
+    return status;
+}
+
+/** Eq. (19) for every spacecraft and block: Q(n-1) Lambda(0) = rhs0 - s (s may be NULL). */
+static FfStatus ff_pmp_solve_all(int n_sc, const ff_real q_xz[FF_MAT4_LEN],
+                                 const ff_real q_y[FF_MAT2_LEN], const ff_real *rhs0,
+                                 const ff_real *s, ff_real *lam, ff_real *lam0_copy,
+                                 ff_real *cond_xz, ff_real *cond_y, FfPmpWork *work)
+{
+    FfStatus status = FF_OK;
+    int i;
+    int j;
+    for (i = 0; (i < FF_MAX_SPACECRAFT) && (i < n_sc) && (status == FF_OK); ++i) {
+        ff_real rhs[FF_STATE_DIM];
+        ff_real c1 = FF_R(0.0);
+        ff_real c2 = FF_R(0.0);
+        for (j = 0; j < FF_STATE_DIM; ++j) {
+            rhs[j] = rhs0[(i * FF_STATE_DIM) + j];
+            if (s != NULL) {
+                rhs[j] -= s[(i * FF_STATE_DIM) + j];
+            } else {
+                /* S = 0 */
+            }
+        }
+        status = ff_pmp_solve(FF_LVLH_XZ_DIM, q_xz, rhs, &lam[i * FF_STATE_DIM], &c1, work);
+        if (status == FF_OK) {
+            status = ff_pmp_solve(FF_LVLH_Y_DIM, q_y, &rhs[4], &lam[(i * FF_STATE_DIM) + 4], &c2,
+                                  work);
+        } else {
+            /* reported */
+        }
+        *cond_xz = (c1 > *cond_xz) ? c1 : *cond_xz;
+        *cond_y = (c2 > *cond_y) ? c2 : *cond_y;
+        for (j = 0; j < FF_STATE_DIM; ++j) {
+            lam0_copy[(i * FF_STATE_DIM) + j] = lam[(i * FF_STATE_DIM) + j]; /* Lambda(0), kept */
+        }
+    }
+    return status;
+}
+
+static void ff_pmp_zero_report(FfPmpAvoidReport *r)
+{
+    r->mode = FF_PMP_AVOID_OFF;
+    r->converged = 0;
+    r->iterations = 0;
+    r->auto_steps = 0;
+    r->auto_reached = 0;
+    r->endpoint_violation = 0;
+    r->residual_m = FF_R(0.0);
+    r->relaxation_final = FF_R(0.0);
+    r->delta0_used = FF_R(0.0);
+    r->cost_avoidance = FF_R(0.0);
+    r->closest_m = FF_R(0.0);
+    r->closest_i = 0;
+    r->closest_j = 0;
+    r->closest_step = 0;
+    r->closest_theta_rad = FF_R(0.0);
+    r->unprotected_closest_m = FF_R(0.0);
+}
+
+/** 1 if a pair of the states (6 per spacecraft) is closer than rho_min. */
+static int ff_pmp_states_violate(const ff_real *states, int n_sc, ff_real rho_min)
+{
+    ff_real pos[FF_MAX_SPACECRAFT * 3];
+    ff_real d[FF_MAX_SPACECRAFT * FF_STATE_DIM];
+    int i;
+    for (i = 0; i < (FF_MAX_SPACECRAFT * 3); ++i) {
+        pos[i] = FF_R(0.0);
+    }
+    for (i = 0; (i < FF_MAX_SPACECRAFT) && (i < n_sc); ++i) {
+        ff_pmp_pos(&states[i * FF_STATE_DIM], &pos[i * 3]);
+    }
+    return ff_pmp_avoid_d(pos, n_sc, rho_min, FF_R(1.0), d);
+}
+
+/** Reset the plan's sweep state to X(0) = a (Lambda(0) comes from the solve). */
+static void ff_pmp_reset_x(const FfPmpProblem *pb, FfPmpSweep *sw)
+{
+    int i;
+    for (i = 0; (i < (FF_MAX_SPACECRAFT * FF_STATE_DIM)) && (i < (pb->num_spacecraft * FF_STATE_DIM));
+         ++i) {
+        sw->x[i] = pb->initial_lvlhd_dth[i];
+    }
+}
+
+/** The damped iteration (modes FIXED and AUTO), after the avoidance-free plan's sweep. */
+static FfStatus ff_pmp_avoid_iterate(FfPmpStepper *st, const FfOrbit *orbit, const FfPmpProblem *pb,
+                                     const FfPmpAvoidance *avoid, const ff_real *q_xz,
+                                     const ff_real *q_y, const ff_real *rhs0, ff_real gamma4,
+                                     FfPmpWork *work, FfPmpSweep *sw, FfPmpAvoidCtx *av,
+                                     FfPmpPlan *plan, FfPmpAvoidReport *report,
+                                     FfPmpOutputs *outputs, ff_real *lam0, ff_real *cond_xz,
+                                     ff_real *cond_y, ff_real *delta0)
+{
+    FfStatus status = FF_OK;
+    const ff_real tol = avoid->tol_rel * avoid->rho_min_m;
+    const ff_real omega_min = avoid->relaxation / FF_R(1024.0);
+    const ff_real target2 = (avoid->auto_fraction * avoid->rho_min_m) *
+                            (avoid->auto_fraction * avoid->rho_min_m);
+    ff_real res_prev = FF_R(-1.0);
+    int done = 0;
+    int it;
+    int i;
+
+    av->omega = avoid->relaxation;
+    report->converged = 0;
+    report->auto_steps = 1;
+    for (it = 0; (it < FF_PMP_AVOID_MAX_ITER) && (it < avoid->max_iterations) && (done == 0) &&
+                 (status == FF_OK);
+         ++it) {
+        status = ff_pmp_solve_all(pb->num_spacecraft, q_xz, q_y, rhs0, av->s, sw->lam, lam0,
+                                  cond_xz, cond_y, work);
+        if (status == FF_OK) {
+            ff_pmp_stepper_init(st, orbit, pb->discretization, pb->theta1_rad, pb->theta2_rad,
+                                pb->steps);
+            ff_pmp_reset_x(pb, sw);
+            av->forcing = 1;
+            av->update = 1;
+            av->next_sv = 1;
+            report->relaxation_final = av->omega;
+            status = ff_pmp_pass_controls(st, pb, gamma4, sw, plan, outputs, av, 1);
+        } else {
+            /* solve failed */
+        }
+        if (status == FF_OK) {
+            report->iterations = it + 1;
+            report->residual_m = av->residual;
+            report->converged = (av->residual <= tol) ? 1 : 0;
+            if ((avoid->adapt_relaxation != 0) && (res_prev >= FF_R(0.0)) &&
+                (av->residual >= res_prev)) {
+                av->omega = (FF_R(0.5) * av->omega > omega_min) ? (FF_R(0.5) * av->omega)
+                                                                : omega_min;
+            } else if ((avoid->adapt_relaxation != 0) && (res_prev >= FF_R(0.0)) &&
+                       (av->residual < (FF_R(0.5) * res_prev))) {
+                /* fast decrease: grow back towards the caller's omega (keeps omega near the
+                 * largest stable relaxation, which the slowest error modes need) */
+                av->omega = (FF_R(1.25) * av->omega < avoid->relaxation) ? (FF_R(1.25) * av->omega)
+                                                                        : avoid->relaxation;
+            } else {
+                /* omega kept */
+            }
+            res_prev = av->residual;
+            if ((avoid->mode == FF_PMP_AVOID_AUTO) && (av->closest2 >= target2) &&
+                (av->residual <= (FF_R(FF_PMP_AUTO_TOL_FACTOR) * tol))) {
+                done = 1; /* a settled plan keeps the distance: the goal of the auto mode */
+                report->auto_reached = 1;
+            } else if ((avoid->mode == FF_PMP_AVOID_AUTO) && (report->endpoint_violation == 0) &&
+                       (av->residual <= (FF_R(FF_PMP_AUTO_TOL_FACTOR) * tol)) &&
+                       (report->auto_steps < FF_PMP_AUTO_MAX_STEPS)) {
+                /* continuation: raise delta0; D is linear in delta0, so the S(n-1) of the
+                 * relaxed reference just scales */
+                *delta0 *= avoid->auto_growth;
+                av->delta_int *= avoid->auto_growth;
+                for (i = 0; i < (FF_MAX_SPACECRAFT * FF_STATE_DIM); ++i) {
+                    av->s[i] *= avoid->auto_growth;
+                }
+                report->auto_steps++;
+                report->converged = 0;
+                res_prev = FF_R(-1.0);
+            } else if (report->converged != 0) {
+                done = 1;
+            } else {
+                /* iterate on */
+            }
+        } else {
+            /* error reported */
+        }
+    }
+    if (avoid->mode == FF_PMP_AVOID_AUTO) {
+        /* auto_reached set when the goal was met */
+    } else {
+        report->auto_steps = 0;
+    }
+    return status;
+}
+
+FfStatus ff_pmp_plan_avoid(const FfOrbit *orbit, const FfPmpProblem *problem,
+                           const FfPmpAvoidance *avoid, FfPmpWork *work,
+                           FfPmpAvoidWork *avoid_work, FfPmpPlan *plan, FfPmpAvoidReport *report,
+                           FfPmpOutputs *outputs)
+{
+    FfStatus status = FF_OK;
+    FfPmpStepper st;
+    FfPmpSweep sw;
+    FfPmpAvoidCtx av;
+    ff_real p_xz[FF_MAT4_LEN];
+    ff_real p_y[FF_MAT2_LEN];
+    ff_real q_xz[FF_MAT4_LEN];
+    ff_real q_y[FF_MAT2_LEN];
+    ff_real rhs0[FF_MAX_SPACECRAFT * FF_STATE_DIM];
+    ff_real lam0[FF_MAX_SPACECRAFT * FF_STATE_DIM];
+    ff_real gamma4 = FF_R(1.0);
+    ff_real gamma8 = FF_R(1.0);
+    ff_real cond_xz = FF_R(0.0);
+    ff_real cond_y = FF_R(0.0);
+    ff_real delta0 = FF_R(0.0);
+    int n_sc = 0;
+    int i;
+    int j;
+
+    if (plan != NULL) {
+        ff_pmp_zero_plan(plan);
+    } else {
+        /* reported below */
+    }
+    if (report != NULL) {
+        ff_pmp_zero_report(report);
+    } else {
+        /* reported below */
+    }
+    if ((orbit == NULL) || (problem == NULL) || (avoid == NULL) || (work == NULL) ||
+        (plan == NULL) || (report == NULL)) {
+        status = FF_ERR_NULL_POINTER;
+    } else {
+        status = ff_orbit_check(orbit);
+    }
+    if (status == FF_OK) {
+        status = ff_pmp_check_problem(problem);
+    } else {
+        /* earlier error reported */
+    }
+    if (status == FF_OK) {
+        status = ff_pmp_check_avoid(avoid, avoid_work, problem);
+    } else {
+        /* earlier error reported */
+    }
+    if ((status == FF_OK) && (outputs != NULL)) {
+        const int n_sc_chk = problem->num_spacecraft;
+        const int n_chk = problem->steps;
+        status = ff_pmp_check_buffer(outputs->traj_lvlhd_dth, outputs->traj_capacity,
+                                     (n_chk + 1) * n_sc_chk * FF_STATE_DIM);
+        if (status == FF_OK) {
+            status = ff_pmp_check_buffer(outputs->u_lvlhd_mps2, outputs->u_capacity,
+                                         n_chk * n_sc_chk * 3);
+        } else {
+            /* reported */
+        }
+        if (status == FF_OK) {
+            status = ff_pmp_check_buffer(outputs->u_clamped_lvlhd_mps2,
+                                         outputs->u_clamped_capacity, n_chk * n_sc_chk * 3);
+        } else {
+            /* reported */
+        }
+    } else {
+        /* earlier error, or no outputs */
+    }
+
+    if (status == FF_OK) {
+        n_sc = problem->num_spacecraft;
+        gamma4 = ff_pmp_gamma4(orbit);
+        gamma8 = gamma4 * gamma4;
+        delta0 = (avoid->mode == FF_PMP_AVOID_OFF) ? FF_R(0.0) : avoid->delta0;
+        av.n_sc = n_sc;
+        av.mode = problem->discretization;
+        av.omega = FF_R(1.0);
+        av.delta_int = gamma8 * delta0;
+        av.rho_min = avoid->rho_min_m;
+        av.ref = (avoid->mode == FF_PMP_AVOID_OFF) ? NULL : avoid_work->ref_pos_lvlhd_m;
+        av.forcing = 0;
+        av.update = 0;
+        av.next_sv = 0;
+        av.stats_ref = 0;
+        report->mode = avoid->mode;
+        if (avoid->mode != FF_PMP_AVOID_OFF) {
+            report->endpoint_violation =
+                ((ff_pmp_states_violate(problem->initial_lvlhd_dth, n_sc, avoid->rho_min_m) != 0) ||
+                 (ff_pmp_states_violate(problem->target_lvlhd_dth, n_sc, avoid->rho_min_m) != 0))
+                    ? 1
+                    : 0;
+        } else {
+            report->endpoint_violation = 0;
+        }
+        ff_pmp_stepper_init(&st, orbit, problem->discretization, problem->theta1_rad,
+                            problem->theta2_rad, problem->steps);
+        ff_pmp_pass_pq(&st, p_xz, p_y, q_xz, q_y);
+        /* rhs0 = b - P(n-1) a per spacecraft (eq. 19 without S) */
+        for (i = 0; (i < FF_MAX_SPACECRAFT) && (i < n_sc); ++i) {
+            ff_real t[FF_STATE_DIM];
+            for (j = 0; j < FF_STATE_DIM; ++j) {
+                t[j] = problem->initial_lvlhd_dth[(i * FF_STATE_DIM) + j];
+            }
+            ff_pmp_apply(p_xz, p_y, t);
+            for (j = 0; j < FF_STATE_DIM; ++j) {
+                rhs0[(i * FF_STATE_DIM) + j] = problem->target_lvlhd_dth[(i * FF_STATE_DIM) + j] - t[j];
+            }
+        }
+        ff_pmp_reset_x(problem, &sw);
+        if (avoid->mode == FF_PMP_AVOID_REFERENCE) {
+            /* S(n-1) of the given reference, then one plan with its D */
+            av.next_sv = 1;
+            av.stats_ref = 1;
+            ff_pmp_stepper_init(&st, orbit, problem->discretization, problem->theta1_rad,
+                                problem->theta2_rad, problem->steps);
+            status = ff_pmp_pass_controls(&st, problem, gamma4, &sw, plan, outputs, &av, 0);
+            report->unprotected_closest_m = FF_SQRT(av.closest2);
+            av.next_sv = 0;
+            av.stats_ref = 0;
+            av.forcing = 1;
+        } else {
+            /* the avoidance-free plan first (OFF: the only one) */
+            av.update = (avoid->mode == FF_PMP_AVOID_OFF) ? 0 : 2;
+            av.next_sv = (avoid->mode == FF_PMP_AVOID_OFF) ? 0 : 1;
+        }
+        if (status == FF_OK) {
+            status = ff_pmp_solve_all(n_sc, q_xz, q_y, rhs0,
+                                      (avoid->mode == FF_PMP_AVOID_REFERENCE) ? av.s : NULL,
+                                      sw.lam, lam0, &cond_xz, &cond_y, work);
+        } else {
+            /* reported */
+        }
+        if (status == FF_OK) {
+            ff_pmp_stepper_init(&st, orbit, problem->discretization, problem->theta1_rad,
+                                problem->theta2_rad, problem->steps);
+            status = ff_pmp_pass_controls(&st, problem, gamma4, &sw, plan, outputs, &av, 1);
+        } else {
+            /* reported */
+        }
+        if (status == FF_OK) {
+            if (avoid->mode != FF_PMP_AVOID_REFERENCE) {
+                report->unprotected_closest_m = FF_SQRT(av.closest2);
+            } else {
+                /* closest of the given reference kept */
+            }
+            report->converged = 1;
+            if (((avoid->mode == FF_PMP_AVOID_FIXED) || (avoid->mode == FF_PMP_AVOID_AUTO)) &&
+                (av.next_active != 0) && (delta0 > FF_R(0.0))) {
+                status = ff_pmp_avoid_iterate(&st, orbit, problem, avoid, q_xz, q_y, rhs0, gamma4,
+                                              work, &sw, &av, plan, report, outputs, lam0,
+                                              &cond_xz, &cond_y, &delta0);
+            } else if (avoid->mode == FF_PMP_AVOID_AUTO) {
+                /* no pair inside rho_min at an interior node: the free plan is the answer */
+                report->auto_steps = 1;
+                report->auto_reached =
+                    (av.closest2 >= ((avoid->auto_fraction * avoid->rho_min_m) *
+                                     (avoid->auto_fraction * avoid->rho_min_m)))
+                        ? 1
+                        : 0;
+            } else {
+                /* OFF, REFERENCE, or nothing to avoid */
+            }
+        } else {
+            /* reported */
+        }
+    } else {
+        /* argument error reported */
+    }
+
+    if (status == FF_OK) {
+        for (i = 0; (i < (FF_MAX_SPACECRAFT * FF_STATE_DIM)) && (i < (n_sc * FF_STATE_DIM)); ++i) {
+            plan->lambda0[i] = lam0[i] / gamma8;
+        }
+        plan->num_spacecraft = n_sc;
+        plan->steps = problem->steps;
+        plan->discretization = problem->discretization;
+        plan->theta1_rad = problem->theta1_rad;
+        plan->theta2_rad = problem->theta2_rad;
+        plan->dtheta_rad = st.dtheta;
+        plan->cond_xz = cond_xz;
+        plan->cond_y = cond_y;
+        plan->valid_marker = FF_PMP_PLAN_VALID_MARKER;
+        report->delta0_used = delta0;
+        report->cost_avoidance = (avoid->mode == FF_PMP_AVOID_OFF)
+                                     ? FF_R(0.0)
+                                     : (st.dtheta * delta0 * av.pen_sum);
+        if (n_sc > 1) {
+            report->closest_m = FF_SQRT(av.closest2);
+            report->closest_i = av.ci;
+            report->closest_j = av.cj;
+            report->closest_step = av.ck;
+            report->closest_theta_rad = ff_pmp_theta(&st, av.ck);
+        } else {
+            report->closest_m = FF_R(0.0);
+            report->unprotected_closest_m = FF_R(0.0);
+            report->closest_i = -1;
+            report->closest_j = -1;
+            report->closest_step = -1;
+            report->closest_theta_rad = FF_R(0.0);
+        }
+        if ((ff_is_finite(report->closest_m) == 0) || (ff_is_finite(report->cost_avoidance) == 0)) {
+            status = FF_ERR_NOT_FINITE;
+        } else {
+            /* finite */
+        }
+    } else {
+        /* reported */
+    }
+    if (status != FF_OK) {
+        if (plan != NULL) {
+            ff_pmp_zero_plan(plan);
+        } else {
+            /* nothing to zero */
+        }
+        if (report != NULL) {
+            ff_pmp_zero_report(report);
+        } else {
+            /* nothing to zero */
+        }
+        if (outputs != NULL) {
+            ff_pmp_zero_buffer(outputs->traj_lvlhd_dth, outputs->traj_capacity,
+                               FF_PMP_TRAJ_MAX_LEN);
+            ff_pmp_zero_buffer(outputs->u_lvlhd_mps2, outputs->u_capacity,
+                               FF_PMP_CONTROL_MAX_LEN);
+            ff_pmp_zero_buffer(outputs->u_clamped_lvlhd_mps2, outputs->u_clamped_capacity,
+                               FF_PMP_CONTROL_MAX_LEN);
+        } else {
+            /* no outputs */
+        }
+    } else {
+        /* success */
     }
     return status;
 }

@@ -477,14 +477,54 @@ static double P[DMAX * DMAX], Q[DMAX * DMAX], Nm[DMAX * DMAX], T1[DMAX * DMAX], 
  * Lambda(k) = N(k-1) Lambda(0) (eq. 18) and X(k+1) = P(k) a + Q(k) Lambda(0) (eq. 17).
  * Returns the largest relative differences of Lambda(0), U and X to the planner's.
  */
-static void dense_oracle(const FfOrbit *o, const FfPmpProblem *pb, const FfPmpPlan *plan,
-                         double *e_lam, double *e_u, double *e_x)
+/**
+ * D(k) = -dL/dX of the eq. (10) penalty at a node, paper units, written independently of the
+ * planner: for each pair with rho < rho_min, D_i = 2 delta0 (rho_min - rho) (r_i - r_j)/rho on
+ * spacecraft i's position costates (x, z, y at 0, 2, 4), D_j the opposite. ref: N (x, y, z).
+ */
+static void dense_d(int N, const double *ref, double delta0, double rho_min, double *dvec)
+{
+    int i, j, c;
+    memset(dvec, 0, sizeof(double) * (size_t)(6 * N));
+    for (i = 0; i < N; ++i)
+        for (j = i + 1; j < N; ++j) {
+            double e[3], r = 0.0;
+            for (c = 0; c < 3; ++c) {
+                e[c] = ref[3 * i + c] - ref[3 * j + c];
+                r += e[c] * e[c];
+            }
+            r = sqrt(r);
+            if (r < rho_min) {
+                double m = 2.0 * delta0 * (rho_min - r) / r;
+                static const int slot[3] = {FF_LVLHD_X, FF_LVLHD_Y, FF_LVLHD_Z};
+                for (c = 0; c < 3; ++c) {
+                    dvec[6 * i + slot[c]] += m * e[c];
+                    dvec[6 * j + slot[c]] -= m * e[c];
+                }
+            }
+        }
+}
+
+static double Vv[DMAX], Sv[DMAX];
+
+/*
+ * With ref != NULL, the same with the avoidance term on the fixed reference ref
+ * ((n+1) N (x, y, z)): V(k-1) = Cbar(k-1) V(k-2) + Dbar(k-1), S(k) = Abar S(k-1) + Bbar V(k-1),
+ * Lambda(k) = N(k-1) Lambda(0) + V(k-1), X(k+1) = P a + Q Lambda(0) + S(k) (eqs. 16-18), with
+ * Dbar(k-1) = dth Cbar(k-1) D(ref(k)) (exact, docs/pontryagin.md) or dth D(ref(k-1)) (euler,
+ * the paper's Dbar = dtheta D(k)), and eq. (19) with S(n-1).
+ */
+static void dense_oracle_d(const FfOrbit *o, const FfPmpProblem *pb, const FfPmpPlan *plan,
+                           const double *ref, double delta0, double rho_min,
+                           double *e_lam, double *e_u, double *e_x)
 {
     const int N = pb->num_spacecraft, d = 6 * N, n = pb->steps;
     const double dth = (pb->theta2_rad - pb->theta1_rad) / n;
     double lam0[DMAX], rhs[DMAX], umax = 0.0, xmax = 0.0, lmax = 0.0, du = 0.0, dx = 0.0, dl = 0.0;
     int k, i, j, pass;
     for (pass = 0; pass < 2; ++pass) {
+        memset(Vv, 0, sizeof Vv);
+        memset(Sv, 0, sizeof Sv);
         for (k = 0; k < n; ++k) {
             dense_step(o, pb, k, &dstep);
             if (k == 0) {
@@ -500,12 +540,36 @@ static void dense_oracle(const FfOrbit *o, const FfPmpProblem *pb, const FfPmpPl
                 dmul(d, dstep.abar, Q, T1);
                 dmul(d, dstep.bbar, Nm, T2);
                 for (i = 0; i < d * d; ++i) Q[i] = T1[i] + T2[i];
+                if (ref != NULL) {
+                    double dv[DMAX], dbar[DMAX], t[DMAX];
+                    dense_d(N, &ref[3 * N * (pb->discretization == FF_PMP_EXACT ? k : k - 1)],
+                            delta0, rho_min, dv);
+                    for (i = 0; i < d; ++i) {
+                        dbar[i] = 0.0;
+                        t[i] = 0.0;
+                        for (j = 0; j < d; ++j) {
+                            t[i] += dstep.cbar[i * d + j] * Vv[j];
+                            if (pb->discretization == FF_PMP_EXACT)
+                                dbar[i] += dth * dstep.cbar[i * d + j] * dv[j];
+                        }
+                        if (pb->discretization != FF_PMP_EXACT) dbar[i] = dth * dv[i];
+                    }
+                    for (i = 0; i < d; ++i) Vv[i] = t[i] + dbar[i];
+                }
+            }
+            if (ref != NULL) {
+                double t[DMAX];
+                for (i = 0; i < d; ++i) {
+                    t[i] = 0.0;
+                    for (j = 0; j < d; ++j) t[i] += dstep.abar[i * d + j] * Sv[j] + dstep.bbar[i * d + j] * Vv[j];
+                }
+                memcpy(Sv, t, sizeof(double) * (size_t)d);
             }
             if (pass == 1) {
                 double lam[DMAX], u[3 * NMAX], x[DMAX];
                 for (i = 0; i < d; ++i) {
-                    lam[i] = 0.0;
-                    x[i] = 0.0;
+                    lam[i] = Vv[i];
+                    x[i] = Sv[i];
                     for (j = 0; j < d; ++j) {
                         lam[i] += Nm[i * d + j] * lam0[j];
                         x[i] += P[i * d + j] * pb->initial_lvlhd_dth[j] + Q[i * d + j] * lam0[j];
@@ -527,6 +591,7 @@ static void dense_oracle(const FfOrbit *o, const FfPmpProblem *pb, const FfPmpPl
             for (i = 0; i < d; ++i) {
                 rhs[i] = pb->target_lvlhd_dth[i];
                 for (j = 0; j < d; ++j) rhs[i] -= P[i * d + j] * pb->initial_lvlhd_dth[j];
+                rhs[i] -= Sv[i];
             }
             dense_solve(d, Q, rhs, lam0);
         }
@@ -545,6 +610,12 @@ static void dense_oracle(const FfOrbit *o, const FfPmpProblem *pb, const FfPmpPl
     *e_lam = dl;
     *e_u = du / umax;
     *e_x = dx / xmax;
+}
+
+static void dense_oracle(const FfOrbit *o, const FfPmpProblem *pb, const FfPmpPlan *plan,
+                         double *e_lam, double *e_u, double *e_x)
+{
+    dense_oracle_d(o, pb, plan, NULL, 0.0, 1.0, e_lam, e_u, e_x);
 }
 
 static void test_dense_oracle(void)
@@ -736,6 +807,376 @@ static void test_bad_input(void)
     FF_CHECK(msg != NULL && strstr(msg, "buffer") != NULL);
 }
 
+/* ------------------------------------------------------------------------ */
+/* collision avoidance (eq. 10)                                              */
+/* ------------------------------------------------------------------------ */
+
+static FfPmpAvoidWork avoid_work;
+
+/** Closest approach over the nodes of a trajectory buffer, recomputed here. */
+static double traj_closest(const FfPmpProblem *pb, int *k_at)
+{
+    int k, i, j, N = pb->num_spacecraft;
+    double best = 1e300;
+    for (k = 0; k <= pb->steps; ++k)
+        for (i = 0; i < N; ++i)
+            for (j = i + 1; j < N; ++j) {
+                const double *a = &traj_buf[6 * (k * N + i)], *b = &traj_buf[6 * (k * N + j)];
+                double r = sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[2] - b[2]) * (a[2] - b[2]) +
+                                (a[4] - b[4]) * (a[4] - b[4]));
+                if (r < best) {
+                    best = r;
+                    *k_at = k;
+                }
+            }
+    return best;
+}
+
+/**
+ * Two spacecraft on the GTO window, SC2 the mirror image of SC1 through the chief: their
+ * avoidance-free plans pass 168 m apart (at 4.6 h... theta_k, k = 1630 of 2000); with
+ * rho_min = 400 m that is within rho_min / 2.
+ */
+static void crossing_pair(FfOrbit *o, FfPmpProblem *pb, FfPmpAvoidance *av)
+{
+    const double a1[6] = {3000, -0.04, -800, -0.04, 300, -0.04};
+    const double b1[6] = {-250, 0.0, 60, 0.0, 0, 0.0};
+    double a2[6], b2[6], unit = 0.0;
+    int i;
+    for (i = 0; i < 6; ++i) {
+        a2[i] = -a1[i];
+        b2[i] = -b1[i];
+    }
+    (void)ff_pmp_problem_init(pb);
+    gto(o, &pb->theta1_rad, &pb->theta2_rad);
+    pb->num_spacecraft = 2;
+    set_sc(o, pb, 0, a1, b1);
+    set_sc(o, pb, 1, a2, b2);
+    (void)ff_pmp_avoidance_init(av);
+    (void)ff_pmp_avoidance_unit_weight(o, &unit);
+    av->mode = FF_PMP_AVOID_FIXED;
+    av->rho_min_m = 400.0;
+    av->delta0 = 30.0 * unit;
+}
+
+static void test_avoid_off_identical(void)
+{
+    FfOrbit o;
+    FfPmpProblem pb;
+    FfPmpPlan p_ref, p_av;
+    FfPmpAvoidance av;
+    FfPmpAvoidReport rep;
+    FfPmpOutputs out = all_outputs();
+    static double t0[FF_PMP_TRAJ_MAX_LEN], u0[FF_PMP_CONTROL_MAX_LEN], uc0[FF_PMP_CONTROL_MAX_LEN];
+    int c, k_at = -1;
+    size_t nt, nu;
+    for (c = 0; c < 3; ++c) {
+        crossing_pair(&o, &pb, &av);
+        pb.discretization = (c == 1) ? FF_PMP_EULER : FF_PMP_EXACT;
+        pb.steps = 500;
+        nt = (size_t)(6 * 2 * 501);
+        nu = (size_t)(3 * 2 * 500);
+        FF_CHECK_STATUS(ff_pmp_plan(&o, &pb, &work, &p_ref, &out), FF_OK);
+        memcpy(t0, traj_buf, nt * sizeof(double));
+        memcpy(u0, u_buf, nu * sizeof(double));
+        memcpy(uc0, uc_buf, nu * sizeof(double));
+        memset(traj_buf, 0, nt * sizeof(double));
+        if (c < 2) {
+            av.mode = FF_PMP_AVOID_OFF; /* avoid_work not needed */
+            FF_CHECK_STATUS(ff_pmp_plan_avoid(&o, &pb, &av, &work, NULL, &p_av, &rep, &out), FF_OK);
+        } else {
+            /* penalty on but never active (rho_min below the closest approach): same plan */
+            av.rho_min_m = 100.0;
+            FF_CHECK_STATUS(ff_pmp_plan_avoid(&o, &pb, &av, &work, &avoid_work, &p_av, &rep, &out),
+                            FF_OK);
+            FF_CHECK(rep.iterations == 0 && rep.converged == 1);
+        }
+        FF_CHECK(memcmp(t0, traj_buf, nt * sizeof(double)) == 0);
+        FF_CHECK(memcmp(u0, u_buf, nu * sizeof(double)) == 0);
+        FF_CHECK(memcmp(uc0, uc_buf, nu * sizeof(double)) == 0);
+        FF_CHECK(memcmp(p_ref.lambda0, p_av.lambda0, sizeof p_ref.lambda0) == 0);
+        FF_CHECK(p_ref.cost_energy == p_av.cost_energy && p_ref.miss_pos_m == p_av.miss_pos_m);
+        /* closest approach reported = recomputed from the trajectory */
+        FF_CHECK_NEAR(rep.closest_m, traj_closest(&pb, &k_at), 1e-9);
+        FF_CHECK(rep.closest_step == k_at && rep.closest_i == 0 && rep.closest_j == 1);
+        FF_CHECK(rep.closest_m == rep.unprotected_closest_m);
+    }
+    printf("avoidance off: plan bit-identical to ff_pmp_plan (exact, euler, inactive penalty); "
+           "closest %.2f m at k = %d\n", rep.closest_m, rep.closest_step);
+}
+
+static void test_avoid_crossing(void)
+{
+    FfOrbit o;
+    FfPmpProblem pb;
+    FfPmpPlan plan, free_plan;
+    FfPmpAvoidance av;
+    FfPmpAvoidReport rep;
+    FfPmpOutputs out = all_outputs();
+    double s[6], dp, dv, worst_p = 0.0, worst_v = 0.0;
+    int i, k_at = -1;
+    crossing_pair(&o, &pb, &av);
+    FF_CHECK_STATUS(ff_pmp_plan(&o, &pb, &work, &free_plan, NULL), FF_OK);
+    FF_CHECK_STATUS(ff_pmp_plan_avoid(&o, &pb, &av, &work, &avoid_work, &plan, &rep, &out), FF_OK);
+    printf("avoidance (exact, n = %d, rho_min %.0f m, delta0 = 30 Gamma^-8 = %.3e /s^4): closest "
+           "%.2f m -> %.2f m (%.3f rho_min) at k = %d; converged %d in %d iterations (residual "
+           "%.2e m, omega %.3g); J %.4e -> %.4e, J_avoid %.3e\n",
+           pb.steps, av.rho_min_m, av.delta0, rep.unprotected_closest_m, rep.closest_m,
+           rep.closest_m / av.rho_min_m, rep.closest_step, rep.converged, rep.iterations,
+           rep.residual_m, rep.relaxation_final, free_plan.cost_energy, plan.cost_energy,
+           rep.cost_avoidance);
+    FF_CHECK(rep.unprotected_closest_m < 0.5 * av.rho_min_m);
+    FF_CHECK(rep.closest_m >= 0.85 * av.rho_min_m);
+    FF_CHECK(rep.converged == 1);
+    FF_CHECK(rep.residual_m <= av.tol_rel * av.rho_min_m);
+    FF_CHECK(rep.endpoint_violation == 0);
+    FF_CHECK(plan.cost_energy > free_plan.cost_energy);
+    FF_CHECK_NEAR(rep.closest_m, traj_closest(&pb, &k_at), 1e-9);
+    FF_CHECK(k_at == rep.closest_step);
+    FF_CHECK_NEAR(rep.closest_theta_rad, pb.theta1_rad + rep.closest_step * plan.dtheta_rad, 1e-12);
+    /* the exact plan still meets its targets: RK4 with its piecewise-constant controls */
+    for (i = 0; i < 2; ++i) {
+        propagate(&o, &pb, u_buf, i, 20, s);
+        miss_rsw(&o, &pb, s, i, &dp, &dv);
+        worst_p = fmax(worst_p, dp);
+        worst_v = fmax(worst_v, dv);
+    }
+    printf("avoidance plan propagated by RK4 (20 substeps): miss %.2e m, %.2e m/s\n", worst_p, worst_v);
+    FF_CHECK(worst_p <= 1e-6);
+    FF_CHECK(worst_v <= 1e-9);
+    /* the same with the euler discretization also keeps the distance */
+    pb.discretization = FF_PMP_EULER;
+    FF_CHECK_STATUS(ff_pmp_plan_avoid(&o, &pb, &av, &work, &avoid_work, &plan, &rep, &out), FF_OK);
+    printf("avoidance (euler): closest %.2f m, converged %d in %d iterations\n", rep.closest_m,
+           rep.converged, rep.iterations);
+    FF_CHECK(rep.closest_m >= 0.85 * av.rho_min_m && rep.converged == 1);
+}
+
+static void test_avoid_undamped_oscillates(void)
+{
+    FfOrbit o;
+    FfPmpProblem pb;
+    FfPmpPlan plan;
+    FfPmpAvoidance av;
+    FfPmpAvoidReport rep, rep2;
+    double unit = 0.0;
+    int m;
+    crossing_pair(&o, &pb, &av);
+    (void)ff_pmp_avoidance_unit_weight(&o, &unit);
+    av.delta0 = 10.0 * unit;
+    /* the paper's plain update: omega = 1, no adaptation */
+    av.relaxation = 1.0;
+    av.adapt_relaxation = 0;
+    FF_CHECK_STATUS(ff_pmp_plan_avoid(&o, &pb, &av, &work, &avoid_work, &plan, &rep, NULL), FF_OK);
+    /* two-plan oscillation: after an even number of iterations the last plan is the
+     * avoidance-free one again (its reference, the over-corrected plan, is outside rho_min) */
+    av.max_iterations = 9;
+    FF_CHECK_STATUS(ff_pmp_plan_avoid(&o, &pb, &av, &work, &avoid_work, &plan, &rep2, NULL), FF_OK);
+    printf("undamped (omega = 1), delta0 = 10 Gamma^-8: converged %d after %d iterations, residual "
+           "%.1f m; closest of the last plans %.2f m (64 its) / %.2f m (9 its), free plan %.2f m\n",
+           rep.converged, rep.iterations, rep.residual_m, rep.closest_m, rep2.closest_m,
+           rep.unprotected_closest_m);
+    FF_CHECK(rep.converged == 0 && rep.iterations == FF_PMP_AVOID_MAX_ITER);
+    FF_CHECK(rep.residual_m > 0.1 * av.rho_min_m);
+    FF_CHECK(fabs(rep.closest_m - rep.unprotected_closest_m) < 1e-6 * av.rho_min_m);
+    FF_CHECK(rep2.closest_m > av.rho_min_m); /* the over-correction */
+    /* damped: converges on the same case */
+    for (m = 0; m < 2; ++m) {
+        av.max_iterations = FF_PMP_AVOID_MAX_ITER;
+        av.relaxation = 0.5;
+        av.adapt_relaxation = m;
+        FF_CHECK_STATUS(ff_pmp_plan_avoid(&o, &pb, &av, &work, &avoid_work, &plan, &rep, NULL),
+                        FF_OK);
+        printf("damped (omega = 0.5, %s): converged %d in %d iterations, residual %.2e m, closest "
+               "%.2f m\n", m ? "adaptive" : "fixed", rep.converged, rep.iterations, rep.residual_m,
+               rep.closest_m);
+        FF_CHECK(rep.converged == 1);
+        FF_CHECK(rep.closest_m > rep.unprotected_closest_m + 100.0);
+    }
+}
+
+static void test_avoid_coincident(void)
+{
+    FfOrbit o;
+    FfPmpProblem pb;
+    FfPmpPlan plan;
+    FfPmpAvoidance av;
+    FfPmpAvoidReport rep;
+    FfPmpOutputs out = all_outputs();
+    int i, k;
+    crossing_pair(&o, &pb, &av);
+    /* SC2 = SC1: rho = 0 at every node, including the fixed end points */
+    for (i = 0; i < 6; ++i) {
+        pb.initial_lvlhd_dth[6 + i] = pb.initial_lvlhd_dth[i];
+        pb.target_lvlhd_dth[6 + i] = pb.target_lvlhd_dth[i];
+    }
+    pb.steps = 400;
+    FF_CHECK_STATUS(ff_pmp_plan_avoid(&o, &pb, &av, &work, &avoid_work, &plan, &rep, &out), FF_OK);
+    printf("coincident spacecraft: free closest %.3g m, avoidance closest %.3g m (at k = %d), "
+           "max separation mid-window %.1f m, endpoint violation %d, converged %d (%d its)\n",
+           rep.unprotected_closest_m, rep.closest_m, rep.closest_step,
+           fabs(traj_buf[6 * (200 * 2 + 0)] - traj_buf[6 * (200 * 2 + 1)]), rep.endpoint_violation,
+           rep.converged, rep.iterations);
+    FF_CHECK(rep.unprotected_closest_m == 0.0);
+    FF_CHECK(rep.endpoint_violation == 1);
+    for (k = 0; k < 6 * 2 * 401; ++k) FF_CHECK(isfinite(traj_buf[k]) || k < 0);
+    /* separated along x_D (the documented direction) in mid-window, SC1 ahead */
+    FF_CHECK(traj_buf[6 * (200 * 2 + 0)] - traj_buf[6 * (200 * 2 + 1)] > 10.0);
+    /* a given reference with every spacecraft at the same point: finite, D along +-x_D */
+    for (k = 0; k < 3 * 2 * 401; ++k) avoid_work.ref_pos_lvlhd_m[k] = 0.0;
+    av.mode = FF_PMP_AVOID_REFERENCE;
+    FF_CHECK_STATUS(ff_pmp_plan_avoid(&o, &pb, &av, &work, &avoid_work, &plan, &rep, &out), FF_OK);
+    FF_CHECK(rep.unprotected_closest_m == 0.0 && isfinite(plan.cost_energy));
+}
+
+static void test_avoid_auto(void)
+{
+    FfOrbit o;
+    FfPmpProblem pb;
+    FfPmpPlan plan;
+    FfPmpAvoidance av;
+    FfPmpAvoidReport rep;
+    double unit = 0.0;
+    crossing_pair(&o, &pb, &av);
+    (void)ff_pmp_avoidance_unit_weight(&o, &unit);
+    av.mode = FF_PMP_AVOID_AUTO;
+    av.delta0 = unit;
+    FF_CHECK_STATUS(ff_pmp_plan_avoid(&o, &pb, &av, &work, &avoid_work, &plan, &rep, NULL), FF_OK);
+    printf("auto weight: start %.3e, reached %d with delta0 = %.3e (%g x start) after %d weights, "
+           "%d iterations: closest %.2f m (%.3f rho_min), residual %.2e m\n", unit, rep.auto_reached,
+           rep.delta0_used, rep.delta0_used / unit, rep.auto_steps, rep.iterations, rep.closest_m,
+           rep.closest_m / av.rho_min_m, rep.residual_m);
+    FF_CHECK(rep.auto_reached == 1);
+    FF_CHECK(rep.closest_m >= av.auto_fraction * av.rho_min_m);
+    FF_CHECK(rep.auto_steps >= 2 && rep.delta0_used > unit);
+    /* impossible: the targets are 150 m apart, rho_min 400 m */
+    pb.target_lvlhd_dth[6 + FF_LVLHD_X] = pb.target_lvlhd_dth[FF_LVLHD_X] + 150.0;
+    pb.target_lvlhd_dth[6 + FF_LVLHD_Y] = pb.target_lvlhd_dth[FF_LVLHD_Y];
+    pb.target_lvlhd_dth[6 + FF_LVLHD_Z] = pb.target_lvlhd_dth[FF_LVLHD_Z];
+    FF_CHECK_STATUS(ff_pmp_plan_avoid(&o, &pb, &av, &work, &avoid_work, &plan, &rep, NULL), FF_OK);
+    printf("auto weight, targets 150 m apart: reached %d, endpoint violation %d, closest %.2f m at "
+           "k = %d of %d, %d weights\n", rep.auto_reached, rep.endpoint_violation, rep.closest_m,
+           rep.closest_step, pb.steps, rep.auto_steps);
+    FF_CHECK(rep.auto_reached == 0 && rep.endpoint_violation == 1);
+    FF_CHECK(rep.auto_steps == 1);
+    FF_CHECK(plan.valid_marker == FF_PMP_PLAN_VALID_MARKER && plan.miss_pos_m < 1e-6);
+}
+
+static void test_avoid_dense_oracle(void)
+{
+    FfOrbit o;
+    FfPmpProblem pb;
+    FfPmpPlan plan;
+    FfPmpAvoidance av;
+    FfPmpAvoidReport rep;
+    FfPmpOutputs out = all_outputs();
+    unsigned long long rng = 0xa701dULL;
+    double worst[2][3] = {{0}};
+    int N, mode, i, k, c;
+    for (mode = 0; mode < 2; ++mode) {
+        for (N = 2; N <= NMAX; ++N) {
+            double el, eu, ex, unit = 0.0;
+            FF_CHECK_STATUS(ff_orbit_init(&o, ff_test_uniform(&rng, 7.0e6, 4.0e7),
+                                          ff_test_uniform(&rng, 0.0, 0.8), MU), FF_OK);
+            FF_CHECK_STATUS(ff_pmp_problem_init(&pb), FF_OK);
+            pb.discretization = mode == 0 ? FF_PMP_EXACT : FF_PMP_EULER;
+            pb.num_spacecraft = N;
+            pb.steps = 60 + 20 * N;
+            pb.theta1_rad = ff_test_uniform(&rng, -3.0, 3.0);
+            pb.theta2_rad = pb.theta1_rad + ff_test_uniform(&rng, 0.5, 3.0);
+            for (i = 0; i < N; ++i) {
+                double a_dt[6], b_dt[6];
+                random_state_dt(&rng, 2000.0, 0.5, a_dt);
+                random_state_dt(&rng, 2000.0, 0.5, b_dt);
+                set_sc(&o, &pb, i, a_dt, b_dt);
+            }
+            /* a fixed reference: random positions in a 1.2 km box, so that many pairs are
+             * inside rho_min = 1 km at many nodes */
+            for (k = 0; k <= pb.steps; ++k)
+                for (i = 0; i < N; ++i)
+                    for (c = 0; c < 3; ++c)
+                        avoid_work.ref_pos_lvlhd_m[3 * (k * N + i) + c] =
+                            ff_test_uniform(&rng, -600.0, 600.0);
+            (void)ff_pmp_avoidance_init(&av);
+            (void)ff_pmp_avoidance_unit_weight(&o, &unit);
+            av.mode = FF_PMP_AVOID_REFERENCE;
+            av.rho_min_m = 1000.0;
+            av.delta0 = 10.0 * unit;
+            FF_CHECK_STATUS(ff_pmp_plan_avoid(&o, &pb, &av, &work, &avoid_work, &plan, &rep, &out),
+                            FF_OK);
+            dense_oracle_d(&o, &pb, &plan, avoid_work.ref_pos_lvlhd_m, av.delta0, av.rho_min_m,
+                           &el, &eu, &ex);
+            worst[mode][0] = fmax(worst[mode][0], el);
+            worst[mode][1] = fmax(worst[mode][1], eu);
+            worst[mode][2] = fmax(worst[mode][2], ex);
+        }
+        printf("dense oracle with D(k) on a fixed reference (%s, N = 2..%d): Lambda(0) %.2e, U "
+               "%.2e, X %.2e (relative)\n", mode == 0 ? "exact" : "euler", NMAX, worst[mode][0],
+               worst[mode][1], worst[mode][2]);
+        FF_CHECK(worst[mode][0] <= 1e-9);
+        FF_CHECK(worst[mode][1] <= 1e-9);
+        FF_CHECK(worst[mode][2] <= 1e-9);
+    }
+}
+
+static void test_avoid_bad_input(void)
+{
+    FfOrbit o;
+    FfPmpProblem pb;
+    FfPmpPlan plan;
+    FfPmpAvoidance good, av;
+    FfPmpAvoidReport rep;
+    crossing_pair(&o, &pb, &good);
+    pb.steps = 16;
+#define AV_FAIL(field_stmt, want)                                                               \
+    do {                                                                                         \
+        av = good;                                                                               \
+        field_stmt;                                                                              \
+        memset(&plan, 0x5a, sizeof plan);                                                        \
+        memset(&rep, 0x5a, sizeof rep);                                                          \
+        FF_CHECK_STATUS(ff_pmp_plan_avoid(&o, &pb, &av, &work, &avoid_work, &plan, &rep, NULL), \
+                        want);                                                                   \
+        FF_CHECK(plan_is_zero(&plan) && rep.iterations == 0 && rep.closest_m == 0.0 &&           \
+                 rep.converged == 0);                                                            \
+    } while (0)
+    FF_CHECK_STATUS(ff_pmp_avoidance_init(NULL), FF_ERR_NULL_POINTER);
+    FF_CHECK_STATUS(ff_pmp_avoidance_unit_weight(&o, NULL), FF_ERR_NULL_POINTER);
+    FF_CHECK_STATUS(ff_pmp_plan_avoid(&o, &pb, NULL, &work, &avoid_work, &plan, &rep, NULL),
+                    FF_ERR_NULL_POINTER);
+    FF_CHECK_STATUS(ff_pmp_plan_avoid(&o, &pb, &good, &work, &avoid_work, &plan, NULL, NULL),
+                    FF_ERR_NULL_POINTER);
+    FF_CHECK(plan_is_zero(&plan));
+    AV_FAIL(av.mode = (FfPmpAvoidMode)9, FF_ERR_BAD_MODE);
+    AV_FAIL(av.rho_min_m = 0.0, FF_ERR_RHO_MIN_RANGE);
+    AV_FAIL(av.rho_min_m = -3.0, FF_ERR_RHO_MIN_RANGE);
+    AV_FAIL(av.rho_min_m = (double)NAN, FF_ERR_NOT_FINITE);
+    AV_FAIL(av.delta0 = -1e-20, FF_ERR_WEIGHT_RANGE);
+    AV_FAIL(av.delta0 = (double)INFINITY, FF_ERR_NOT_FINITE);
+    AV_FAIL((av.mode = FF_PMP_AVOID_AUTO, av.delta0 = 0.0), FF_ERR_WEIGHT_RANGE);
+    AV_FAIL(av.relaxation = 0.0, FF_ERR_RELAXATION_RANGE);
+    AV_FAIL(av.relaxation = 1.5, FF_ERR_RELAXATION_RANGE);
+    AV_FAIL(av.max_iterations = 0, FF_ERR_ITERATIONS_RANGE);
+    AV_FAIL(av.max_iterations = FF_PMP_AVOID_MAX_ITER + 1, FF_ERR_ITERATIONS_RANGE);
+    AV_FAIL(av.tol_rel = 0.0, FF_ERR_TOLERANCE_RANGE);
+    AV_FAIL(av.tol_rel = (double)NAN, FF_ERR_NOT_FINITE);
+    AV_FAIL((av.mode = FF_PMP_AVOID_AUTO, av.auto_growth = 1.0), FF_ERR_CONTINUATION_RANGE);
+    AV_FAIL((av.mode = FF_PMP_AVOID_AUTO, av.auto_fraction = 0.0), FF_ERR_CONTINUATION_RANGE);
+    AV_FAIL((av.mode = FF_PMP_AVOID_AUTO, av.auto_fraction = 1.01), FF_ERR_CONTINUATION_RANGE);
+    /* a bad growth is ignored outside the auto mode */
+    av = good;
+    av.auto_growth = 0.5;
+    FF_CHECK_STATUS(ff_pmp_plan_avoid(&o, &pb, &av, &work, &avoid_work, &plan, &rep, NULL), FF_OK);
+    /* avoid_work required once a penalty is on; NaN in a given reference */
+    FF_CHECK_STATUS(ff_pmp_plan_avoid(&o, &pb, &good, &work, NULL, &plan, &rep, NULL),
+                    FF_ERR_NULL_POINTER);
+    avoid_work.ref_pos_lvlhd_m[5] = (double)NAN;
+    AV_FAIL(av.mode = FF_PMP_AVOID_REFERENCE, FF_ERR_NOT_FINITE);
+    /* problem errors come first, as in ff_pmp_plan */
+    pb.num_spacecraft = 0;
+    AV_FAIL((void)0, FF_ERR_SPACECRAFT_RANGE);
+#undef AV_FAIL
+}
+
 int main(void)
 {
     test_exact_meets_target();
@@ -744,5 +1185,12 @@ int main(void)
     test_dense_oracle();
     test_clamp();
     test_bad_input();
+    test_avoid_off_identical();
+    test_avoid_crossing();
+    test_avoid_undamped_oscillates();
+    test_avoid_coincident();
+    test_avoid_auto();
+    test_avoid_dense_oracle();
+    test_avoid_bad_input();
     FF_TEST_END();
 }

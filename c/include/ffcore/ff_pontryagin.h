@@ -62,6 +62,8 @@ extern "C" {
 #define FF_PMP_AVOID_MAX_ITER 64
 /** Compile-time bound on the weight-continuation steps of ::FF_PMP_AVOID_AUTO. */
 #define FF_PMP_AUTO_MAX_STEPS 24
+/** ::FF_PMP_AVOID_AUTO raises delta0 once the residual is below this times tol_rel rho_min. */
+#define FF_PMP_AUTO_TOL_FACTOR (10.0)
 /** Reals of a full reference-trajectory buffer: (FF_MAX_STEPS + 1) FF_MAX_SPACECRAFT positions (x, y, z). */
 #define FF_PMP_REF_MAX_LEN ((FF_MAX_STEPS + 1) * FF_MAX_SPACECRAFT * 3)
 /**
@@ -144,8 +146,12 @@ typedef enum {
     FF_PMP_AVOID_OFF = 0,
     /** fixed weight delta0, damped fixed-point iteration on the reference trajectory */
     FF_PMP_AVOID_FIXED = 1,
-    /** automatic weight: bounded geometric continuation of delta0 from its start value until the
-     *  closest approach reaches auto_fraction rho_min (see ::FfPmpAvoidReport::auto_reached) */
+    /** automatic weight: bounded geometric continuation of delta0 from its start value: the damped
+     *  iteration runs at each weight until its residual is below FF_PMP_AUTO_TOL_FACTOR tol_rel
+     *  rho_min, then delta0 *= auto_growth; it stops as soon as a plan with a residual below that
+     *  looser bound has a closest approach >= auto_fraction rho_min (::FfPmpAvoidReport::auto_reached
+     *  = 1; that plan is returned, converged to tol_rel or not), or when the iteration budget, ::FF_PMP_AUTO_MAX_STEPS weights, or an
+     *  end-point violation ends it (auto_reached = 0) */
     FF_PMP_AVOID_AUTO = 2,
     /** one plan with D(k) evaluated on the caller's reference in ::FfPmpAvoidWork::ref_pos_lvlhd_m
      *  (no iteration, reference left unchanged): for tests and for callers with their own reference */
@@ -176,7 +182,7 @@ typedef struct {
     ff_real relaxation;       /**< omega_1 of the damped update, in (0, 1]; default 0.5 */
     int adapt_relaxation;     /**< 1: halve omega when the residual does not decrease (default); 0: fixed omega */
     int max_iterations;       /**< plans solved after the avoidance-free one, over all continuation
-                                   steps, 1..::FF_PMP_AVOID_MAX_ITER; default 40 */
+                                   steps, 1..::FF_PMP_AVOID_MAX_ITER; default FF_PMP_AVOID_MAX_ITER */
     ff_real tol_rel;          /**< convergence when the residual <= tol_rel rho_min; > 0, default 1e-3 */
     ff_real auto_growth;      /**< ::FF_PMP_AVOID_AUTO: delta0 multiplied by this per step, > 1; default 4 */
     ff_real auto_fraction;    /**< ::FF_PMP_AVOID_AUTO: success when the closest approach >= this times
@@ -202,8 +208,9 @@ typedef struct {
     int converged;               /**< 1 if the last damped iteration met tol_rel (1 when no penalty was active) */
     int iterations;              /**< plans solved after the avoidance-free one, all continuation steps */
     int auto_steps;              /**< ::FF_PMP_AVOID_AUTO: weights tried (>= 1); else 0 or 1 */
-    int auto_reached;            /**< ::FF_PMP_AVOID_AUTO: 1 if closest_m >= auto_fraction rho_min was
-                                      reached with a converged iteration, else 0 (other modes: 0) */
+    int auto_reached;            /**< ::FF_PMP_AVOID_AUTO: 1 if the returned plan's closest_m >=
+                                      auto_fraction rho_min with a residual <= FF_PMP_AUTO_TOL_FACTOR
+                                      tol_rel rho_min, else 0 (other modes: 0) */
     int endpoint_violation;      /**< 1 if a pair is closer than rho_min at theta1 or theta2 (fixed by
                                       the problem: no weight can help) */
     ff_real residual_m;          /**< last max_k,i |X_m(k) - r_m(k)| [m] (0 if no iteration) */
@@ -280,7 +287,7 @@ FfStatus ff_pmp_plan(const FfOrbit *orbit, const FfPmpProblem *problem, FfPmpWor
 
 /**
  * @brief Fill avoidance settings with defaults: ::FF_PMP_AVOID_OFF, rho_min 50 m,
- *        delta0 0, relaxation 0.5 adaptive, 40 iterations, tol_rel 1e-3, auto
+ *        delta0 0, relaxation 0.5 adaptive, FF_PMP_AVOID_MAX_ITER iterations, tol_rel 1e-3, auto
  *        growth 4 and fraction 0.9.
  * @return ::FF_OK or ::FF_ERR_NULL_POINTER.
  */
