@@ -132,6 +132,13 @@ typedef enum {
     FF_ERR_STEPS_RANGE,
     FF_ERR_MASS_RANGE,
     FF_ERR_BUFFER_SIZE,
+    FF_ERR_RHO_MIN_RANGE,
+    FF_ERR_WEIGHT_RANGE,
+    FF_ERR_RELAXATION_RANGE,
+    FF_ERR_ITERATIONS_RANGE,
+    FF_ERR_TOLERANCE_RANGE,
+    FF_ERR_CONTINUATION_RANGE,
+    FF_ERR_SCHEDULE_RANGE,
     FF_STATUS_COUNT,
     ...
 } FfStatus;
@@ -312,11 +319,141 @@ FfStatus ff_pmp_problem_init(FfPmpProblem *problem);
 FfStatus ff_pmp_plan(const FfOrbit *orbit, const FfPmpProblem *problem, FfPmpWork *work,
                      FfPmpPlan *plan, FfPmpOutputs *outputs);
 
+/* ff_pontryagin.h: collision avoidance (types; functions in CDEF_AVOID_FUNCTIONS) */
+#define FF_PMP_AVOID_MAX_ITER ...
+#define FF_PMP_AUTO_MAX_STEPS ...
+#define FF_PMP_REF_MAX_LEN ...
+typedef enum {
+    FF_PMP_AVOID_OFF,
+    FF_PMP_AVOID_FIXED,
+    FF_PMP_AVOID_AUTO,
+    FF_PMP_AVOID_REFERENCE,
+    ...
+} FfPmpAvoidMode;
+typedef struct {
+    FfPmpAvoidMode mode;
+    ff_real rho_min_m;
+    ff_real delta0;
+    ff_real relaxation;
+    int adapt_relaxation;
+    int max_iterations;
+    ff_real tol_rel;
+    ff_real auto_growth;
+    ff_real auto_fraction;
+    ...;
+} FfPmpAvoidance;
+typedef struct { ...; } FfPmpAvoidWork;
+typedef struct {
+    FfPmpAvoidMode mode;
+    int converged;
+    int iterations;
+    int auto_steps;
+    int auto_reached;
+    int endpoint_violation;
+    ff_real residual_m;
+    ff_real relaxation_final;
+    ff_real delta0_used;
+    ff_real cost_avoidance;
+    ff_real closest_m;
+    int closest_i;
+    int closest_j;
+    int closest_step;
+    ff_real closest_theta_rad;
+    ff_real unprotected_closest_m;
+    ...;
+} FfPmpAvoidReport;
+
+/* ff_guidance.h (types; functions in CDEF_GUIDANCE_FUNCTIONS) */
+#define FF_GUIDANCE_MIN_STEPS ...
+#define FF_GUIDANCE_VALID_MARKER ...
+#define FF_GUIDANCE_CMD_LEN ...
+typedef struct {
+    ff_real t1_s;
+    ff_real t2_s;
+    int num_spacecraft;
+    int steps;
+    FfPmpDiscretization discretization;
+    ff_real target_lvlhd_dt[...];
+    ff_real mass_kg[...];
+    ff_real u_min_n;
+    ff_real u_max_n;
+    FfPmpAvoidance avoidance;
+    ff_real replan_every_s;
+    ff_real final_replan_every_s;
+    ff_real final_window_s;
+    ff_real min_replan_window_s;
+    ...;
+} FfGuidanceConfig;
+typedef struct {
+    FfGuidanceConfig config;
+    FfOrbit orbit;
+    ff_real theta1_rad;
+    ff_real theta2_rad;
+    ff_real dtheta_nominal_rad;
+    int have_plan;
+    int replans;
+    int failed_replans;
+    FfStatus last_replan_status;
+    ff_real plan_t_s;
+    ff_real plan_theta_rad;
+    ff_real next_replan_s;
+    FfPmpProblem problem;
+    FfPmpPlan plan;
+    FfPmpAvoidReport report;
+    unsigned int valid_marker;
+    ...;
+} FfGuidance;
+
 /* ffcore.h */
 #define FFCORE_VERSION_MAJOR ...
 #define FFCORE_VERSION_MINOR ...
 #define FFCORE_VERSION_PATCH ...
 """
+
+# Functions declared in a committed header before their implementation lands in
+# c/src: a declaration without a definition would leave an undefined symbol in
+# the extension (ImportError), so each group is added to the cdef only when
+# c/src defines its marker function. The Python layer tests for them with
+# hasattr(lib, ...) (ffcore.closedloop.has_c_avoidance / has_c_guidance).
+CDEF_AVOID_FUNCTIONS = r"""
+FfStatus ff_pmp_avoidance_init(FfPmpAvoidance *avoid);
+FfStatus ff_pmp_avoidance_unit_weight(const FfOrbit *orbit, ff_real *delta0);
+FfStatus ff_pmp_plan_avoid(const FfOrbit *orbit, const FfPmpProblem *problem,
+                           const FfPmpAvoidance *avoid, FfPmpWork *work,
+                           FfPmpAvoidWork *avoid_work, FfPmpPlan *plan, FfPmpAvoidReport *report,
+                           FfPmpOutputs *outputs);
+"""
+CDEF_GUIDANCE_FUNCTIONS = r"""
+FfStatus ff_guidance_config_init(FfGuidanceConfig *config);
+FfStatus ff_guidance_init(FfGuidance *guidance, const FfOrbit *orbit, const FfGuidanceConfig *config);
+FfStatus ff_guidance_replan_lvlhd_dt(FfGuidance *guidance, ff_real t_s, const ff_real *states_lvlhd_dt);
+FfStatus ff_guidance_step_lvlhd_dt(FfGuidance *guidance, ff_real t_s, const ff_real *states_lvlhd_dt,
+                                   ff_real *cmd_lvlhd_mps2, int *replanned);
+FfStatus ff_guidance_command_lvlhd(const FfGuidance *guidance, ff_real t_s, ff_real *cmd_lvlhd_mps2);
+FfStatus ff_guidance_next_replan_s(const FfGuidance *guidance, ff_real t_s, ff_real *next_s);
+"""
+#: (marker function, cdef group): the group is bound when c/src/*.c defines the marker.
+OPTIONAL_CDEFS = (("ff_pmp_plan_avoid", CDEF_AVOID_FUNCTIONS),
+                  ("ff_guidance_init", CDEF_GUIDANCE_FUNCTIONS))
+
+
+def implemented_in_sources(function):
+    """True when some c/src/*.c defines ``function`` (a line starting ``FfStatus function(``)."""
+    pattern = re.compile(r"^FfStatus\s+%s\s*\(" % re.escape(function), re.M)
+    for path in sorted(glob.glob(os.path.join(C_SRC, "*.c"))):
+        with open(path, encoding="utf-8") as handle:
+            if pattern.search(handle.read()):
+                return True
+    return False
+
+
+def full_cdef():
+    """CDEF plus the optional groups whose implementation is present."""
+    parts = [CDEF]
+    for marker, text in OPTIONAL_CDEFS:
+        if implemented_in_sources(marker):
+            parts.append(text)
+    return "".join(parts)
 
 COMPILE_ARGS = ["-std=c99", "-O2"]
 
@@ -335,7 +472,7 @@ def make_builder(relative_sources=True):
     """Generate ff_config.h and return the configured FFI builder."""
     write_config_header()
     builder = FFI()
-    builder.cdef(CDEF)
+    builder.cdef(full_cdef())
     builder.set_source(
         "ffcore._ffcore_cffi",
         '#include "ffcore/ffcore.h"\n',

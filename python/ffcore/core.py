@@ -37,6 +37,8 @@ __all__ = [
     "NodesRangeError", "DimensionRangeError", "SingularMatrixError", "IllConditionedError",
     "NoConvergenceError", "ThrustLimitsError", "NotInitialisedError", "OutOfRangeError",
     "BadModeError", "SpacecraftRangeError", "StepsRangeError", "MassRangeError", "BufferSizeError",
+    "RhoMinRangeError", "WeightRangeError", "RelaxationRangeError", "IterationsRangeError",
+    "ToleranceRangeError", "ContinuationRangeError", "ScheduleRangeError",
     "error_for_status", "check_status", "status_message",
     "Orbit", "phi", "psi", "phi_inverse", "stm", "c_matrix", "c_inverse", "s_matrix",
     "physical_to_pseudo", "pseudo_to_physical", "linsolve", "clamp_thrust", "Plan", "plan",
@@ -44,6 +46,7 @@ __all__ = [
     "lvlh_input_scale", "lvlh_a_blocks", "lvlh_a_matrix", "lvlh_stm", "rsw_to_lvlh_vector",
     "lvlh_to_rsw_vector", "rsw_dt_to_lvlh_dtheta", "lvlh_dtheta_to_rsw_dt", "lvlh_dt_to_dtheta",
     "lvlh_dtheta_to_dt", "lvlh_xyz_to_paper_order", "lvlh_paper_order_to_xyz", "PmpPlan", "pmp_plan",
+    "has_avoidance", "PmpAvoider", "PmpAvoidReport",
 ]
 
 Scalar = Union[float, int, np.floating, np.integer]
@@ -211,12 +214,49 @@ class BufferSizeError(FfcoreError):
     status_name = "FF_ERR_BUFFER_SIZE"
 
 
+class RhoMinRangeError(FfcoreError):
+    """FF_ERR_RHO_MIN_RANGE: collision-avoidance distance rho_min not > 0."""
+    status_name = "FF_ERR_RHO_MIN_RANGE"
+
+
+class WeightRangeError(FfcoreError):
+    """FF_ERR_WEIGHT_RANGE: avoidance weight delta0 < 0 (or not > 0 where a start weight is needed)."""
+    status_name = "FF_ERR_WEIGHT_RANGE"
+
+
+class RelaxationRangeError(FfcoreError):
+    """FF_ERR_RELAXATION_RANGE: relaxation factor of the damped update outside (0, 1]."""
+    status_name = "FF_ERR_RELAXATION_RANGE"
+
+
+class IterationsRangeError(FfcoreError):
+    """FF_ERR_ITERATIONS_RANGE: iteration bound outside [1, FF_PMP_AVOID_MAX_ITER]."""
+    status_name = "FF_ERR_ITERATIONS_RANGE"
+
+
+class ToleranceRangeError(FfcoreError):
+    """FF_ERR_TOLERANCE_RANGE: convergence tolerance not > 0."""
+    status_name = "FF_ERR_TOLERANCE_RANGE"
+
+
+class ContinuationRangeError(FfcoreError):
+    """FF_ERR_CONTINUATION_RANGE: automatic-weight continuation growth <= 1 or fraction outside (0, 1]."""
+    status_name = "FF_ERR_CONTINUATION_RANGE"
+
+
+class ScheduleRangeError(FfcoreError):
+    """FF_ERR_SCHEDULE_RANGE: guidance replan schedule or window invalid."""
+    status_name = "FF_ERR_SCHEDULE_RANGE"
+
+
 _ERROR_CLASSES: Tuple[Type[FfcoreError], ...] = (
     NullPointerError, NotFiniteError, SemiMajorAxisRangeError, EccentricityRangeError,
     GravParameterRangeError, AngleOrderError, SpanRangeError, NodesRangeError,
     DimensionRangeError, SingularMatrixError, IllConditionedError, NoConvergenceError,
     ThrustLimitsError, NotInitialisedError, OutOfRangeError, BadModeError,
     SpacecraftRangeError, StepsRangeError, MassRangeError, BufferSizeError,
+    RhoMinRangeError, WeightRangeError, RelaxationRangeError, IterationsRangeError,
+    ToleranceRangeError, ContinuationRangeError, ScheduleRangeError,
 )
 #: C status value -> exception class (values come from the compiled header). A
 #: class whose status the compiled cdef does not declare is left out rather than
@@ -948,6 +988,14 @@ def pmp_plan(orbit: Orbit, theta1: Scalar, theta2: Scalar, initial_lvlh_dtheta: 
         ThrustLimitsError, SingularMatrixError, IllConditionedError (C statuses);
         ValueError for inconsistent array shapes.
     """
+    return _pmp_call(lambda c, problem, work, cplan, outputs: lib.ff_pmp_plan(c, problem, work, cplan, outputs),
+                     orbit, theta1, theta2, initial_lvlh_dtheta, target_lvlh_dtheta, masses, u_min, u_max,
+                     steps, discretization, keep_trajectory, keep_controls)
+
+
+def _pmp_call(cfun, orbit, theta1, theta2, initial_lvlh_dtheta, target_lvlh_dtheta, masses, u_min,
+              u_max, steps, discretization, keep_trajectory, keep_controls) -> PmpPlan:
+    """Fill an FfPmpProblem and the output buffers, call ``cfun(orbit, problem, work, plan, outputs)``."""
     c = _orbit_c(orbit)
     if discretization not in _DISCRETIZATIONS:
         raise error_for_status(lib.FF_ERR_BAD_MODE, "discretization=%r, expected 'exact' or 'euler'"
@@ -1001,7 +1049,87 @@ def pmp_plan(orbit: Orbit, theta1: Scalar, theta2: Scalar, initial_lvlh_dtheta: 
         outputs.u_clamped_capacity = uc.size
     cplan = ffi.new("FfPmpPlan *")
     work = ffi.new("FfPmpWork *")
-    check_status(lib.ff_pmp_plan(c, problem, work, cplan, outputs),
+    check_status(cfun(c, problem, work, cplan, outputs),
                  "N=%d, n=%d, %s, theta1=%r rad, theta2=%r rad"
                  % (n_sc, n_steps, discretization, float(problem.theta1_rad), float(problem.theta2_rad)))
     return PmpPlan(orbit, cplan, traj, u, uc)
+
+
+# ---------------------------------------------------------------------------
+# Collision avoidance (eq. 10; C ff_pmp_plan_avoid, bound when the core has it)
+# ---------------------------------------------------------------------------
+_AVOID_MODES = {"off": "FF_PMP_AVOID_OFF", "fixed": "FF_PMP_AVOID_FIXED", "auto": "FF_PMP_AVOID_AUTO"}
+
+
+def has_avoidance() -> bool:
+    """True when the compiled core implements ff_pmp_plan_avoid (see _build_ffi.OPTIONAL_CDEFS)."""
+    return hasattr(lib, "ff_pmp_plan_avoid")
+
+
+class PmpAvoidReport:
+    """What ff_pmp_plan_avoid did (the C ``FfPmpAvoidReport``): mode, converged, iterations,
+    auto_steps, auto_reached, endpoint_violation, residual [m], relaxation_final, delta0_used
+    [1/s^4], cost_avoidance, closest [m] with its pair (0-based i < j), step and theta [rad],
+    unprotected_closest [m] (the avoidance-free plan's)."""
+
+    def __init__(self, c) -> None:
+        self.mode = {int(getattr(lib, v)): k for k, v in _AVOID_MODES.items()}.get(int(c.mode), int(c.mode))
+        self.converged = bool(c.converged)
+        self.iterations = int(c.iterations)
+        self.auto_steps = int(c.auto_steps)
+        self.auto_reached = bool(c.auto_reached)
+        self.endpoint_violation = bool(c.endpoint_violation)
+        self.residual = float(c.residual_m)
+        self.relaxation_final = float(c.relaxation_final)
+        self.delta0_used = float(c.delta0_used)
+        self.cost_avoidance = float(c.cost_avoidance)
+        self.closest = float(c.closest_m)
+        self.closest_pair = (int(c.closest_i), int(c.closest_j))
+        self.closest_step = int(c.closest_step)
+        self.closest_theta = float(c.closest_theta_rad)
+        self.unprotected_closest = float(c.unprotected_closest_m)
+
+
+class PmpAvoider:
+    """Reusable collision-avoiding planner: owns the C avoidance work (about 1.5 MB) once.
+
+    Args:
+        rho_min: rho_min [m]; weight: delta0 [1/s^4] or ``"auto"`` (continuation from
+            ff_pmp_avoidance_unit_weight); the other settings keep the C defaults
+            (ff_pmp_avoidance_init) unless given as keyword arguments (relaxation,
+            adapt_relaxation, max_iterations, tol_rel, auto_growth, auto_fraction).
+    """
+
+    def __init__(self, orbit: Orbit, rho_min: Scalar, weight, **settings) -> None:
+        if not has_avoidance():
+            raise NotImplementedError("the compiled core has no ff_pmp_plan_avoid")
+        self.orbit = orbit
+        self._avoid = ffi.new("FfPmpAvoidance *")
+        check_status(lib.ff_pmp_avoidance_init(self._avoid))
+        self._avoid.rho_min_m = _scalar(rho_min, "rho_min")
+        if isinstance(weight, str):
+            if weight != "auto":
+                raise error_for_status(lib.FF_ERR_BAD_MODE, "weight=%r, expected a number or 'auto'" % weight)
+            w = ffi.new("double *")
+            check_status(lib.ff_pmp_avoidance_unit_weight(_orbit_c(orbit), w))
+            self._avoid.mode = lib.FF_PMP_AVOID_AUTO
+            self._avoid.delta0 = float(w[0])
+        else:
+            self._avoid.mode = lib.FF_PMP_AVOID_FIXED
+            self._avoid.delta0 = _scalar(weight, "weight")
+        for key, value in settings.items():
+            setattr(self._avoid, key, value)
+        self._work = ffi.new("FfPmpAvoidWork *")
+
+    def plan(self, theta1, theta2, initial_lvlh_dtheta, target_lvlh_dtheta, masses, u_min=0.0,
+             u_max=1e30, steps=PMP_DEFAULT_STEPS, discretization="exact", keep_trajectory=True,
+             keep_controls=True) -> Tuple[PmpPlan, PmpAvoidReport]:
+        """As :func:`pmp_plan`, with the penalty of eq. (10); returns (plan, report)."""
+        report = ffi.new("FfPmpAvoidReport *")
+        avoid, work = self._avoid, self._work
+
+        def call(c, problem, pwork, cplan, outputs):
+            return lib.ff_pmp_plan_avoid(c, problem, avoid, pwork, work, cplan, report, outputs)
+        p = _pmp_call(call, self.orbit, theta1, theta2, initial_lvlh_dtheta, target_lvlh_dtheta, masses,
+                      u_min, u_max, steps, discretization, keep_trajectory, keep_controls)
+        return p, PmpAvoidReport(report)

@@ -368,6 +368,12 @@ def _raises_from_api(cls):
         core.pmp_plan(orb, 0.0, 1.0, np.zeros(6), np.ones(6), 1.0, steps=core.PMP_MIN_STEPS - 1)
     elif cls is core.MassRangeError:
         core.pmp_plan(orb, 0.0, 1.0, np.zeros(6), np.ones(6), 0.0, steps=10)
+    elif cls in (core.RhoMinRangeError, core.WeightRangeError, core.RelaxationRangeError,
+                 core.IterationsRangeError, core.ToleranceRangeError, core.ContinuationRangeError,
+                 core.ScheduleRangeError):
+        # avoidance / guidance settings: the C functions that return these are declared
+        # (ff_pontryagin.h, ff_guidance.h) but not implemented yet; exercise the mapping
+        ffcore.check_status(getattr(lib, cls.status_name))
     elif cls is core.BufferSizeError:
         # the typed layer always sizes the buffers: the raw call with a short one
         problem = ffi.new("FfPmpProblem *")
