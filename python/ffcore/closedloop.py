@@ -78,7 +78,7 @@ def has_c_guidance() -> bool:
 
 def has_c_avoidance() -> bool:
     """True when the compiled extension has the collision-avoiding planner (ff_pmp_plan_avoid)."""
-    return hasattr(lib, "ff_pmp_plan_avoid")
+    return core.has_avoidance()
 
 
 def replan_instants(t1: float, t2: float, replan_every: float, final_replan_every: float,
@@ -102,9 +102,9 @@ class _PythonGuidance:
 
     def __init__(self, orbit: core.Orbit, sc: _scn.Scenario, targets_paper_dt: np.ndarray,
                  avoidance: bool) -> None:
-        if avoidance:
-            raise NotImplementedError("the Python guidance has no collision avoidance")
         g = sc.guidance
+        self.avoider = (core.PmpAvoider(orbit, sc.avoidance.rho_min, sc.avoidance.weight)
+                        if avoidance else None)
         self.orbit, self.sc = orbit, sc
         self.t1, self.t2 = sc.window.t1, sc.window.t2
         self.theta1, self.theta2 = sc.theta1, sc.theta2
@@ -132,13 +132,21 @@ class _PythonGuidance:
         frac = (self.theta2 - theta) / (self.theta2 - self.theta1)
         n = min(g.steps, max(GUIDANCE_MIN_STEPS, int(math.ceil(g.steps * frac - 1e-9))))
         x0 = core.lvlh_dt_to_dtheta(self.orbit, theta, states_paper_dt)
-        self.plan = core.pmp_plan(self.orbit, theta, self.theta2, x0, self.targets, self.sc.masses,
-                                  self.sc.thrust.u_min, self.sc.thrust.u_max, steps=n,
-                                  discretization=g.discretization, keep_trajectory=False)
+        args = (theta, self.theta2, x0, self.targets, self.sc.masses, self.sc.thrust.u_min,
+                self.sc.thrust.u_max)
+        report = None
+        if self.avoider is None:
+            self.plan = core.pmp_plan(self.orbit, *args, steps=n, discretization=g.discretization,
+                                      keep_trajectory=False)
+        else:
+            self.plan, report = self.avoider.plan(*args, steps=n, discretization=g.discretization,
+                                                  keep_trajectory=False)
         self.replans += 1
         later = self.instants[self.instants > t]
         self.next_replan = float(later[0]) if later.size else self.t2
-        self.last_plan_info = {"steps": n, "cost": self.plan.cost, "closest": None}
+        self.last_plan_info = {"steps": n, "cost": self.plan.cost,
+                               "closest": None if report is None else report.closest,
+                               "converged": None if report is None else report.converged}
 
     def command(self, t: float) -> np.ndarray:
         if t >= self.t2:

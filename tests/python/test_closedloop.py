@@ -143,3 +143,20 @@ def test_replan_instants_rule():
     window, fine grid after, nothing in the last min_replan_window."""
     got = closedloop.replan_instants(0.0, 1000.0, 300.0, 70.0, 200.0)
     assert np.allclose(got, [0.0, 300.0, 600.0, 800.0, 870.0, 940.0])
+
+
+def test_gto_with_avoidance(gto):
+    """Issue 3 acceptance: with avoidance the closest approach stays >= 0.85 rho_min (the
+    unprotected loop goes to 51 m, test above) and the targets are still met (paper's 0.1 m,
+    0.05 mm/s). Runs only when the C core has ff_pmp_plan_avoid."""
+    if not closedloop.has_c_avoidance():
+        pytest.skip("collision avoidance is not in the C core yet")
+    r = closedloop.run(gto)  # the scenario's avoidance block: rho_min 100 m, delta0 1e-9
+    print("\ngto closed loop with avoidance: pos err %s m, vel err %s m/s, dv %s m/s, closest %.2f m "
+          "%s at %.0f s, replans %d, %.2f s" % (r.final_position_error, r.final_velocity_error, r.delta_v,
+                                               r.min_distance, r.min_distance_pair, r.min_distance_time,
+                                               r.replans, r.runtime_s))
+    assert r.avoidance
+    assert r.min_distance >= 0.85 * gto.avoidance.rho_min
+    assert np.all(r.final_position_error < PAPER_POS_M)
+    assert np.all(r.final_velocity_error < PAPER_VEL_MPS)
