@@ -32,8 +32,10 @@ dt = 10 s a truth step spans one or two plan steps and applies only the first on
 this sampling is what an on-board controller with a 10 s cycle does, and its error (the plan's
 thrust changes slowly, about 1e-9 m/s^2 per step) is corrected at the next replan. A smaller dt
 follows the plan more closely at a proportional cost in truth calls (docs/truth.md: the truth
-costs about 0.08 s per simulated hour per spacecraft at 10 s steps); a larger one (60 s)
-still converges but leaves larger errors at t2 (see tests/python/test_closedloop.py).
+costs about 0.08 s per simulated hour per spacecraft at 10 s steps). Measured on gto, no
+avoidance, every perturbation: dt = 10 s gives final errors of 1-2e-5 m and 0.6-1e-6 m/s in
+1.6 s; dt = 60 s gives 1.4-1.6e-5 m and 0.8-1e-6 m/s in 0.35 s (the last replans, 70 s apart
+and 50 s before t2, absorb the sampling error; tests/python/test_closedloop.py).
 
 Outputs (:class:`ClosedLoopResult`): histories at every truth-step boundary (time, true
 relative states in LVLH with d/dt velocities, applied commands, pair distances), final
