@@ -148,8 +148,10 @@ FfStatus ff_guidance_init(FfGuidance *guidance, const FfOrbit *orbit,
  *                     (m, m/s), 6 per spacecraft (N used)
  * @return ::FF_OK; ::FF_ERR_NULL_POINTER; ::FF_ERR_NOT_INITIALISED; ::FF_ERR_NOT_FINITE;
  *         ::FF_ERR_OUT_OF_RANGE (t outside that interval); the statuses of
- *         ff_pmp_plan_avoid() (e.g. ::FF_ERR_ILL_CONDITIONED). On error the previous
- *         plan (if any) is kept unchanged and failed_replans counts it.
+ *         ff_pmp_plan_avoid() (e.g. ::FF_ERR_ILL_CONDITIONED). An argument error (NULL,
+ *         NaN, t out of range) leaves the stored plan unchanged; a planner error discards
+ *         it (the stored controls are overwritten, have_plan = 0, commands then zero until
+ *         a replan succeeds: no stale plan is flown). failed_replans counts both.
  */
 FfStatus ff_guidance_replan_lvlhd_dt(FfGuidance *guidance, ff_real t_s,
                                      const ff_real states_lvlhd_dt[FF_MAX_SPACECRAFT * FF_STATE_DIM]);
@@ -163,9 +165,9 @@ FfStatus ff_guidance_replan_lvlhd_dt(FfGuidance *guidance, ff_real t_s,
  * @param[in]  states_lvlhd_dt estimated states at t (as ff_guidance_replan_lvlhd_dt());
  *                     read only when a replan happens
  * @param[out] cmd_lvlhd_mps2 clamped accelerations (u_x, u_y, u_z) LVLH_D [m/s^2], 3 per
- *                     spacecraft, unused slots 0; zeroed after t2 and on error, except
- *                     that a failed replan returns its status with the command of the
- *                     previous plan (when there is one)
+ *                     spacecraft, unused slots 0; zeroed from t2 on and on any error
+ *                     (including a failed replan; while no plan exists every call with
+ *                     enough window left retries the replan)
  * @param[out] replanned 1 if a replan succeeded in this call, else 0 (may be NULL)
  * @return ::FF_OK; ::FF_ERR_NULL_POINTER; ::FF_ERR_NOT_INITIALISED (object, or no plan
  *         and none possible); ::FF_ERR_NOT_FINITE; ::FF_ERR_OUT_OF_RANGE (t < t1, or t

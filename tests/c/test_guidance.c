@@ -1,0 +1,296 @@
+/**
+ * @file test_guidance.c
+ * @brief Guidance object (ff_guidance.h):
+ *  - closed loop in the LINEAR model on the GTO window of Dumitriu et al.: three
+ *    spacecraft (Table 1's SC2 and two seeded ones) are propagated exactly between
+ *    guidance calls (every 2 s) with ff_lvlh_stm plus the held command (input
+ *    integral by 8-node Gauss-Legendre, ff_lvlh_input_scale), with a constant
+ *    unmodelled differential acceleration and an initial-state error injected; the
+ *    final errors must be < 0.1 m and 0.05 mm/s (the paper's figures);
+ *  - the schedule fires at the expected instants (400 s grid, then the 70 s grid in
+ *    the last 1800 s, none in the last 10 s), 58 replans;
+ *  - commands: step look-up, zero after t2, replan step counts scaled;
+ *  - bad inputs.
+ */
+#include <math.h>
+#include <string.h>
+
+#include "ff_test.h"
+#include "ffcore/ffcore.h"
+
+static FfGuidance g;
+
+static const double sc2_a_dt[6] = {2996.28, -0.041224, -866.78, -0.040108, 296.12, -0.040155};
+static const double sc2_b_dt[6] = {-242.10, 0.000559, 62.35, 0.012858, 0.00, 0.000155};
+
+/** Exact propagation of a LVLH_D d/dtheta state from th_a to th_b with a constant u (x, y, z). */
+static void propagate_exact(const FfOrbit *o, double th_a, double th_b, const double u[3], double s[6])
+{
+    static const double x8[8] = {-0.9602898564975363, -0.7966664774136267, -0.5255324099163290,
+                                 -0.1834346424956498, 0.1834346424956498, 0.5255324099163290,
+                                 0.7966664774136267, 0.9602898564975363};
+    static const double w8[8] = {0.1012285362903763, 0.2223810344533745, 0.3137066458778873,
+                                 0.3626837833783620, 0.3626837833783620, 0.3137066458778873,
+                                 0.2223810344533745, 0.1012285362903763};
+    double phi[36], out[6] = {0};
+    int i, j, q;
+    (void)ff_lvlh_stm(o, th_b, th_a, phi);
+    for (i = 0; i < 6; ++i)
+        for (j = 0; j < 6; ++j) out[i] += phi[i * 6 + j] * s[j];
+    for (q = 0; q < 8; ++q) {
+        double ph = th_a + 0.5 * (th_b - th_a) * (1.0 + x8[q]), w = 0.5 * (th_b - th_a) * w8[q], sc;
+        (void)ff_lvlh_stm(o, th_b, ph, phi);
+        (void)ff_lvlh_input_scale(o, ph, &sc);
+        for (i = 0; i < 6; ++i)
+            out[i] += w * sc *
+                      (phi[i * 6 + FF_LVLHD_XP] * u[0] + phi[i * 6 + FF_LVLHD_YP] * u[1] +
+                       phi[i * 6 + FF_LVLHD_ZP] * u[2]);
+    }
+    memcpy(s, out, sizeof out);
+}
+
+static void gto_config(FfOrbit *o, FfGuidanceConfig *c)
+{
+    unsigned long long rng = 0x9e1dULL;
+    int i, j;
+    (void)ff_orbit_init(o, 2.66241e7, 0.7304, 3.986e14);
+    FF_CHECK_STATUS(ff_guidance_config_init(c), FF_OK);
+    c->t1_s = 14416.94;
+    c->t2_s = 28816.94;
+    c->num_spacecraft = 3;
+    c->steps = 2000;
+    memcpy(&c->target_lvlhd_dt[6], sc2_b_dt, sizeof sc2_b_dt);
+    for (i = 0; i < 3; i += 2)
+        for (j = 0; j < 6; j += 2) {
+            c->target_lvlhd_dt[6 * i + j] = ff_test_uniform(&rng, -250.0, 250.0);
+            c->target_lvlhd_dt[6 * i + j + 1] = ff_test_uniform(&rng, -0.01, 0.01);
+        }
+    for (i = 0; i < 3; ++i) c->mass_kg[i] = 300.0;
+    c->u_min_n = 1e-7;  /* the paper's 0.1 uN .. 50 mN */
+    c->u_max_n = 0.05;
+}
+
+static void test_closed_loop_linear(void)
+{
+    FfOrbit o;
+    FfGuidanceConfig c;
+    unsigned long long rng = 0x1234ULL;
+    double x_dth[18], cmd[FF_GUIDANCE_CMD_LEN], est_dt[FF_MAX_SPACECRAFT * 6] = {0};
+    double replan_t[128], t, th, th_next, worst_p = 0.0, worst_v = 0.0, dv_total[3] = {0};
+    const double dt = 2.0, w_pert[3] = {2e-8, -1e-8, 5e-9}; /* m/s^2, unmodelled, on SC1 */
+    int i, j, n_rep = 0, step, n_steps, late_steps = -1, first_steps = -1;
+    gto_config(&o, &c);
+    FF_CHECK_STATUS(ff_guidance_init(&g, &o, &c), FF_OK);
+    FF_CHECK(g.valid_marker == FF_GUIDANCE_VALID_MARKER && g.have_plan == 0);
+    printf("sizeof(FfGuidance) = %lu bytes (FF_MAX_STEPS %d, FF_MAX_SPACECRAFT %d)\n",
+           (unsigned long)sizeof(FfGuidance), FF_MAX_STEPS, FF_MAX_SPACECRAFT);
+    /* initial states at t1: SC2 from Table 1, SC1 and SC3 seeded in the 8 km sphere */
+    (void)ff_time_to_true(&o, c.t1_s, &th);
+    for (i = 0; i < 3; ++i) {
+        double a_dt[6];
+        if (i == 1) {
+            memcpy(a_dt, sc2_a_dt, sizeof a_dt);
+        } else {
+            for (j = 0; j < 6; j += 2) {
+                a_dt[j] = ff_test_uniform(&rng, -2300.0, 2300.0);
+                a_dt[j + 1] = ff_test_uniform(&rng, -0.1, 0.1);
+            }
+        }
+        (void)ff_lvlh_state_dt_to_dth(&o, th, a_dt, &x_dth[6 * i]);
+    }
+    /* initial-state error: the truth is off the first estimate by 5 m / 1 mm/s on SC3 */
+    x_dth[12] += 5.0;
+    n_steps = (int)floor((c.t2_s - c.t1_s) / dt + 0.5);
+    for (step = 0; step <= n_steps; ++step) {
+        int replanned = 0;
+        t = c.t1_s + dt * step;
+        (void)ff_time_to_true(&o, t, &th);
+        for (i = 0; i < 3; ++i) (void)ff_lvlh_state_dth_to_dt(&o, th, &x_dth[6 * i], &est_dt[6 * i]);
+        if (step == 0) {
+            est_dt[12] -= 5.0;  /* the first estimate has the error */
+            est_dt[13] += 1e-3;
+        }
+        FF_CHECK_STATUS(ff_guidance_step_lvlhd_dt(&g, t, est_dt, cmd, &replanned), FF_OK);
+        if (replanned) {
+            if (n_rep < 128) replan_t[n_rep] = t;
+            if (n_rep == 0) first_steps = g.plan.steps;
+            late_steps = g.plan.steps;
+            n_rep++;
+        }
+        if (step == n_steps) break;
+        (void)ff_time_to_true(&o, t + dt, &th_next);
+        for (i = 0; i < 3; ++i) {
+            double u[3];
+            for (j = 0; j < 3; ++j) {
+                u[j] = cmd[3 * i + j] + (i == 0 ? w_pert[j] : 0.0);
+                dv_total[i] += fabs(cmd[3 * i + j]) * dt;
+            }
+            propagate_exact(&o, th, th_next, u, &x_dth[6 * i]);
+        }
+    }
+    /* final errors at t2, LVLH_D d/dt */
+    for (i = 0; i < 3; ++i) {
+        double got[6], dp = 0.0, dvv = 0.0;
+        (void)ff_lvlh_state_dth_to_dt(&o, g.theta2_rad, &x_dth[6 * i], got);
+        for (j = 0; j < 6; j += 2) {
+            dp += pow(got[j] - c.target_lvlhd_dt[6 * i + j], 2);
+            dvv += pow(got[j + 1] - c.target_lvlhd_dt[6 * i + j + 1], 2);
+        }
+        printf("closed loop (linear model, dt %.0f s): SC%d final error %.3e m, %.3e m/s; "
+               "sum |u| dt %.4f m/s\n", dt, i + 1, sqrt(dp), sqrt(dvv), dv_total[i]);
+        worst_p = fmax(worst_p, sqrt(dp));
+        worst_v = fmax(worst_v, sqrt(dvv));
+    }
+    printf("closed loop: %d replans (first n = %d, last n = %d); worst final error %.3e m, %.3e m/s\n",
+           n_rep, first_steps, late_steps, worst_p, worst_v);
+    FF_CHECK(worst_p < 0.1);
+    FF_CHECK(worst_v < 5e-5);
+    FF_CHECK(g.failed_replans == 0 && g.replans == n_rep);
+    FF_CHECK(first_steps == 2000);
+    FF_CHECK(late_steps >= FF_GUIDANCE_MIN_STEPS && late_steps < 20);
+    /* schedule: t1, t1 + 400 k (k = 1..31), t2 - 1800 = t1 + 12600, then + 70 m (m = 1..25) */
+    FF_CHECK(n_rep == 58);
+    if (n_rep == 58) {
+        double worst = 0.0;
+        for (i = 0; i < 58; ++i) {
+            double want = (i <= 31) ? c.t1_s + 400.0 * i : c.t1_s + 12600.0 + 70.0 * (i - 32);
+            worst = fmax(worst, fabs(replan_t[i] - want));
+        }
+        printf("schedule: 58 replans at the expected instants (max offset %.2e s), last at t2 - %.0f s\n",
+               worst, c.t2_s - replan_t[57]);
+        FF_CHECK(worst < 1e-6);
+    }
+    /* after t2 the command is zero */
+    FF_CHECK_STATUS(ff_guidance_command_lvlhd(&g, c.t2_s + 5.0, cmd), FF_OK);
+    for (i = 0; i < FF_GUIDANCE_CMD_LEN; ++i) FF_CHECK(cmd[i] == 0.0);
+}
+
+static void test_schedule_and_command(void)
+{
+    FfOrbit o;
+    FfGuidanceConfig c;
+    double next = 0.0, cmd[FF_GUIDANCE_CMD_LEN], states[FF_MAX_SPACECRAFT * 6] = {0}, th, tk;
+    int k, i;
+    gto_config(&o, &c);
+    memcpy(&states[6], sc2_a_dt, sizeof sc2_a_dt);
+    FF_CHECK_STATUS(ff_guidance_init(&g, &o, &c), FF_OK);
+    FF_CHECK_STATUS(ff_guidance_next_replan_s(&g, c.t1_s - 100.0, &next), FF_OK);
+    FF_CHECK(next == c.t1_s);
+    FF_CHECK_STATUS(ff_guidance_next_replan_s(&g, c.t1_s + 10.0, &next), FF_OK);
+    FF_CHECK_NEAR(next, c.t1_s + 400.0, 1e-9);
+    FF_CHECK_STATUS(ff_guidance_next_replan_s(&g, c.t1_s + 12500.0, &next), FF_OK);
+    FF_CHECK_NEAR(next, c.t2_s - 1800.0, 1e-9); /* the final window starts off the 400 s grid */
+    FF_CHECK_STATUS(ff_guidance_next_replan_s(&g, c.t2_s - 1800.0, &next), FF_OK);
+    FF_CHECK_NEAR(next, c.t2_s - 1730.0, 1e-9);
+    FF_CHECK_STATUS(ff_guidance_next_replan_s(&g, c.t2_s - 55.0, &next), FF_OK);
+    FF_CHECK_NEAR(next, c.t2_s - 50.0, 1e-9);
+    FF_CHECK_STATUS(ff_guidance_next_replan_s(&g, c.t2_s - 50.0, &next), FF_OK);
+    FF_CHECK(next == c.t2_s); /* t2 - 50 + 70 is past the end: none left */
+    /* no plan yet */
+    FF_CHECK_STATUS(ff_guidance_command_lvlhd(&g, c.t1_s + 1.0, cmd), FF_ERR_NOT_INITIALISED);
+    /* a replan at 2000 s: steps scaled, command = stored control of the step containing theta(t) */
+    FF_CHECK_STATUS(ff_guidance_replan_lvlhd_dt(&g, c.t1_s + 2000.0, states), FF_OK);
+    (void)ff_time_to_true(&o, c.t1_s + 2000.0, &th);
+    FF_CHECK(g.plan.steps == (int)ceil(2000.0 * (g.theta2_rad - th) / (g.theta2_rad - g.theta1_rad)));
+    FF_CHECK_NEAR(g.plan.dtheta_rad, g.dtheta_nominal_rad, 1e-3 * g.dtheta_nominal_rad);
+    FF_CHECK_NEAR(g.next_replan_s, c.t1_s + 2400.0, 1e-9);
+    for (k = 0; k < g.plan.steps; k += 97) {
+        double t_mid;
+        (void)ff_true_to_time(&o, g.plan.theta1_rad + (k + 0.5) * g.plan.dtheta_rad, &t_mid);
+        FF_CHECK_STATUS(ff_guidance_command_lvlhd(&g, t_mid, cmd), FF_OK);
+        for (i = 0; i < 9; ++i) FF_CHECK(cmd[i] == g.u_clamped_lvlhd_mps2[9 * k + i]);
+        for (i = 9; i < FF_GUIDANCE_CMD_LEN; ++i) FF_CHECK(cmd[i] == 0.0);
+    }
+    (void)ff_true_to_time(&o, g.plan.theta1_rad + 5.0 * g.plan.dtheta_rad, &tk);
+    FF_CHECK_STATUS(ff_guidance_command_lvlhd(&g, c.t1_s + 1999.0, cmd), FF_ERR_OUT_OF_RANGE);
+    /* no replan within the last min_replan_window_s */
+    FF_CHECK_STATUS(ff_guidance_replan_lvlhd_dt(&g, c.t2_s - 5.0, states), FF_ERR_OUT_OF_RANGE);
+    FF_CHECK(g.have_plan == 1 && g.failed_replans == 1);
+    /* with avoidance on, replans go through ff_pmp_plan_avoid and report it */
+    c.avoidance.mode = FF_PMP_AVOID_FIXED;
+    c.avoidance.rho_min_m = 50.0;
+    (void)ff_pmp_avoidance_unit_weight(&o, &c.avoidance.delta0);
+    FF_CHECK_STATUS(ff_guidance_init(&g, &o, &c), FF_OK);
+    FF_CHECK_STATUS(ff_guidance_step_lvlhd_dt(&g, c.t1_s, states, cmd, NULL), FF_OK);
+    /* SC1 and SC3 start at the chief: coincident at theta1, reported, plan still made */
+    FF_CHECK(g.report.mode == FF_PMP_AVOID_FIXED && g.report.endpoint_violation == 1 && g.have_plan == 1);
+}
+
+static void test_bad_input(void)
+{
+    FfOrbit o, bad_orbit;
+    FfGuidanceConfig good, c;
+    double cmd[FF_GUIDANCE_CMD_LEN], states[FF_MAX_SPACECRAFT * 6] = {0}, next;
+    int rp = 7;
+    gto_config(&o, &good);
+    memset(&bad_orbit, 0, sizeof bad_orbit);
+    FF_CHECK_STATUS(ff_guidance_config_init(NULL), FF_ERR_NULL_POINTER);
+    FF_CHECK_STATUS(ff_guidance_init(NULL, &o, &good), FF_ERR_NULL_POINTER);
+    FF_CHECK_STATUS(ff_guidance_init(&g, NULL, &good), FF_ERR_NULL_POINTER);
+    FF_CHECK_STATUS(ff_guidance_init(&g, &o, NULL), FF_ERR_NULL_POINTER);
+    FF_CHECK_STATUS(ff_guidance_init(&g, &bad_orbit, &good), FF_ERR_NOT_INITIALISED);
+#define G_FAIL(stmt, want)                                                  \
+    do {                                                                    \
+        c = good;                                                           \
+        stmt;                                                               \
+        FF_CHECK_STATUS(ff_guidance_init(&g, &o, &c), want);                \
+        FF_CHECK(g.valid_marker == 0u && g.have_plan == 0 && g.replans == 0); \
+    } while (0)
+    G_FAIL(c.num_spacecraft = 0, FF_ERR_SPACECRAFT_RANGE);
+    G_FAIL(c.num_spacecraft = FF_MAX_SPACECRAFT + 1, FF_ERR_SPACECRAFT_RANGE);
+    G_FAIL(c.steps = FF_GUIDANCE_MIN_STEPS - 1, FF_ERR_STEPS_RANGE);
+    G_FAIL(c.steps = FF_MAX_STEPS + 1, FF_ERR_STEPS_RANGE);
+    G_FAIL(c.discretization = (FfPmpDiscretization)5, FF_ERR_BAD_MODE);
+    G_FAIL(c.t2_s = c.t1_s, FF_ERR_ANGLE_ORDER);
+    G_FAIL(c.t1_s = (double)NAN, FF_ERR_NOT_FINITE);
+    G_FAIL(c.target_lvlhd_dt[7] = (double)INFINITY, FF_ERR_NOT_FINITE);
+    G_FAIL(c.t2_s = c.t1_s + 1e9, FF_ERR_SPAN_RANGE);
+    G_FAIL(c.mass_kg[2] = 0.0, FF_ERR_MASS_RANGE);
+    G_FAIL(c.u_min_n = 1.0, FF_ERR_THRUST_LIMITS);
+    G_FAIL(c.replan_every_s = 0.0, FF_ERR_SCHEDULE_RANGE);
+    G_FAIL(c.final_replan_every_s = -70.0, FF_ERR_SCHEDULE_RANGE);
+    G_FAIL(c.final_window_s = -1.0, FF_ERR_SCHEDULE_RANGE);
+    G_FAIL(c.min_replan_window_s = 0.0, FF_ERR_SCHEDULE_RANGE);
+    G_FAIL(c.min_replan_window_s = 1e6, FF_ERR_SCHEDULE_RANGE);
+    G_FAIL(c.replan_every_s = (double)NAN, FF_ERR_NOT_FINITE);
+    G_FAIL((c.avoidance.mode = FF_PMP_AVOID_FIXED, c.avoidance.rho_min_m = 0.0), FF_ERR_RHO_MIN_RANGE);
+    G_FAIL((c.avoidance.mode = FF_PMP_AVOID_FIXED, c.avoidance.delta0 = -1.0), FF_ERR_WEIGHT_RANGE);
+    G_FAIL((c.avoidance.mode = FF_PMP_AVOID_FIXED, c.avoidance.relaxation = 2.0), FF_ERR_RELAXATION_RANGE);
+    G_FAIL((c.avoidance.mode = FF_PMP_AVOID_FIXED, c.avoidance.max_iterations = 0), FF_ERR_ITERATIONS_RANGE);
+    G_FAIL((c.avoidance.mode = FF_PMP_AVOID_FIXED, c.avoidance.tol_rel = -1.0), FF_ERR_TOLERANCE_RANGE);
+    G_FAIL((c.avoidance.mode = FF_PMP_AVOID_AUTO, c.avoidance.delta0 = 1.0, c.avoidance.auto_growth = 1.0),
+           FF_ERR_CONTINUATION_RANGE);
+    G_FAIL(c.avoidance.mode = FF_PMP_AVOID_REFERENCE, FF_ERR_BAD_MODE);
+#undef G_FAIL
+    /* uninitialised object */
+    FF_CHECK_STATUS(ff_guidance_step_lvlhd_dt(&g, good.t1_s, states, cmd, &rp), FF_ERR_NOT_INITIALISED);
+    FF_CHECK(rp == 0 && cmd[0] == 0.0);
+    FF_CHECK_STATUS(ff_guidance_next_replan_s(&g, 0.0, &next), FF_ERR_NOT_INITIALISED);
+    FF_CHECK_STATUS(ff_guidance_init(&g, &o, &good), FF_OK);
+    FF_CHECK_STATUS(ff_guidance_step_lvlhd_dt(&g, good.t1_s, NULL, cmd, &rp), FF_ERR_NULL_POINTER);
+    FF_CHECK_STATUS(ff_guidance_step_lvlhd_dt(&g, good.t1_s, states, NULL, &rp), FF_ERR_NULL_POINTER);
+    FF_CHECK_STATUS(ff_guidance_step_lvlhd_dt(&g, good.t1_s - 1.0, states, cmd, &rp), FF_ERR_OUT_OF_RANGE);
+    FF_CHECK_STATUS(ff_guidance_step_lvlhd_dt(&g, (double)NAN, states, cmd, &rp), FF_ERR_NOT_FINITE);
+    states[8] = (double)NAN;
+    FF_CHECK_STATUS(ff_guidance_step_lvlhd_dt(&g, good.t1_s, states, cmd, &rp), FF_ERR_NOT_FINITE);
+    FF_CHECK(rp == 0 && g.have_plan == 0 && g.failed_replans == 1);
+    states[8] = 0.0;
+    FF_CHECK_STATUS(ff_guidance_replan_lvlhd_dt(&g, good.t2_s + 1.0, states), FF_ERR_OUT_OF_RANGE);
+    FF_CHECK_STATUS(ff_guidance_next_replan_s(&g, 0.0, NULL), FF_ERR_NULL_POINTER);
+    FF_CHECK_STATUS(ff_guidance_command_lvlhd(NULL, 0.0, cmd), FF_ERR_NULL_POINTER);
+    /* a good step after the errors works */
+    FF_CHECK_STATUS(ff_guidance_step_lvlhd_dt(&g, good.t1_s + 3.0, states, cmd, &rp), FF_OK);
+    FF_CHECK(rp == 1 && g.have_plan == 1);
+    /* after t2 with no window left: zero command, no replan */
+    FF_CHECK_STATUS(ff_guidance_step_lvlhd_dt(&g, good.t2_s + 1.0, states, cmd, &rp), FF_OK);
+    FF_CHECK(rp == 0 && cmd[0] == 0.0);
+}
+
+int main(void)
+{
+    (void)ff_test_uniform;
+    test_schedule_and_command();
+    test_bad_input();
+    test_closed_loop_linear();
+    FF_TEST_END();
+}
