@@ -3,7 +3,9 @@
  * @brief Plan time of ff_pmp_plan() against the step count n (250..8000) and
  *        the spacecraft count N (1..8) on the GTO case of Dumitriu et al.,
  *        exact and euler, and the time of the dense (6N)x(6N) recurrences for
- *        comparison. Prints one line per figure (median of repeats); never
+ *        comparison; with collision avoidance (ff_pmp_plan_avoid): iterations and
+ *        time, and the worst-case replan of the gto-like case (N = 3, n = 2000,
+ *        avoidance on, every one of the FF_PMP_AVOID_MAX_ITER iterations used). Prints one line per figure (median of repeats); never
  *        fails on speed. Target: N = 3, n = 2000 in <= 1 ms.
  *
  * Usage: bench_pontryagin [--quick]
@@ -31,6 +33,7 @@ static int cmp_double(const void *a, const void *b)
 }
 
 static FfPmpWork work;
+static FfPmpAvoidWork avoid_work;
 static double traj[FF_PMP_TRAJ_MAX_LEN];
 static double u[FF_PMP_CONTROL_MAX_LEN];
 
@@ -150,6 +153,39 @@ static double time_dense(int n_sc, int steps, int reps)
     return t[reps / 2] + 0.0 * q[0];
 }
 
+/** Median time [s] of ff_pmp_plan_avoid (N = 3, n = 2000); tol_rel <= 0 forces every iteration. */
+static double time_avoid(double rho_min, double weight_units, double tol_rel, int reps,
+                         FfPmpAvoidReport *rep)
+{
+    FfOrbit o;
+    FfPmpProblem pb;
+    FfPmpPlan plan;
+    FfPmpAvoidance av;
+    double t[64], unit = 0.0;
+    int r;
+    setup(&o, &pb, 3, 2000, FF_PMP_EXACT);
+    (void)ff_pmp_avoidance_init(&av);
+    (void)ff_pmp_avoidance_unit_weight(&o, &unit);
+    av.mode = FF_PMP_AVOID_FIXED;
+    av.rho_min_m = rho_min;
+    av.delta0 = weight_units * unit;
+    av.tol_rel = (tol_rel > 0.0) ? tol_rel : 1e-300;
+    if (reps > 64) {
+        reps = 64;
+    }
+    for (r = 0; r < reps; ++r) {
+        double t0 = now_s();
+        FfStatus st = ff_pmp_plan_avoid(&o, &pb, &av, &work, &avoid_work, &plan, rep, NULL);
+        t[r] = now_s() - t0;
+        if (st != FF_OK) {
+            printf("avoid plan failed: status %d\n", (int)st);
+            return -1.0;
+        }
+    }
+    qsort(t, (size_t)reps, sizeof(double), cmp_double);
+    return t[reps / 2];
+}
+
 int main(int argc, char **argv)
 {
     static const int ns[] = {250, 500, 1000, 2000, 4000, 8000};
@@ -179,6 +215,22 @@ int main(int argc, char **argv)
         double te = time_plan(n_sc, 2000, FF_PMP_EXACT, 0, reps);
         printf("N = %d  n = 2000  dense (6N)^3 recurrences only %9.3f ms  structured plan %7.3f ms  ratio %6.1f\n",
                n_sc, 1e3 * td, 1e3 * te, td / te);
+    }
+    {
+        FfPmpAvoidReport rep;
+        double t_off = time_avoid(1.0, 0.0, 1e-3, reps, &rep);
+        double rho_min = 2.0 * rep.unprotected_closest_m; /* the free plan is inside rho_min / 2 */
+        double t_av, t_worst;
+        printf("avoidance off (ff_pmp_plan_avoid, N = 3, n = 2000): %.3f ms, closest approach %.1f m\n",
+               1e3 * t_off, rep.unprotected_closest_m);
+        t_av = time_avoid(rho_min, 30.0, 1e-3, quick ? 3 : 11, &rep);
+        printf("avoidance on (rho_min %.1f m, delta0 = 30 Gamma^-8): %.3f ms, %d iterations (%.3f ms each), "
+               "converged %d, closest %.1f m -> %.1f m (node %d of 2000; end nodes are fixed)\n",
+               rho_min, 1e3 * t_av, rep.iterations, 1e3 * t_av / (rep.iterations + 1), rep.converged,
+               rep.unprotected_closest_m, rep.closest_m, rep.closest_step);
+        t_worst = time_avoid(rho_min, 30.0, 0.0, quick ? 3 : 7, &rep);
+        printf("worst-case replan (gto-like, N = 3, n = 2000, avoidance on, all %d iterations): %.3f ms\n",
+               rep.iterations, 1e3 * t_worst);
     }
     t_target = time_plan(3, 2000, FF_PMP_EXACT, 0, reps);
     printf("target N = 3, n = 2000, exact: %.3f ms (target <= 1 ms: %s)\n", 1e3 * t_target,
