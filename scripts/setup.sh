@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Install everything ffcore needs on a Debian machine, idempotently:
-#  - Debian packages (compilers, CMake, Ninja, pkg-config, LAPACKE for the solver test),
+#  - Debian packages (compilers, CMake, Ninja, pkg-config, LAPACKE for the solver test, and the
+#    cross compilers and emulators of the flight targets: scripts/setup_cross.sh),
 #  - a Python virtual environment in .venv with the ffcore package (its C extension is
 #    compiled from c/src by the package build) and the test and benchmark dependencies.
 # Safe to run again: it installs only what is missing and rebuilds the extension.
@@ -23,6 +24,10 @@ if [ "${#missing[@]}" -gt 0 ]; then
   "${sudo_cmd[@]}" apt-get update -qq
   DEBIAN_FRONTEND=noninteractive "${sudo_cmd[@]}" apt-get install -y -qq "${missing[@]}" >&2
 fi
+
+# Cross compilers, qemu-user/qemu-system-arm and newlib for the flight targets
+# (docs/targets.md); idempotent like the rest.
+bash "$here/scripts/setup_cross.sh"
 
 # The venv is made with the first python3 on PATH (Debian's on a fresh machine).
 if [ ! -x .venv/bin/python ]; then

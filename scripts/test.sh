@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Run every ffcore test: set-up (idempotent), the C suite under gcc and clang with
-# warnings as errors (ctest, including the installed-package consumer test), then the
-# Python suite (pytest). Extra arguments go to pytest (e.g. --runslow).
+# warnings as errors (ctest, including the installed-package consumer test), the C suite
+# on two emulated Linux targets (one big-endian) and the Cortex-M firmware comparison
+# (docs/targets.md), then the Python suite (pytest). Extra arguments go to pytest (e.g. --runslow).
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$here"
@@ -16,6 +17,9 @@ for compiler in gcc clang; do
   cmake --build "$build" -j "$jobs"
   ctest --test-dir "$build" --output-on-failure -j "$jobs"
 done
+
+echo "== Cross targets: aarch64 and big-endian powerpc under qemu-user, Cortex-M4F/M7 firmware =="
+bash scripts/cross_test.sh aarch64-linux-gnu powerpc-linux-gnu cortex-m4f cortex-m7
 
 echo "== Python tests =="
 set +e
