@@ -18,6 +18,12 @@
 #    memcpy, memmove, memset and memcmp"). They allocate nothing.
 #  Everything else (malloc, free, printf, abort, __stack_chk_fail, errno
 #  helpers, ...) fails the check.
+#  A cross target may name compiler-runtime helpers of its own in the
+#  environment variable FF_SYMBOLS_EXTRA_ALLOWED (an extended regular
+#  expression matched against the whole name, e.g. libgcc's software double
+#  arithmetic on a single-precision FPU: '__aeabi_(dadd|dmul)');
+#  scripts/flight_report.sh sets it per target and docs/flight-evidence.md
+#  says why each is there.
 #
 # .data.rel.ro (pointer tables that are read-only after relocation) is
 # accepted: it is const data that PIE code cannot place in .rodata.
@@ -28,12 +34,16 @@
 #        scripts/check_symbols.sh --self-test
 #          builds a deliberately bad archive (malloc, printf, a mutable global)
 #          and a clean one, and checks the checker rejects / accepts them.
-# Env: NM, OBJDUMP (default nm, objdump; set for a cross toolchain), CC.
+# Env: NM, OBJDUMP (default nm, objdump; set for a cross toolchain), CC,
+#      FF_SYMBOLS_EXTRA_ALLOWED (extra allowed names, regex; default none).
 set -euo pipefail
 
 NM="${NM:-nm}"
 OBJDUMP="${OBJDUMP:-objdump}"
 ALLOWED_RE='^(sqrtf?|sinf?|cosf?|sincosf?|atan2f?|floorf?|powf?|fabsf?|memset|memcpy|memmove|memcmp)$'
+if [ -n "${FF_SYMBOLS_EXTRA_ALLOWED:-}" ]; then
+    ALLOWED_RE="${ALLOWED_RE}|^(${FF_SYMBOLS_EXTRA_ALLOWED})\$"
+fi
 
 # check_lib LIB: prints findings, returns 0 if clean, 1 otherwise.
 check_lib() {
