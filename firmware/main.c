@@ -118,8 +118,10 @@ static void eo_case(const char *tag, double sma_m, double ecc, double theta0_rad
 static void eo_cases(void)
 {
     /* Cho, Park and Choi (2008) worked example: xi in RSW [m, m/s] */
-    static const ff_real xi0[FF_STATE_DIM] = {250.0, 0.0, 500.0, 0.0, -0.539385, 0.0};
-    static const ff_real xif[FF_STATE_DIM] = {500.0, 0.0, 1000.0, 0.0, -1.07876, 0.0};
+    static const ff_real xi0[FF_STATE_DIM] = {(ff_real)250.0, (ff_real)0.0, (ff_real)500.0,
+                                                  (ff_real)0.0, (ff_real)-0.539385, (ff_real)0.0};
+    static const ff_real xif[FF_STATE_DIM] = {(ff_real)500.0, (ff_real)0.0, (ff_real)1000.0,
+                                                  (ff_real)0.0, (ff_real)-1.07876, (ff_real)0.0};
     eo_case("cho2008", 7.78e6, 0.1, 0.0, DUMP_TWO_PI, xi0, xif);
     /* High eccentricity: a 0.5 rad arc centred on perigee at e = 0.9 (a = 7.78e7 m, so
        the perigee radius is the paper's 7.78e6 m), and three revolutions at e = 0.5. */
@@ -178,7 +180,7 @@ static void kepler_cases(void)
     {
         FfOrbit orbit;
         static const double times_s[4] = {0.0, 1000.0, 5000.0, 30000.0};
-        if (expect_ok("kepler.orbit", ff_orbit_init(&orbit, 2.66241e7, 0.7304,
+        if (expect_ok("kepler.orbit", ff_orbit_init(&orbit, (ff_real)2.66241e7, (ff_real)0.7304,
                                                     (ff_real)FF_MU_EARTH_M3S2)) != 0) {
             for (j = 0; j < 4; ++j) {
                 ff_real theta = 0;
@@ -205,8 +207,10 @@ static ff_real g_pmp_traj[(FF_PMP_DEFAULT_STEPS + 1) * FF_STATE_DIM];
 
 static void pontryagin_case(void)
 {
-    static const ff_real xi0[FF_STATE_DIM] = {250.0, 0.0, 500.0, 0.0, -0.539385, 0.0};
-    static const ff_real xif[FF_STATE_DIM] = {500.0, 0.0, 1000.0, 0.0, -1.07876, 0.0};
+    static const ff_real xi0[FF_STATE_DIM] = {(ff_real)250.0, (ff_real)0.0, (ff_real)500.0,
+                                                  (ff_real)0.0, (ff_real)-0.539385, (ff_real)0.0};
+    static const ff_real xif[FF_STATE_DIM] = {(ff_real)500.0, (ff_real)0.0, (ff_real)1000.0,
+                                                  (ff_real)0.0, (ff_real)-1.07876, (ff_real)0.0};
     FfOrbit orbit;
     FfPmpOutputs out;
     ff_real err[FF_STATE_DIM];
@@ -214,7 +218,7 @@ static void pontryagin_case(void)
     double vel_scale = 0.0;
     int j;
     (void)memset(&out, 0, sizeof out);
-    if ((expect_ok("pmp.orbit", ff_orbit_init(&orbit, 7.78e6, 0.1,
+    if ((expect_ok("pmp.orbit", ff_orbit_init(&orbit, (ff_real)7.78e6, (ff_real)0.1,
                                               (ff_real)FF_MU_EARTH_M3S2)) == 0) ||
         (expect_ok("pmp.init", ff_pmp_problem_init(&g_pmp_problem)) == 0)) {
         return;
