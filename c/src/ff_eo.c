@@ -17,8 +17,20 @@
  *   G = M^-1 C~^-1 M^-T = Phi~ C~^-1 Phi~^T = [[0, -I], [I, L]], L = [[0,-2,0],[2,0,0],[0,0,0]]
  * (G is the same constant integer matrix for every theta and e: C~ is the
  * invariant of the Hamiltonian flow, checked in tests/c/test_eo.c), and
- *   J = (G^-1 K')^T S'^-1 (G^-1 K') / (2 Gamma^6),
- *   xi~(theta) = Phi~(theta; theta_m) Mm [b0 - Gamma^6 G S'(theta) mu], b0 = M^-1 a0.
+ *   J = (G^-1 K')^T S'^-1 (G^-1 K') / (2 Gamma^6).
+ *
+ * Planned state (ff_eo_state): eq. (32) integrated from the NEARER boundary, split at the
+ * midpoint of E, each half in the element basis of its own end (Omega from theta0 or thetaf):
+ *   E <= (E0 + Ef)/2: xi~ = Phi~(theta; theta0) [a0    + Gamma^3 N0 C~^-1 v(theta0 -> theta)],
+ *   otherwise:        xi~ = Phi~(theta; thetaf) [af_end - Gamma^3 Nf C~^-1 v(theta -> thetaf)],
+ * v = integral of Phi~_A^T (Phi~_A thrust_coef) / rho^6 with Omega from theta_m (the very
+ * thrust that ff_eo_thrust() returns, integrated as a vector), N0/Nf the shift of the Omega
+ * origin from theta_m to theta0/thetaf. Integrating from theta0 across the whole arc (as
+ * before) carried the plan's cond*eps error of the thrust coefficients through the free
+ * motion of the whole arc: at e = 0.875 over 4.5 rad the terms of the bracket were ~70 where
+ * the result is ~0 and |Phi~(thetaf)| ~ 300, so the state missed xif by 1.7e-9 m on a 50 m
+ * trajectory (2e-10 of its scale); from the nearer end it is <= 4e-12 and the ends are met
+ * to round-off (docs/quadrature.md, "Accuracy of the planned state").
  * Phi~, Psi~, C~^-1 and Mm are block diagonal in in-plane {x,y,x',y'} = {0,1,3,4}
  * and out-of-plane {z,z'} = {2,5}; the quadrature uses that structure.
  */
@@ -55,6 +67,7 @@ static void ff_eo_zero_plan(FfEoPlan *plan)
         plan->thrust_coef[i] = FF_R(0.0);
         plan->a0_mid[i] = FF_R(0.0);
         plan->mu_local[i] = FF_R(0.0);
+        plan->af_end[i] = FF_R(0.0);
     }
     ff_int_zero(plan->s_f, FF_MAT6_LEN);
     ff_int_zero(plan->basis_m, FF_MAT6_LEN);
@@ -65,6 +78,8 @@ static void ff_eo_zero_plan(FfEoPlan *plan)
     plan->ecc_anomm_rad = FF_R(0.0);
     plan->meanm_principal_rad = FF_R(0.0);
     plan->meanm_rev = FF_R(0.0);
+    plan->meanf_principal_rad = FF_R(0.0);
+    plan->meanf_rev = FF_R(0.0);
     plan->cost_j = FF_R(0.0);
     plan->cond_estimate = FF_R(0.0);
     plan->ecc_anom0_rad = FF_R(0.0);
@@ -449,6 +464,8 @@ FfStatus ff_eo_plan(const FfOrbit *orbit, ff_real theta0_rad, ff_real thetaf_rad
     ff_real k0 = FF_R(0.0);
     ff_real mm_p = FF_R(0.0);
     ff_real km = FF_R(0.0);
+    ff_real mf_p = FF_R(0.0);
+    ff_real kf = FF_R(0.0);
     ff_real eta3 = FF_R(1.0);
     ff_real omega_f;
     ff_real om_0m;
@@ -496,9 +513,12 @@ FfStatus ff_eo_plan(const FfOrbit *orbit, ff_real theta0_rad, ff_real thetaf_rad
         ff_int_mean_from_true(orbit->ecc, orbit->eta, plan->theta_m_rad, &mm_p, &km, &sm, &cm);
         plan->meanm_principal_rad = mm_p;
         plan->meanm_rev = km;
-        omega_f = ff_th_omega_kernel(orbit->ecc, orbit->eta, thetaf_rad, theta0_rad, &sf, &cf);
-        om_fm = ff_th_omega_kernel(orbit->ecc, orbit->eta, thetaf_rad, plan->theta_m_rad, &sf,
-                                   &cf);
+        ff_int_mean_from_true(orbit->ecc, orbit->eta, thetaf_rad, &mf_p, &kf, &sf, &cf);
+        plan->meanf_principal_rad = mf_p;
+        plan->meanf_rev = kf;
+        /* Omega(thetaf; theta0), Omega(thetaf; theta_m) (as ff_th_omega_kernel()) */
+        omega_f = ((mf_p - m0_p) + ((kf - k0) * FF_TWO_PI)) / eta3;
+        om_fm = ((mf_p - mm_p) + ((kf - km) * FF_TWO_PI)) / eta3;
         /* Omega(theta0; theta_m) = -Omega(theta_m; theta0) */
         om_0m = ((m0_p - mm_p) + ((k0 - km) * FF_TWO_PI)) / eta3;
         d_om = -om_0m;
@@ -513,6 +533,8 @@ FfStatus ff_eo_plan(const FfOrbit *orbit, ff_real theta0_rad, ff_real thetaf_rad
         ff_eo_to_pseudo(orbit, sf, cf, xif_rsw, pseudo);
         ff_eo_phi_inv_apply(orbit->ecc, sf, cf, omega_f, pseudo, af);
         ff_eo_phi_inv_apply(orbit->ecc, sf, cf, om_fm, pseudo, af_c);
+        /* anchor of the state on the second half: Omega from thetaf */
+        ff_eo_phi_inv_apply(orbit->ecc, sf, cf, FF_R(0.0), pseudo, plan->af_end);
         for (i = 0; i < FF_STATE_DIM; ++i) {
             plan->k[i] = af[i] - plan->a0[i];
             /* K_c = N K~: the same difference with Omega from theta_m */
@@ -697,23 +719,135 @@ FfStatus ff_eo_thrust(const FfEoPlan *plan, ff_real theta_rad, ff_real thrust_rs
     return status;
 }
 
+/**
+ * v = integral from E_lo to E_hi of Phi~_A^T (Phi~_A lam) / rho^6 dtheta, Omega measured
+ * from E_ref, by the composite Gauss-Legendre rule in E of ff_th_s_kernel() (panels from
+ * ff_int_panels(), the same q^5 weight, compensated sum over panels). This is S~ lam
+ * integrated as a vector: Phi~_A lam (the costate, ~ the thrust) is formed at each node
+ * first, so the entries of S~ (up to 1/rho^6 ~ 1e6 at e = 0.9) never multiply lam and
+ * cancel. E_hi == E_lo gives exactly 0.
+ */
+static void ff_eo_costate_integral(ff_real ecc, ff_real eta, ff_real e_lo, ff_real e_hi,
+                                   ff_real e_ref, int nodes, const ff_real lam[FF_STATE_DIM],
+                                   ff_real v[FF_STATE_DIM])
+{
+    const int panels = ff_int_panels(nodes, e_hi - e_lo);
+    const ff_real one_m_e2 = (FF_R(1.0) - ecc) * (FF_R(1.0) + ecc);
+    const ff_real h = (e_hi - e_lo) / (ff_real)panels;
+    const ff_real half_h = FF_R(0.5) * h;
+    const ff_real inv_eta3 = FF_R(1.0) / (eta * eta * eta);
+    const ff_real sin_ref = FF_SIN(e_ref);
+    const ff_real d_lr = e_lo - e_ref;
+    ff_real total[FF_STATE_DIM];
+    ff_real comp[FF_STATE_DIM];
+    ff_real part[FF_STATE_DIM];
+    ff_real scale;
+    ff_real d_e;
+    ff_real se;
+    ff_real ce;
+    ff_real q;
+    ff_real rho;
+    ff_real sth;
+    ff_real cth;
+    ff_real om;
+    ff_real w;
+    ff_real a12;
+    ff_real a14;
+    ff_real a15;
+    ff_real a22;
+    ff_real a24;
+    ff_real a25;
+    ff_real ux;
+    ff_real uy;
+    ff_real uz;
+    ff_real xg;
+    ff_real wg;
+    ff_real y;
+    ff_real t;
+    int p;
+    int i;
+    int j;
+
+    for (j = 0; j < FF_STATE_DIM; ++j) {
+        total[j] = FF_R(0.0);
+        comp[j] = FF_R(0.0);
+    }
+    for (p = 0; (p < FF_MAX_QUAD_PANELS) && (p < panels); ++p) {
+        for (j = 0; j < FF_STATE_DIM; ++j) {
+            part[j] = FF_R(0.0);
+        }
+        for (i = 0; i < FF_GL_ORDER; ++i) {
+            ff_th_gl_node(i, &xg, &wg);
+            d_e = (h * ((ff_real)p + FF_R(0.5))) + (half_h * xg);
+            se = FF_SIN(e_lo + d_e);
+            ce = FF_COS(e_lo + d_e);
+            q = FF_R(1.0) - (ecc * ce);
+            rho = one_m_e2 / q;
+            cth = (ce - ecc) / q;
+            sth = (eta * se) / q;
+            om = ((d_lr + d_e) - (ecc * (se - sin_ref))) * inv_eta3;
+            /* dtheta / rho^6 = eta q^5 / (1-e^2)^6 dE; constant part in scale */
+            w = wg * (q * q) * (q * q) * q;
+            /* Phi~_A (eq. 16 rows 1-3): a11 = 0, a21 = 1, a33 = cos th, a36 = sin th */
+            a12 = -rho * cth;
+            a14 = -rho * sth;
+            a15 = (FF_R(3.0) * ecc * rho * sth * om) - FF_R(2.0);
+            a22 = (rho * sth) + sth;
+            a24 = -((rho * cth) + cth);
+            a25 = FF_R(3.0) * rho * rho * om;
+            /* u = Phi~_A lam, then Phi~_A^T u */
+            ux = w * ((a12 * lam[1]) + (a14 * lam[3]) + (a15 * lam[4]));
+            uy = w * (lam[0] + (a22 * lam[1]) + (a24 * lam[3]) + (a25 * lam[4]));
+            uz = w * ((cth * lam[2]) + (sth * lam[5]));
+            part[0] += uy;
+            part[1] += (a12 * ux) + (a22 * uy);
+            part[2] += cth * uz;
+            part[3] += (a14 * ux) + (a24 * uy);
+            part[4] += (a15 * ux) + (a25 * uy);
+            part[5] += sth * uz;
+        }
+        /* compensated (Kahan) sum over panels, as ff_th_s_kernel() */
+        for (j = 0; j < FF_STATE_DIM; ++j) {
+            y = part[j] - comp[j];
+            t = total[j] + y;
+            comp[j] = (t - total[j]) - y;
+            total[j] = t;
+        }
+    }
+    /* scale = (h/2) eta / (1-e^2)^6 (0 when the span is empty) */
+    scale = (half_h * eta) / ((one_m_e2 * one_m_e2 * one_m_e2) * (one_m_e2 * one_m_e2 * one_m_e2));
+    for (j = 0; j < FF_STATE_DIM; ++j) {
+        v[j] = scale * total[j];
+    }
+}
+
 FfStatus ff_eo_state(const FfEoPlan *plan, ff_real theta_rad, ff_real state_rsw[FF_STATE_DIM])
 {
     FfStatus status = FF_OK;
-    ff_real s_th[FF_MAT6_LEN];
+    ff_real c_inv[FF_MAT6_LEN];
     ff_real phi[FF_MAT6_LEN];
-    ff_real g[FF_STATE_DIM];
+    ff_real v[FF_STATE_DIM];
     ff_real tmp[FF_STATE_DIM];
     ff_real loc[FF_STATE_DIM];
     ff_real pseudo[FF_STATE_DIM];
+    ff_real th_p = FF_R(0.0);
+    ff_real k = FF_R(0.0);
     ff_real sth = FF_R(0.0);
     ff_real cth = FF_R(0.0);
-    ff_real e_anom;
-    ff_real om;
+    ff_real ecc;
+    ff_real eta;
     ff_real rho;
+    ff_real e_anom;
+    ff_real e_split;
+    ff_real m_p;
+    ff_real om;
     ff_real gam;
     ff_real gam3;
+    ff_real inv_eta3;
+    ff_real d_om;
+    ff_real sgn;
     ff_real esin;
+    const ff_real *anchor;
     int i;
 
     if ((plan == NULL) || (state_rsw == NULL)) {
@@ -722,33 +856,65 @@ FfStatus ff_eo_state(const FfEoPlan *plan, ff_real theta_rad, ff_real state_rsw[
         status = ff_eo_check_eval(plan, theta_rad);
     }
     if (status == FF_OK) {
-        /* S'(theta) with the plan's nodes; at thetaf this is bit-identical to the plan's S' */
-        if (theta_rad == plan->thetaf_rad) {
-            e_anom = plan->ecc_anomf_rad;
-        } else {
-            e_anom = ff_eo_ecc_anom(plan->orbit.ecc, plan->orbit.eta, theta_rad);
-        }
-        ff_eo_s_local_kernel(plan->orbit.ecc, plan->orbit.eta, plan->ecc_anom0_rad, e_anom,
-                             plan->ecc_anomm_rad, plan->nodes, plan->basis_m, s_th);
-        /* xi~ = Phi~(theta; theta_m) [a0_mid + W S'(theta) (-Gamma^6 mu)], W = C~^-1 B^-T
-           (eq. 32 in the plan's basis) */
+        ecc = plan->orbit.ecc;
+        eta = plan->orbit.eta;
         gam = plan->orbit.gamma_s05;
         gam3 = gam * gam * gam;
-        for (i = 0; i < FF_STATE_DIM; ++i) {
-            g[i] = -(gam3 * gam3) * plan->mu_local[i];
+        inv_eta3 = FF_R(1.0) / (eta * eta * eta);
+        /* sin/cos theta, unwrapped E and M(theta) from one reduction */
+        ff_int_reduce(theta_rad, &th_p, &k);
+        sth = FF_SIN(th_p);
+        cth = FF_COS(th_p);
+        rho = FF_R(1.0) + (ecc * cth);
+        e_anom = ff_int_ecc_from_true_principal(ecc, eta, sth, cth);
+        m_p = e_anom - (ecc * ((eta * sth) / rho));
+        e_anom += k * FF_TWO_PI;
+        if (theta_rad == plan->theta0_rad) {
+            e_anom = plan->ecc_anom0_rad;
+        } else if (theta_rad == plan->thetaf_rad) {
+            e_anom = plan->ecc_anomf_rad;
+        } else {
+            /* E from the reduction above */
         }
-        ff_int_mat6_vec(s_th, g, tmp);
-        ff_int_mat6_vec(plan->state_map, tmp, loc);
-        for (i = 0; i < FF_STATE_DIM; ++i) {
-            loc[i] += plan->a0_mid[i];
+        /* split at the midpoint of E: each half is anchored at its own boundary state */
+        e_split = plan->ecc_anom0_rad + (FF_R(0.5) * (plan->ecc_anomf_rad - plan->ecc_anom0_rad));
+        ff_th_c_inv_kernel(ecc, c_inv);
+        if (e_anom <= e_split) {
+            /* first half, eq. (32) from theta0: xi~ = Phi~(theta; theta0) [a0 + Gamma^3 N0 C~^-1 v],
+               v = int_theta0^theta Phi~_A^T (Phi~_A thrust_coef) / rho^6 (Omega from theta_m),
+               N0 = N(Omega(theta0; theta_m)) carries the element change to Omega from theta0 */
+            ff_eo_costate_integral(ecc, eta, plan->ecc_anom0_rad, e_anom, plan->ecc_anomm_rad,
+                                   plan->nodes, plan->thrust_coef, v);
+            d_om = ((plan->mean0_principal_rad - plan->meanm_principal_rad) +
+                    ((plan->mean0_rev - plan->meanm_rev) * FF_TWO_PI)) * inv_eta3;
+            anchor = plan->a0;
+            sgn = FF_R(1.0);
+            om = ((m_p - plan->mean0_principal_rad) + ((k - plan->mean0_rev) * FF_TWO_PI)) *
+                 inv_eta3;
+        } else {
+            /* second half, eq. (32) run back from thetaf:
+               xi~ = Phi~(theta; thetaf) [af_end - Gamma^3 Nf C~^-1 int_theta^thetaf (...)] */
+            ff_eo_costate_integral(ecc, eta, e_anom, plan->ecc_anomf_rad, plan->ecc_anomm_rad,
+                                   plan->nodes, plan->thrust_coef, v);
+            d_om = ((plan->meanf_principal_rad - plan->meanm_principal_rad) +
+                    ((plan->meanf_rev - plan->meanm_rev) * FF_TWO_PI)) * inv_eta3;
+            anchor = plan->af_end;
+            sgn = FF_R(-1.0);
+            om = ((m_p - plan->meanf_principal_rad) + ((k - plan->meanf_rev) * FF_TWO_PI)) *
+                 inv_eta3;
         }
-        om = ff_th_omega_kernel(plan->orbit.ecc, plan->orbit.eta, theta_rad, plan->theta_m_rad,
-                                &sth, &cth);
-        ff_th_phi_kernel(plan->orbit.ecc, sth, cth, om, phi);
+        /* element change in the Omega-from-theta_m basis: Gamma^6 C~^-1 S nu = -Gamma^3 C~^-1 v */
+        ff_int_mat6_vec(c_inv, v, tmp);
+        /* N = I + d_om (3 e1 - 3e e4) e5^T: Phi~(.; theta_m) = Phi~(.; theta_ref) N */
+        tmp[0] += FF_R(3.0) * d_om * tmp[4];
+        tmp[3] -= FF_R(3.0) * ecc * d_om * tmp[4];
+        for (i = 0; i < FF_STATE_DIM; ++i) {
+            loc[i] = anchor[i] + (sgn * gam3 * tmp[i]);
+        }
+        ff_th_phi_kernel(ecc, sth, cth, om, phi);
         ff_int_mat6_vec(phi, loc, pseudo);
         /* eq. (6) / errata of eq. (32): v = (e sin th/Gamma) r~ + (rho/Gamma) r~' */
-        rho = FF_R(1.0) + (plan->orbit.ecc * cth);
-        esin = plan->orbit.ecc * sth;
+        esin = ecc * sth;
         for (i = 0; i < 3; ++i) {
             state_rsw[i] = (gam / rho) * pseudo[i];
             state_rsw[i + 3] = ((esin / gam) * pseudo[i]) + ((rho / gam) * pseudo[i + 3]);

@@ -36,6 +36,12 @@ XI0_REPLAN = [12.5, -40.0, 3.0, 0.02, -0.015, 0.004]
 XIF_REPLAN = [0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
 XI0_MIXED = [300.0, -1200.0, 80.0, 0.5, 0.1, -0.05]
 XIF_MIXED = [-150.0, 400.0, -60.0, -0.2, 0.3, 0.01]
+# two arcs of 4.5 rad through apogee at e = 0.875 (found by tests/python/test_eo_property.py):
+# a unit radial offset removed, and one turned into a drift; the planned state there used to
+# miss by 2e-10 of its position scale (and by 1.7e-9 m at thetaf)
+XI0_UNIT = [1.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+XIF_ZERO = [0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+XIF_DRIFT = [0.0, 0.0, 0.0, 0.0, 0.00112591, 0.0]
 CASES = [
     ("e=0.9, 0.2 rad at perigee", 7.0e7, 0.9, -0.1, 0.1, XI0_REPLAN, XIF_REPLAN),
     ("e=0.9, 0.2 rad from 0.7", 7.0e7, 0.9, 0.7, 0.9, XI0_MIXED, XIF_MIXED),
@@ -45,6 +51,8 @@ CASES = [
     ("e=0.5, 0.1 rad from 1.0", 1.5e7, 0.5, 1.0, 1.1, XI0_REPLAN, XIF_REPLAN),
     ("paper e=0.1, 0..2pi", 7.78e6, 0.1, 0.0, 2.0 * PI, XI0_PAPER, XIF_PAPER),
     ("e=0.7, 3 rev from 0.3", 2.6624e7, 0.7, 0.3, 0.3 + 6.0 * PI, XI0_MIXED, XIF_MIXED),
+    ("e=0.875, 4.5 rad from 0.375", 6.8e6, 0.875, 0.375, 0.375 + 4.5, XI0_UNIT, XIF_ZERO),
+    ("e=0.875, 4.5 rad to a drift", 6.8e6, 0.875, 0.0, 4.5, XI0_UNIT, XIF_DRIFT),
 ]
 FRACS = [0.0, 0.1, 0.37, 0.5, 0.81, 1.0]  # thrust/state samples, fractions of the span
 

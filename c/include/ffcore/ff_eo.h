@@ -97,7 +97,12 @@ typedef struct {
                                          M = N^-1 B = Phi~^-1(theta_m; theta0) for the STM basis */
     ff_real mu_local[FF_STATE_DIM]; /**< mu = -S'^-1 M^T C~ K~ / Gamma^6, Lambda~0 = M mu */
     ff_real a0_mid[FF_STATE_DIM];   /**< Phi~^-1(theta0; theta_m) xi~0 (a0 with Omega from theta_m) */
-    ff_real state_map[FF_MAT6_LEN]; /**< W = C~^-1 B^-T: xi~ = Phi~(theta; theta_m) [a0_mid - Gamma^6 W S'(theta) mu] */
+    ff_real state_map[FF_MAT6_LEN]; /**< W = C~^-1 B^-T: xi~ = Phi~(theta; theta_m) [a0_mid - Gamma^6 W S'(theta) mu]
+                                         (an identity of the solve; ff_eo_state() does not use it) */
+    ff_real af_end[FF_STATE_DIM];   /**< Phi~^-1(thetaf; thetaf) xi~f: af with Omega measured from thetaf,
+                                         the anchor of ff_eo_state() on the second half of the arc */
+    ff_real meanf_principal_rad;    /**< M(thetaf) = meanf_principal_rad + 2 pi meanf_rev [rad] */
+    ff_real meanf_rev;              /**< revolution index of M(thetaf) (integer-valued) */
     unsigned int valid_marker;      /**< FF_EO_PLAN_VALID_MARKER once planned */
 } FfEoPlan;
 
@@ -167,12 +172,25 @@ FfStatus ff_eo_plan(const FfOrbit *orbit, ff_real theta0_rad, ff_real thetaf_rad
 FfStatus ff_eo_thrust(const FfEoPlan *plan, ff_real theta_rad, ff_real thrust_rsw[3]);
 
 /**
- * @brief Planned state xi(theta) (eq. 32), RSW [m, m/s], in the local basis:
- *        xi~(theta) = Phi~(theta; theta_m) basis_m [b0 - Gamma^6 G S'(theta) mu]
- *        (equal to eq. 32 since Phi~(theta; theta0) = Phi~(theta; theta_m) basis_m M^-1,
- *        M^-1 a0 = b0, M^-1 C~^-1 M^-T = G). Integrates S'(theta) with the plan's node
- *        count (per revolution of E, so the cost is at most that of the plan's S' and
- *        bit-identical to it at thetaf).
+ * @brief Planned state xi(theta) (eq. 32), RSW [m, m/s], integrated from the nearer end
+ *        of the arc (split at the midpoint of the eccentric anomaly, E = (E0 + Ef)/2):
+ *        for E <= (E0 + Ef)/2, xi~(theta) = Phi~(theta; theta0) [a0 + Gamma^3 N0 C~^-1 v],
+ *        v = integral from theta0 to theta of Phi~_A^T (Phi~_A thrust_coef) / rho^6 dtheta;
+ *        otherwise xi~(theta) = Phi~(theta; thetaf) [af_end - Gamma^3 Nf C~^-1 v],
+ *        v = integral from theta to thetaf (eq. 32 run back from xif).
+ *
+ * The integrand is the thrust of ff_eo_thrust() (Omega from theta_m), integrated as a
+ * vector by the plan's Gauss-Legendre rule in E (nodes per revolution, at least one
+ * revolution's count); N0, Nf shift the Omega origin of the element change from theta_m to
+ * theta0 or thetaf (Phi~(.; theta_m) = Phi~(.; theta_ref) N). Both forms equal eq. (32) in
+ * exact arithmetic; anchoring each half at its own boundary keeps the plan's rounding of
+ * the thrust coefficients (about cond_estimate * eps) from being carried through the free
+ * motion of the whole arc, so xi0 and xif are met to round-off (<= 3e-14 of the trajectory
+ * scale) and, against 40-digit mpmath and the extended-precision reference, the state is
+ * within 4e-12 of the trajectory's position and velocity scales on arcs to 3 revolutions
+ * at e <= 0.9 (docs/quadrature.md, "Accuracy of the planned state"). The two halves meet at
+ * the split to the same level (not bit-continuous).
+ * @param[in]  theta_rad in [theta0, thetaf]
  * @param[out] state_rsw zeroed on error
  * @return as ff_eo_thrust().
  */
