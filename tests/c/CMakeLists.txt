@@ -26,6 +26,26 @@ endif()
 set(FF_TEST_ENVIRONMENT "${FF_TEST_ENVIRONMENT}" PARENT_SCOPE) # firmware/ validation_dump
 
 file(GLOB FF_TEST_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/test_*.c")
+# FF_REAL=float builds the tests written for both precisions (their tolerances follow
+# FF_REAL_IS_FLOAT) plus validation_dump (firmware/); the others check double-precision
+# truth values to double-precision tolerances and are named, not silently dropped.
+# Accuracy of the float build: docs/flight-evidence.md (scripts/flight_report.sh).
+set(FF_FLOAT_TESTS test_clamp test_linsolve test_status test_real_type)
+if(FF_REAL_IS_FLOAT)
+  set(_kept "")
+  set(_skipped "")
+  foreach(_src ${FF_TEST_SOURCES})
+    get_filename_component(_name ${_src} NAME_WE)
+    if(_name IN_LIST FF_FLOAT_TESTS)
+      list(APPEND _kept ${_src})
+    else()
+      list(APPEND _skipped ${_name})
+    endif()
+  endforeach()
+  set(FF_TEST_SOURCES ${_kept})
+  string(REPLACE ";" " " _skipped "${_skipped}")
+  message(STATUS "FF_REAL=float: not built (double-precision truth and tolerances): ${_skipped}")
+endif()
 foreach(_src ${FF_TEST_SOURCES})
   get_filename_component(_name ${_src} NAME_WE)
   add_executable(${_name} ${_src})
@@ -38,6 +58,15 @@ foreach(_src ${FF_TEST_SOURCES})
     set_tests_properties(${_name} PROPERTIES ENVIRONMENT "${FF_TEST_ENVIRONMENT}")
   endif()
 endforeach()
+
+# test_real_type: sizeof(ff_real) against the option string itself (4 = float, 8 = double).
+if(TARGET test_real_type)
+  if(FF_REAL STREQUAL "float")
+    target_compile_definitions(test_real_type PRIVATE FF_TEST_REAL_BYTES=4)
+  else()
+    target_compile_definitions(test_real_type PRIVATE FF_TEST_REAL_BYTES=8)
+  endif()
+endif()
 
 if(FF_TEST_WITH_LAPACKE AND TARGET test_linsolve)
   target_compile_definitions(test_linsolve PRIVATE FF_TEST_HAVE_LAPACKE=1)
