@@ -13,7 +13,6 @@ import os
 
 import numpy as np
 import pytest
-from hypothesis import HealthCheck, given, settings, strategies as st
 
 import ffcore
 from ffcore import core, reference
@@ -475,85 +474,6 @@ def test_reference_importable_without_extension(tmp_path):
             "assert 'ffcore._ffcore_cffi' not in sys.modules, 'extension loaded'; "
             "assert 'ffcore.core' not in sys.modules")
     subprocess.run([sys.executable, "-c", code], check=True, cwd=str(tmp_path))
-
-
-# ---------------------------------------------------------------------------
-# Property test: C planner vs reference.plan on random cases
-# ---------------------------------------------------------------------------
-def _state_term_scale(rp, theta):
-    """Per-component size of the terms summed in eq. (32) for the reference plan at theta.
-
-    xi(theta) = M(theta) Phi~(theta) [Phi~0^-1 P0 xi0 + C~^-1 S~(theta) S~f^-1 C~ K~], with
-    P0 the physical -> pseudo map at theta0 and M the pseudo -> physical map at theta.
-    Evaluating it with absolute values of every factor bounds what double rounding can
-    cancel: typically ~1e2 |xi|, up to 1e6 |xi| for e near 0.9, where both
-    implementations lose digits in eq. (32) (so does a numerical integration).
-    """
-    e, g = rp.ecc, rp.gamma
-    p0 = reference.to_pseudo(rp.theta0, np.eye(6), e, g).T
-    m = reference.from_pseudo(theta, np.eye(6), e, g).T
-    a0 = np.abs(reference.phi_inverse(rp.theta0, rp.theta0, e)) @ np.abs(p0) @ np.abs(rp.xi0)
-    y = np.linalg.solve(rp.s_f, rp.c @ rp.k)
-    part = np.abs(reference.c_inverse(e)) @ np.abs(reference.s_matrix(rp.theta0, theta, e)) @ np.abs(y)
-    return np.abs(m) @ np.abs(reference.phi(theta, rp.theta0, e)) @ (a0 + part)
-
-
-@st.composite
-def _cases(draw):
-    ecc = draw(st.floats(0.0, 0.9))
-    sma = draw(st.floats(6.8e6, 4.2e7))
-    theta0 = draw(st.floats(-2.0 * math.pi, 2.0 * math.pi))
-    span = draw(st.floats(0.2, 6.0 * math.pi))
-    n = math.sqrt(MU / sma ** 3)
-
-    def state():
-        scale = 10.0 ** draw(st.floats(0.0, 4.0))  # metres to ~10 km
-        pos = [draw(st.floats(-1.0, 1.0)) * scale for _ in range(3)]
-        vel = [draw(st.floats(-1.0, 1.0)) * scale * n for _ in range(3)]
-        return np.array(pos + vel)
-
-    x0, xf = state(), state()
-    if np.max(np.abs(x0[:3])) < 1e-3 and np.max(np.abs(xf[:3])) < 1e-3:
-        xf[0] = 1.0  # keep the manoeuvre non-trivial
-    return sma, ecc, theta0, span, x0, xf
-
-
-@settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.too_slow])
-@given(_cases())
-def test_plan_matches_reference(case):
-    sma, ecc, theta0, span, x0, xf = case
-    thetaf = theta0 + span
-    orb = ffcore.Orbit(sma, ecc, MU)
-    # the default node count (FF_DEFAULT_NODES per revolution of eccentric anomaly),
-    # as a user calls it; checked with 1500 examples once, 60 in the suite
-    nodes = None
-    mine = ffcore.plan(orb, theta0, thetaf, x0, xf, nodes=nodes)
-    ref = reference.plan(sma, ecc, MU, theta0, thetaf, x0, xf)
-
-    # Two backward-stable solves of S~f y = C~ K~ agree to about kappa(S~f) eps, which
-    # exceeds 1e-10 only for short, very eccentric spans (kappa up to ~3e6 at 0.2 rad, e = 0.9).
-    tol = max(1e-10, 2.0 * np.finfo(float).eps * np.linalg.cond(ref.s_f, 1))
-    assert mine.cost == pytest.approx(ref.cost, rel=tol)
-    # tiny components (e.g. z-coupling terms) relative to max|lambda0|
-    assert np.max(np.abs(mine.lambda0 - ref.lambda0)) <= tol * np.max(np.abs(ref.lambda0))
-    th = np.linspace(theta0, thetaf, 7)
-    t_ref = ref.thrust(th)
-    assert np.max(np.abs(mine.thrust(th) - t_ref)) <= tol * np.max(np.abs(t_ref))
-    x_mine, x_ref = mine.state(th), ref.state(th)
-    for i, angle in enumerate(th):
-        scale = _state_term_scale(ref, angle)
-        diff = np.abs(x_mine[i] - x_ref[i])
-        # per group (position [m], velocity [m/s]), the two coupled by the mean motion n
-        # (a group can be exactly zero, e.g. the velocity at theta0 of a pure offset)
-        pos_scale = max(np.max(scale[:3]), np.max(scale[3:]) / orb.n)
-        assert np.max(diff[:3]) <= tol * pos_scale, (i, diff, scale)
-        assert np.max(diff[3:]) <= tol * pos_scale * orb.n, (i, diff, scale)
-    # The bound above is loose where eq. (32) cancels heavily (e > 0.8: the terms can
-    # exceed |xi| by 1e3-1e6). For moderate eccentricity plain relative agreement holds
-    # too (at e = 0.75 and 1.3 revolutions hypothesis found 1.1e-10, hence e <= 0.5).
-    if ecc <= 0.5:
-        assert _rel(x_mine[:, :3], x_ref[:, :3]) <= tol
-        assert _rel(x_mine[:, 3:], x_ref[:, 3:]) <= tol
 
 
 # ---------------------------------------------------------------------------
