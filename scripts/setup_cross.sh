@@ -4,7 +4,8 @@
 #  - Linux userland cross compilers with their libc for aarch64, armhf, riscv64 and
 #    powerpc (big-endian), and qemu-user to run their executables (ctest);
 #  - the bare-metal arm-none-eabi compiler with newlib (rdimon semihosting specs) and
-#    qemu-system-arm for the Cortex-M4F / Cortex-M7 firmware images.
+#    qemu-system-arm for the Cortex-M4F / Cortex-M7 firmware images;
+#  - cppcheck (2.10, with its misra addon) and clang-tidy for scripts/flight_report.sh.
 # The host set-up (scripts/setup.sh) is separate; cross_test.sh needs both.
 set -euo pipefail
 
@@ -16,6 +17,7 @@ apt_packages=(
   qemu-user
   gcc-arm-none-eabi libnewlib-arm-none-eabi binutils-arm-none-eabi
   qemu-system-arm
+  cppcheck clang-tidy   # scripts/flight_report.sh: MISRA addon, warnings, clang-tidy
 )
 missing=()
 for pkg in "${apt_packages[@]}"; do
