@@ -342,7 +342,10 @@ typedef struct {
     ff_real auto_fraction;
     ...;
 } FfPmpAvoidance;
-typedef struct { ...; } FfPmpAvoidWork;
+typedef struct {
+    ff_real ref_pos_lvlhd_m[...];
+    ...;
+} FfPmpAvoidWork;
 typedef struct {
     FfPmpAvoidMode mode;
     int converged;
@@ -401,6 +404,7 @@ typedef struct {
     FfPmpPlan plan;
     FfPmpAvoidReport report;
     unsigned int valid_marker;
+    ff_real u_clamped_lvlhd_mps2[...];
     ...;
 } FfGuidance;
 

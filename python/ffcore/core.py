@@ -22,6 +22,7 @@ from __future__ import annotations
 
 import math
 import operator
+from dataclasses import dataclass
 from typing import Callable, Dict, Optional, Tuple, Type, Union
 
 import numpy as np
@@ -46,7 +47,8 @@ __all__ = [
     "lvlh_input_scale", "lvlh_a_blocks", "lvlh_a_matrix", "lvlh_stm", "rsw_to_lvlh_vector",
     "lvlh_to_rsw_vector", "rsw_dt_to_lvlh_dtheta", "lvlh_dtheta_to_rsw_dt", "lvlh_dt_to_dtheta",
     "lvlh_dtheta_to_dt", "lvlh_xyz_to_paper_order", "lvlh_paper_order_to_xyz", "PmpPlan", "pmp_plan",
-    "has_avoidance", "PmpAvoider", "PmpAvoidReport",
+    "has_avoidance", "has_guidance", "avoidance_unit_weight", "Avoidance", "PmpAvoider",
+    "PmpAvoidReport", "pmp_plan_avoid", "GUIDANCE_MIN_STEPS", "GuidanceConfig", "Guidance",
 ]
 
 Scalar = Union[float, int, np.floating, np.integer]
@@ -1056,9 +1058,10 @@ def _pmp_call(cfun, orbit, theta1, theta2, initial_lvlh_dtheta, target_lvlh_dthe
 
 
 # ---------------------------------------------------------------------------
-# Collision avoidance (eq. 10; C ff_pmp_plan_avoid, bound when the core has it)
+# Collision avoidance (eq. 10; C ff_pmp_plan_avoid)
 # ---------------------------------------------------------------------------
-_AVOID_MODES = {"off": "FF_PMP_AVOID_OFF", "fixed": "FF_PMP_AVOID_FIXED", "auto": "FF_PMP_AVOID_AUTO"}
+_AVOID_MODES = {"off": "FF_PMP_AVOID_OFF", "fixed": "FF_PMP_AVOID_FIXED", "auto": "FF_PMP_AVOID_AUTO",
+                "reference": "FF_PMP_AVOID_REFERENCE"}
 
 
 def has_avoidance() -> bool:
@@ -1066,11 +1069,103 @@ def has_avoidance() -> bool:
     return hasattr(lib, "ff_pmp_plan_avoid")
 
 
+def has_guidance() -> bool:
+    """True when the compiled core implements the guidance object of ff_guidance.h."""
+    return hasattr(lib, "ff_guidance_init")
+
+
+def _need(flag: bool, what: str) -> None:
+    if not flag:
+        raise NotImplementedError("the compiled core has no %s" % what)
+
+
+def avoidance_unit_weight(orbit: Orbit) -> float:
+    """The scale-free weight delta0 = Gamma^-8 = (n^2 / (1 - e^2)^3)^4 [1/s^4] of ``orbit``
+    (C ``ff_pmp_avoidance_unit_weight``): unit penalty weight in the planner's internal
+    scaling, the start of the ``"auto"`` continuation."""
+    _need(has_avoidance(), "ff_pmp_avoidance_unit_weight")
+    out = ffi.new("double *")
+    check_status(lib.ff_pmp_avoidance_unit_weight(_orbit_c(orbit), out))
+    return float(out[0])
+
+
+@dataclass
+class Avoidance:
+    """Collision-avoidance settings (eq. 10), the C ``FfPmpAvoidance``.
+
+    Args:
+        rho_min: distance below which the penalty acts [m], > 0.
+        weight: delta0 [1/s^4] (fixed weight, damped iteration) or ``"auto"`` (bounded
+            continuation of delta0 until the closest approach reaches auto_fraction rho_min;
+            it starts at ``auto_start``, default :func:`avoidance_unit_weight`).
+        relaxation, adapt_relaxation, max_iterations, tol_rel, auto_growth, auto_fraction:
+            the damped iteration and continuation (C field names); None keeps the C default of
+            ``ff_pmp_avoidance_init`` (0.5, adaptive, FF_PMP_AVOID_MAX_ITER = 64, 1e-3, 4, 0.9).
+        auto_start: start weight of ``"auto"`` [1/s^4], None = the orbit's unit weight.
+
+    Out-of-range values are reported by the C side when the settings are used
+    (RhoMinRangeError, WeightRangeError, RelaxationRangeError, IterationsRangeError,
+    ToleranceRangeError, ContinuationRangeError, NotFiniteError).
+    """
+
+    rho_min: float
+    weight: Union[float, str]
+    relaxation: Optional[float] = None
+    adapt_relaxation: Optional[bool] = None
+    max_iterations: Optional[int] = None
+    tol_rel: Optional[float] = None
+    auto_growth: Optional[float] = None
+    auto_fraction: Optional[float] = None
+    auto_start: Optional[float] = None
+
+
+def _fill_avoidance(cavoid, orbit: Orbit, settings: Optional[Avoidance]) -> None:
+    """ff_pmp_avoidance_init into ``cavoid`` (FfPmpAvoidance * cdata), then ``settings`` (None: off)."""
+    check_status(lib.ff_pmp_avoidance_init(cavoid))
+    if settings is None:
+        return
+    cavoid.rho_min_m = _scalar(settings.rho_min, "rho_min")
+    if isinstance(settings.weight, str):
+        if settings.weight != "auto":
+            raise error_for_status(lib.FF_ERR_BAD_MODE, "weight=%r, expected a number or 'auto'"
+                                   % (settings.weight,))
+        cavoid.mode = lib.FF_PMP_AVOID_AUTO
+        cavoid.delta0 = (avoidance_unit_weight(orbit) if settings.auto_start is None
+                         else _scalar(settings.auto_start, "auto_start"))
+    else:
+        cavoid.mode = lib.FF_PMP_AVOID_FIXED
+        cavoid.delta0 = _scalar(settings.weight, "weight")
+    for name in ("relaxation", "tol_rel", "auto_growth", "auto_fraction"):
+        value = getattr(settings, name)
+        if value is not None:
+            setattr(cavoid, name, _scalar(value, name))
+    if settings.adapt_relaxation is not None:
+        cavoid.adapt_relaxation = 1 if settings.adapt_relaxation else 0
+    if settings.max_iterations is not None:
+        cavoid.max_iterations = operator.index(settings.max_iterations)
+
+
 class PmpAvoidReport:
-    """What ff_pmp_plan_avoid did (the C ``FfPmpAvoidReport``): mode, converged, iterations,
-    auto_steps, auto_reached, endpoint_violation, residual [m], relaxation_final, delta0_used
-    [1/s^4], cost_avoidance, closest [m] with its pair (0-based i < j), step and theta [rad],
-    unprotected_closest [m] (the avoidance-free plan's)."""
+    """What ff_pmp_plan_avoid did, the C ``FfPmpAvoidReport`` (copied; see ff_pontryagin.h).
+
+    Attributes:
+        mode: ``"off"``, ``"fixed"``, ``"auto"`` or ``"reference"``.
+        converged: the last damped iteration met tol_rel (True when no penalty was active).
+        iterations: plans solved after the avoidance-free one (all continuation steps).
+        auto_steps: weights tried by ``"auto"`` (else 0 or 1).
+        auto_reached: ``"auto"`` reached auto_fraction rho_min with a settled residual.
+        endpoint_violation: a pair is inside rho_min at theta1 or theta2 (no weight can help).
+        residual: last max_k,i |X_m(k) - r_m(k)| [m]; relaxation_final: omega of the last update.
+        delta0_used: weight of the returned plan [1/s^4]; cost_avoidance: its penalty
+            [m^2/(s^4 rad)].
+        closest: closest approach of the returned plan over the nodes [m] (planned, linear
+            model); closest_pair (i, j) 0-based, i < j; closest_step: node k; closest_theta [rad].
+        unprotected_closest: closest approach of the avoidance-free plan [m].
+    """
+
+    _FIELDS = ("mode", "converged", "iterations", "auto_steps", "auto_reached", "endpoint_violation",
+               "residual", "relaxation_final", "delta0_used", "cost_avoidance", "closest", "closest_pair",
+               "closest_step", "closest_theta", "unprotected_closest")
 
     def __init__(self, c) -> None:
         self.mode = {int(getattr(lib, v)): k for k, v in _AVOID_MODES.items()}.get(int(c.mode), int(c.mode))
@@ -1089,47 +1184,381 @@ class PmpAvoidReport:
         self.closest_theta = float(c.closest_theta_rad)
         self.unprotected_closest = float(c.unprotected_closest_m)
 
+    def as_dict(self) -> dict:
+        """The fields as a plain dict (closest_pair as a list)."""
+        out = {k: getattr(self, k) for k in self._FIELDS}
+        out["closest_pair"] = list(self.closest_pair)
+        return out
+
+    def __repr__(self) -> str:
+        return ("PmpAvoidReport(mode=%r, converged=%r, iterations=%d, closest=%.6g m %r, "
+                "unprotected_closest=%.6g m, delta0_used=%.6g)"
+                % (self.mode, self.converged, self.iterations, self.closest, self.closest_pair,
+                   self.unprotected_closest, self.delta0_used))
+
 
 class PmpAvoider:
-    """Reusable collision-avoiding planner: owns the C avoidance work (about 1.5 MB) once.
+    """Reusable collision-avoiding planner (C ``ff_pmp_plan_avoid``).
+
+    Owns the C reference-trajectory work ``FfPmpAvoidWork`` (FF_PMP_REF_MAX_LEN reals, about
+    1.5 MB at the default 8192 steps / 8 spacecraft), allocated once here and reused by every
+    :meth:`plan`, so a loop of replans does not reallocate it. Its contents do not carry over
+    between calls (each plan starts from its own avoidance-free plan).
 
     Args:
-        rho_min: rho_min [m]; weight: delta0 [1/s^4] or ``"auto"`` (continuation from
-            ff_pmp_avoidance_unit_weight); the other settings keep the C defaults
-            (ff_pmp_avoidance_init) unless given as keyword arguments (relaxation,
-            adapt_relaxation, max_iterations, tol_rel, auto_growth, auto_fraction).
+        orbit: reference orbit.
+        rho_min: rho_min [m]; weight: delta0 [1/s^4] or ``"auto"``; settings: the other
+            fields of :class:`Avoidance` (relaxation, adapt_relaxation, max_iterations,
+            tol_rel, auto_growth, auto_fraction, auto_start). Or :meth:`from_settings`.
     """
 
     def __init__(self, orbit: Orbit, rho_min: Scalar, weight, **settings) -> None:
-        if not has_avoidance():
-            raise NotImplementedError("the compiled core has no ff_pmp_plan_avoid")
+        _need(has_avoidance(), "ff_pmp_plan_avoid")
         self.orbit = orbit
+        self.settings = Avoidance(rho_min, weight, **settings)
         self._avoid = ffi.new("FfPmpAvoidance *")
-        check_status(lib.ff_pmp_avoidance_init(self._avoid))
-        self._avoid.rho_min_m = _scalar(rho_min, "rho_min")
-        if isinstance(weight, str):
-            if weight != "auto":
-                raise error_for_status(lib.FF_ERR_BAD_MODE, "weight=%r, expected a number or 'auto'" % weight)
-            w = ffi.new("double *")
-            check_status(lib.ff_pmp_avoidance_unit_weight(_orbit_c(orbit), w))
-            self._avoid.mode = lib.FF_PMP_AVOID_AUTO
-            self._avoid.delta0 = float(w[0])
-        else:
-            self._avoid.mode = lib.FF_PMP_AVOID_FIXED
-            self._avoid.delta0 = _scalar(weight, "weight")
-        for key, value in settings.items():
-            setattr(self._avoid, key, value)
+        _fill_avoidance(self._avoid, orbit, self.settings)
         self._work = ffi.new("FfPmpAvoidWork *")
+
+    @classmethod
+    def from_settings(cls, orbit: Orbit, settings: Avoidance) -> "PmpAvoider":
+        """A planner with the given :class:`Avoidance` settings."""
+        fields = {k: v for k, v in vars(settings).items() if k not in ("rho_min", "weight")}
+        return cls(orbit, settings.rho_min, settings.weight, **fields)
 
     def plan(self, theta1, theta2, initial_lvlh_dtheta, target_lvlh_dtheta, masses, u_min=0.0,
              u_max=1e30, steps=PMP_DEFAULT_STEPS, discretization="exact", keep_trajectory=True,
-             keep_controls=True) -> Tuple[PmpPlan, PmpAvoidReport]:
-        """As :func:`pmp_plan`, with the penalty of eq. (10); returns (plan, report)."""
+             keep_controls=True, reference: Optional[npt.ArrayLike] = None
+             ) -> Tuple[PmpPlan, PmpAvoidReport]:
+        """As :func:`pmp_plan`, with the penalty of eq. (10); returns (plan, report).
+
+        ``reference``: optional (n+1, N, 3) positions (x, y, z) LVLH_D [m] at the nodes: one plan
+        with D(k) evaluated on it (mode ``"reference"``, no iteration; for tests and warm starts).
+        """
         report = ffi.new("FfPmpAvoidReport *")
         avoid, work = self._avoid, self._work
+        if reference is not None:
+            ref = np.ascontiguousarray(reference, dtype=np.float64)
+            n_sc = np.shape(np.reshape(np.asarray(initial_lvlh_dtheta, dtype=np.float64), (-1, _N6)))[0]
+            shape = (operator.index(steps) + 1, n_sc, 3)
+            if ref.shape != shape:
+                raise ValueError("reference must have shape %s, got %s" % (shape, ref.shape))
+            if ref.size > int(lib.FF_PMP_REF_MAX_LEN):
+                raise error_for_status(lib.FF_ERR_STEPS_RANGE, "reference longer than FF_PMP_REF_MAX_LEN")
+            np.frombuffer(ffi.buffer(work.ref_pos_lvlhd_m), dtype=np.float64)[:ref.size] = ref.ravel()
+            avoid = ffi.new("FfPmpAvoidance *", avoid[0])
+            avoid.mode = lib.FF_PMP_AVOID_REFERENCE
 
         def call(c, problem, pwork, cplan, outputs):
             return lib.ff_pmp_plan_avoid(c, problem, avoid, pwork, work, cplan, report, outputs)
         p = _pmp_call(call, self.orbit, theta1, theta2, initial_lvlh_dtheta, target_lvlh_dtheta, masses,
                       u_min, u_max, steps, discretization, keep_trajectory, keep_controls)
         return p, PmpAvoidReport(report)
+
+
+def pmp_plan_avoid(orbit: Orbit, theta1: Scalar, theta2: Scalar, initial_lvlh_dtheta: npt.ArrayLike,
+                   target_lvlh_dtheta: npt.ArrayLike, masses: npt.ArrayLike, avoidance: Avoidance,
+                   u_min: Scalar = 0.0, u_max: Scalar = 1e30, steps: int = PMP_DEFAULT_STEPS,
+                   discretization: str = "exact", keep_trajectory: bool = True, keep_controls: bool = True,
+                   reference: Optional[npt.ArrayLike] = None) -> Tuple[PmpPlan, PmpAvoidReport]:
+    """Plan with collision avoidance (eqs. 10-19 with D(k); C ``ff_pmp_plan_avoid``).
+
+    Arguments as :func:`pmp_plan`, plus ``avoidance`` (:class:`Avoidance`) and ``reference``
+    (see :meth:`PmpAvoider.plan`). Allocates the 1.5 MB avoidance work per call: use a
+    :class:`PmpAvoider` for repeated plans. Every returned plan meets its targets; whether
+    the iteration converged and the closest approach are in the :class:`PmpAvoidReport`.
+
+    Raises:
+        the statuses of :func:`pmp_plan`, and RhoMinRangeError, WeightRangeError,
+        RelaxationRangeError, IterationsRangeError, ToleranceRangeError,
+        ContinuationRangeError, BadModeError, NotFiniteError for bad settings.
+    """
+    return PmpAvoider.from_settings(orbit, avoidance).plan(
+        theta1, theta2, initial_lvlh_dtheta, target_lvlh_dtheta, masses, u_min=u_min, u_max=u_max,
+        steps=steps, discretization=discretization, keep_trajectory=keep_trajectory,
+        keep_controls=keep_controls, reference=reference)
+
+
+# ---------------------------------------------------------------------------
+# On-board guidance object (ff_guidance.h)
+# ---------------------------------------------------------------------------
+#: Fewest steps of a guidance replan (FF_GUIDANCE_MIN_STEPS).
+GUIDANCE_MIN_STEPS: int = int(getattr(lib, "FF_GUIDANCE_MIN_STEPS", 16))
+
+
+@dataclass
+class GuidanceConfig:
+    """Configuration of the on-board guidance object, the C ``FfGuidanceConfig``.
+
+    The defaults are those of ``ff_guidance_config_init`` (the paper's schedule 400 s / 70 s /
+    1800 s, no clamp, no avoidance; tests/python/test_binding.py checks they agree).
+
+    Args:
+        t1, t2: manoeuvre window, time since perigee [s], t2 > t1.
+        targets_lvlh_dt: (N, 6) (or (6,) for N = 1) states at t2, LVLH_D in paper order
+            [x, dx/dt, z, dz/dt, y, dy/dt], m and m/s (d/dt velocities, as a navigation filter
+            gives them; converted to d/dtheta inside the C code).
+        masses: (N,) masses [kg] (a scalar is broadcast).
+        steps: steps of a plan over the full window; later replans keep its step size.
+        discretization: ``"exact"`` or ``"euler"``.
+        u_min, u_max: per-axis dead band and saturation of eq. (9) [N].
+        avoidance: :class:`Avoidance` settings of every replan, or None (off).
+        replan_every, final_replan_every, final_window: the schedule [s].
+        min_replan_window: no replan with less than this left before t2 [s].
+    """
+
+    t1: float
+    t2: float
+    targets_lvlh_dt: npt.ArrayLike
+    masses: npt.ArrayLike
+    steps: int = PMP_DEFAULT_STEPS
+    discretization: str = "exact"
+    u_min: float = 0.0
+    u_max: float = 1e30
+    avoidance: Optional[Avoidance] = None
+    replan_every: float = 400.0
+    final_replan_every: float = 70.0
+    final_window: float = 1800.0
+    min_replan_window: float = 10.0
+
+
+class Guidance:
+    """The on-board guidance object of ff_guidance.h (C ``FfGuidance``): initialised once,
+    replanned from the estimated states at the scheduled instants, asked for the clamped
+    command at any time. The C code decides when to replan and what to command; this class only
+    moves arrays in and out and turns statuses into exceptions.
+
+    Frames: states in and targets LVLH_D in paper order [x, dx/dt, z, dz/dt, y, dy/dt] (m, m/s,
+    **d/dt** velocities), shape (N, 6); commands out (N, 3) clamped accelerations (u_x, u_y, u_z)
+    in LVLH_D [m/s^2], zero from t2 on. Times are seconds since perigee.
+
+    Memory: the C object holds the stored plan's controls and the avoidance reference inline,
+    ``nbytes`` = sizeof(FfGuidance) = 3 148 520 bytes at the default FF_MAX_STEPS = 8192 /
+    FF_MAX_SPACECRAFT = 8. It is allocated ONCE, here (``ffi.new``, zero-filled, owned by this
+    Python object and freed with it); keep one instance per closed-loop run and call
+    :meth:`step` every cycle, never re-create it per cycle. Not re-entrant: do not share an
+    instance between threads.
+
+    Args:
+        orbit: reference orbit (copied into the C object).
+        config: :class:`GuidanceConfig`.
+
+    Raises (at construction, from ff_guidance_init): SpacecraftRangeError, StepsRangeError
+    (steps outside [GUIDANCE_MIN_STEPS, MAX_STEPS]), BadModeError, NotFiniteError,
+    AngleOrderError (t2 <= t1), SpanRangeError, OutOfRangeError, MassRangeError,
+    ThrustLimitsError, ScheduleRangeError, and the avoidance statuses (RhoMinRangeError ..
+    ContinuationRangeError); ValueError for inconsistent array shapes.
+    """
+
+    def __init__(self, orbit: Orbit, config: GuidanceConfig) -> None:
+        _need(has_guidance(), "ff_guidance.h implementation")
+        c_orbit = _orbit_c(orbit)
+        if config.discretization not in _DISCRETIZATIONS:
+            raise error_for_status(lib.FF_ERR_BAD_MODE, "discretization=%r, expected 'exact' or 'euler'"
+                                   % (config.discretization,))
+        targets = np.ascontiguousarray(config.targets_lvlh_dt, dtype=np.float64)
+        targets = targets.reshape(1, _N6) if targets.shape == (_N6,) else targets
+        if targets.ndim != 2 or targets.shape[1] != _N6:
+            raise ValueError("targets_lvlh_dt must have shape (N, 6), got %s" % (targets.shape,))
+        n_sc = targets.shape[0]
+        masses = np.asarray(config.masses, dtype=np.float64)
+        masses = np.ascontiguousarray(np.broadcast_to(masses.reshape(-1) if masses.ndim else masses, (n_sc,)))
+        cfg = ffi.new("FfGuidanceConfig *")
+        check_status(lib.ff_guidance_config_init(cfg))
+        cfg.t1_s = _scalar(config.t1, "t1")
+        cfg.t2_s = _scalar(config.t2, "t2")
+        cfg.num_spacecraft = n_sc
+        cfg.steps = operator.index(config.steps)
+        cfg.discretization = getattr(lib, _DISCRETIZATIONS[config.discretization])
+        if 1 <= n_sc <= MAX_SPACECRAFT:  # beyond: leave the arrays alone and let the C side say so
+            for i in range(n_sc * _N6):
+                cfg.target_lvlhd_dt[i] = float(targets.flat[i])
+            for i in range(n_sc):
+                cfg.mass_kg[i] = float(masses[i])
+        cfg.u_min_n = _scalar(config.u_min, "u_min")
+        cfg.u_max_n = _scalar(config.u_max, "u_max")
+        if config.avoidance is not None:
+            _fill_avoidance(ffi.addressof(cfg[0], "avoidance"), orbit, config.avoidance)
+        cfg.replan_every_s = _scalar(config.replan_every, "replan_every")
+        cfg.final_replan_every_s = _scalar(config.final_replan_every, "final_replan_every")
+        cfg.final_window_s = _scalar(config.final_window, "final_window")
+        cfg.min_replan_window_s = _scalar(config.min_replan_window, "min_replan_window")
+        self.orbit = orbit
+        self.config = config
+        self.num_spacecraft = n_sc
+        self._g = ffi.new("FfGuidance *")  # the one ~3.1 MB allocation (see the class docstring)
+        check_status(lib.ff_guidance_init(self._g, c_orbit, cfg),
+                     "guidance configuration: N=%d, steps=%d, t1=%r s, t2=%r s"
+                     % (n_sc, int(cfg.steps), float(cfg.t1_s), float(cfg.t2_s)))
+        self._states = np.zeros(MAX_SPACECRAFT * _N6)
+        self._states_c = ffi.from_buffer("double[]", self._states)
+        self._cmd = np.zeros(int(lib.FF_GUIDANCE_CMD_LEN))
+        self._cmd_c = ffi.from_buffer("double[]", self._cmd, require_writable=True)
+        self._replanned = ffi.new("int *")
+
+    #: sizeof(FfGuidance) [bytes] of this build.
+    nbytes: int = int(ffi.sizeof("FfGuidance")) if has_guidance() else 0
+
+    # -- calls ---------------------------------------------------------------------------
+    def _load_states(self, states_lvlh_dt: npt.ArrayLike) -> None:
+        x = np.asarray(states_lvlh_dt, dtype=np.float64)
+        n_sc = self.num_spacecraft
+        if x.shape == (_N6,) and n_sc == 1:
+            x = x.reshape(1, _N6)
+        if x.shape != (n_sc, _N6):
+            raise ValueError("states_lvlh_dt must have shape %s, got %s" % ((n_sc, _N6), x.shape))
+        self._states[:n_sc * _N6] = x.ravel()
+
+    def _command_out(self) -> np.ndarray:
+        return self._cmd[:3 * self.num_spacecraft].reshape(self.num_spacecraft, 3).copy()
+
+    def step(self, t_s: Scalar, states_lvlh_dt: npt.ArrayLike) -> Tuple[np.ndarray, bool]:
+        """One guidance cycle (``ff_guidance_step_lvlhd_dt``): replan from the estimated states
+        if the C schedule says one is due (or there is no plan yet), then return the clamped
+        command at t.
+
+        Args:
+            t_s: time since perigee [s], >= t1.
+            states_lvlh_dt: (N, 6) estimated states at t (LVLH_D, paper order, d/dt); read by
+                the C code only when it replans.
+
+        Returns:
+            (command (N, 3) LVLH_D [m/s^2], replanned: True if a replan succeeded in this call).
+
+        Raises:
+            OutOfRangeError (t < t1 or before the stored plan), NotFiniteError, a failed
+            replan's status (e.g. IllConditionedError): the C object then holds no plan and
+            retries at the next call; it stays usable.
+        """
+        t = _scalar(t_s, "t_s")
+        self._load_states(states_lvlh_dt)
+        check_status(lib.ff_guidance_step_lvlhd_dt(self._g, t, self._states_c, self._cmd_c, self._replanned),
+                     "guidance step at t=%r s" % t)
+        return self._command_out(), bool(self._replanned[0])
+
+    def replan(self, t_s: Scalar, states_lvlh_dt: npt.ArrayLike) -> None:
+        """Replan now (``ff_guidance_replan_lvlhd_dt``) over [theta(t), theta2] from the estimated
+        states; the next scheduled instant becomes the first one after t.
+
+        Raises OutOfRangeError (t outside [t1, t2 - min_replan_window]), NotFiniteError, the
+        planner's statuses (the stored plan is then discarded: commands zero until a replan
+        succeeds)."""
+        t = _scalar(t_s, "t_s")
+        self._load_states(states_lvlh_dt)
+        check_status(lib.ff_guidance_replan_lvlhd_dt(self._g, t, self._states_c), "guidance replan at t=%r s" % t)
+
+    def command(self, t_s: Scalar) -> np.ndarray:
+        """(N, 3) clamped command of the stored plan at t (``ff_guidance_command_lvlhd``): the
+        control of the plan step containing theta(t), zero from t2 on. No replan.
+
+        Raises NotInitialisedError (no plan), OutOfRangeError (t before the plan's start)."""
+        t = _scalar(t_s, "t_s")
+        check_status(lib.ff_guidance_command_lvlhd(self._g, t, self._cmd_c), "guidance command at t=%r s" % t)
+        return self._command_out()
+
+    def next_replan_after(self, t_s: Scalar) -> float:
+        """First scheduled replan instant strictly after t [s] (t2 when none is left); the
+        schedule only (``ff_guidance_next_replan_s``)."""
+        t = _scalar(t_s, "t_s")
+        out = ffi.new("double *")
+        check_status(lib.ff_guidance_next_replan_s(self._g, t, out), "t=%r s" % t)
+        return float(out[0])
+
+    # -- state of the C object (read-only copies) ----------------------------------------
+    @property
+    def next_replan(self) -> float:
+        """The next scheduled replan instant [s] (t2 when none is left; t1 before the first plan)."""
+        return float(self._g.next_replan_s)
+
+    @property
+    def t1(self) -> float:
+        return float(self._g.config.t1_s)
+
+    @property
+    def t2(self) -> float:
+        return float(self._g.config.t2_s)
+
+    @property
+    def min_replan_window(self) -> float:
+        return float(self._g.config.min_replan_window_s)
+
+    @property
+    def theta1(self) -> float:
+        """theta(t1) [rad] (unwrapped)."""
+        return float(self._g.theta1_rad)
+
+    @property
+    def theta2(self) -> float:
+        """theta(t2) [rad]."""
+        return float(self._g.theta2_rad)
+
+    @property
+    def dtheta_nominal(self) -> float:
+        """(theta2 - theta1) / steps: the step size every replan keeps [rad]."""
+        return float(self._g.dtheta_nominal_rad)
+
+    @property
+    def have_plan(self) -> bool:
+        return bool(self._g.have_plan)
+
+    @property
+    def replans(self) -> int:
+        """Successful replans so far."""
+        return int(self._g.replans)
+
+    @property
+    def failed_replans(self) -> int:
+        """Replan attempts that returned an error."""
+        return int(self._g.failed_replans)
+
+    @property
+    def last_replan_status(self) -> int:
+        """C status of the last replan attempt (FF_OK = 0 before any)."""
+        return int(self._g.last_replan_status)
+
+    @property
+    def last_replan_error(self) -> Optional[FfcoreError]:
+        """The exception of the last replan attempt's status, or None if it succeeded."""
+        code = self.last_replan_status
+        return None if code == lib.FF_OK else error_for_status(code)
+
+    @property
+    def plan_t(self) -> float:
+        """Time of the stored plan's start [s]."""
+        return float(self._g.plan_t_s)
+
+    @property
+    def plan_theta(self) -> float:
+        """theta at the stored plan's start [rad]."""
+        return float(self._g.plan_theta_rad)
+
+    @property
+    def plan_steps(self) -> int:
+        """Steps of the stored plan (0 without one)."""
+        return int(self._g.plan.steps) if self.have_plan else 0
+
+    @property
+    def plan_cost(self) -> float:
+        """J_energy of the stored plan [m^2/s^4 rad] (0 without one)."""
+        return float(self._g.plan.cost_energy) if self.have_plan else 0.0
+
+    @property
+    def plan(self) -> Optional[PmpPlan]:
+        """The stored plan as a :class:`PmpPlan` (copies; ``controls_clamped`` (n, N, 3) is the
+        table the commands come from; no trajectory or unclamped controls), None without one."""
+        if not self.have_plan:
+            return None
+        p = self._g.plan
+        n, n_sc = int(p.steps), int(p.num_spacecraft)
+        uc = np.frombuffer(ffi.buffer(self._g.u_clamped_lvlhd_mps2), dtype=np.float64)[:3 * n * n_sc]
+        return PmpPlan(self.orbit, p, None, None, uc.reshape(n, n_sc, 3).copy())
+
+    @property
+    def report(self) -> Optional[PmpAvoidReport]:
+        """Avoidance report of the stored plan (closest approach also with avoidance off), None
+        without a plan."""
+        return PmpAvoidReport(self._g.report) if self.have_plan else None
+
+    def __repr__(self) -> str:
+        return "Guidance(N=%d, t1=%r, t2=%r, replans=%d, next_replan=%r)" % (
+            self.num_spacecraft, self.t1, self.t2, self.replans, self.next_replan)

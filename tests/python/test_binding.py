@@ -370,9 +370,19 @@ def _raises_from_api(cls):
     elif cls in (core.RhoMinRangeError, core.WeightRangeError, core.RelaxationRangeError,
                  core.IterationsRangeError, core.ToleranceRangeError, core.ContinuationRangeError,
                  core.ScheduleRangeError):
-        # avoidance / guidance settings: the C functions that return these are declared
-        # (ff_pontryagin.h, ff_guidance.h) but not implemented yet; exercise the mapping
-        ffcore.check_status(getattr(lib, cls.status_name))
+        # avoidance settings through ffcore.pmp_plan_avoid, the schedule through ffcore.Guidance
+        bad = {core.RhoMinRangeError: dict(rho_min=0.0), core.WeightRangeError: dict(weight=-1.0),
+               core.RelaxationRangeError: dict(relaxation=1.5),
+               core.IterationsRangeError: dict(max_iterations=lib.FF_PMP_AVOID_MAX_ITER + 1),
+               core.ToleranceRangeError: dict(tol_rel=0.0),
+               core.ContinuationRangeError: dict(weight="auto", auto_growth=1.0)}
+        if cls is core.ScheduleRangeError:
+            ffcore.Guidance(orb, ffcore.GuidanceConfig(0.0, 1000.0, np.zeros(6), 1.0, steps=100,
+                                                       replan_every=0.0))
+        else:
+            settings = dict(dict(rho_min=100.0, weight=1e-12), **bad[cls])
+            ffcore.pmp_plan_avoid(orb, 0.0, 1.0, np.zeros(6), np.ones(6), 1.0, ffcore.Avoidance(**settings),
+                                  steps=10)
     elif cls is core.BufferSizeError:
         # the typed layer always sizes the buffers: the raw call with a short one
         problem = ffi.new("FfPmpProblem *")
@@ -659,3 +669,170 @@ def test_pmp_matches_dense_oracle(n_sc, mode):
     assert _rel(c.trajectory, d["trajectory"]) <= 1e-9
     assert _rel(c.lambda0, d["lambda0"]) <= 1e-9
     assert c.cost == pytest.approx(d["cost"], rel=1e-9)
+
+
+# ---------------------------------------------------------------------------
+# Public names, collision avoidance and the on-board guidance object
+# ---------------------------------------------------------------------------
+def test_package_reexports_every_core_name():
+    """ffcore re-exports exactly ffcore.core.__all__ (lazily), including the Pontryagin planner,
+    the guidance object, the LVLH_D conversions and every exception class."""
+    assert set(ffcore._CORE_NAMES) == set(core.__all__)
+    for name in core.__all__:
+        assert getattr(ffcore, name) is getattr(core, name), name
+    for cls in core._ERROR_CLASSES:
+        assert cls.__name__ in ffcore.__all__
+
+
+def _gto_dt_problem():
+    from ffcore import scenario
+    sc = scenario.gto()
+    orb = ffcore.Orbit(sc.orbit.sma, sc.orbit.ecc, sc.mu)
+    x0 = core.lvlh_xyz_to_paper_order(sc.initial_states("lvlh"))
+    xf = core.lvlh_xyz_to_paper_order(sc.final_states("lvlh"))
+    return sc, orb, x0, xf
+
+
+def test_avoidance_unit_weight_and_defaults():
+    sc, orb, _, _ = _gto_dt_problem()
+    assert ffcore.avoidance_unit_weight(orb) == pytest.approx((orb.n ** 2 / (1.0 - orb.ecc ** 2) ** 3) ** 4,
+                                                              rel=1e-13)
+    c = ffi.new("FfPmpAvoidance *")
+    lib.ff_pmp_avoidance_init(c)
+    filled = ffi.new("FfPmpAvoidance *")
+    core._fill_avoidance(filled, orb, ffcore.Avoidance(c.rho_min_m, 0.0))  # None keeps every C default
+    for name in ("relaxation", "adapt_relaxation", "max_iterations", "tol_rel", "auto_growth", "auto_fraction"):
+        assert getattr(filled, name) == getattr(c, name), name
+    assert filled.mode == lib.FF_PMP_AVOID_FIXED
+
+
+def test_pmp_plan_avoid_on_gto():
+    """The gto window's full plan (SC1-SC2 at 51 m without avoidance): delta0 = 300 Gamma^-8
+    converges and keeps >= 0.9 rho_min (measured 93.7 m) while every target is still met; the
+    report is consistent with the returned trajectory; "reference" mode with the converged
+    plan's own positions reproduces it to the iteration's tolerance."""
+    sc, orb, x0, xf = _gto_dt_problem()
+    th1, th2 = sc.theta1, sc.theta2
+    a, b = core.lvlh_dt_to_dtheta(orb, th1, x0), core.lvlh_dt_to_dtheta(orb, th2, xf)
+    free = core.pmp_plan(orb, th1, th2, a, b, sc.masses)
+    settings = ffcore.Avoidance(100.0, 300.0 * ffcore.avoidance_unit_weight(orb))
+    p, rep = ffcore.pmp_plan_avoid(orb, th1, th2, a, b, sc.masses, settings)
+    assert isinstance(rep, ffcore.PmpAvoidReport) and rep.mode == "fixed"
+    assert rep.converged and 0 < rep.iterations <= lib.FF_PMP_AVOID_MAX_ITER
+    assert rep.residual <= 1e-3 * 100.0 and not rep.endpoint_violation
+    assert rep.delta0_used == settings.weight and rep.cost_avoidance > 0.0
+    pos = p.trajectory[:, :, [0, 4, 2]]
+    d = np.linalg.norm(pos[:, 0] - pos[:, 1], axis=1)
+    assert rep.closest_pair == (0, 1) and rep.closest == pytest.approx(d.min(), rel=1e-12)
+    assert rep.closest_step == int(np.argmin(d)) and rep.closest_theta == pytest.approx(p.thetas[rep.closest_step])
+    assert rep.closest >= 0.9 * 100.0
+    fpos = free.trajectory[:, :, [0, 4, 2]]
+    assert rep.unprotected_closest == pytest.approx(np.linalg.norm(fpos[:, 0] - fpos[:, 1], axis=1).min(), rel=1e-12)
+    assert rep.unprotected_closest < 60.0
+    assert p.miss_position < 1e-6 and p.cost > free.cost
+    assert set(rep.as_dict()) == set(core.PmpAvoidReport._FIELDS)
+    p_ref, rep_ref = ffcore.pmp_plan_avoid(orb, th1, th2, a, b, sc.masses, settings, reference=pos)
+    assert rep_ref.mode == "reference" and rep_ref.iterations == 0
+    assert np.max(np.abs(p_ref.trajectory[:, :, [0, 4, 2]] - pos)) <= 10.0 * rep.residual
+    with pytest.raises(ValueError):
+        ffcore.pmp_plan_avoid(orb, th1, th2, a, b, sc.masses, settings, reference=pos[1:])
+    with pytest.raises(ffcore.BadModeError):
+        ffcore.pmp_plan_avoid(orb, th1, th2, a, b, sc.masses, ffcore.Avoidance(100.0, "sometimes"))
+
+
+def test_guidance_config_defaults_match_c():
+    c = ffi.new("FfGuidanceConfig *")
+    lib.ff_guidance_config_init(c)
+    d = ffcore.GuidanceConfig(0.0, 1.0, np.zeros(6), 1.0)
+    assert (d.steps, d.u_min, d.u_max) == (c.steps, c.u_min_n, c.u_max_n)
+    assert d.discretization == "exact" and c.discretization == lib.FF_PMP_EXACT
+    assert (d.replan_every, d.final_replan_every, d.final_window, d.min_replan_window) == (
+        c.replan_every_s, c.final_replan_every_s, c.final_window_s, c.min_replan_window_s)
+    assert d.avoidance is None and c.avoidance.mode == lib.FF_PMP_AVOID_OFF
+    assert core.GUIDANCE_MIN_STEPS == lib.FF_GUIDANCE_MIN_STEPS
+
+
+def test_guidance_object_schedule_commands_and_plan():
+    """ffcore.Guidance on the gto window (steps 400): the first step plans; the schedule is the
+    closedloop rule; between replans the command is the stored plan's clamped control, equal
+    bit for bit to ff_pmp_plan on the same inputs; zero from t2 on; a forced replan moves the
+    schedule; the object is ~3.1 MB, allocated once."""
+    from ffcore import closedloop
+    sc, orb, x0, xf = _gto_dt_problem()
+    t1, t2 = sc.window.t1, sc.window.t2
+    g = ffcore.Guidance(orb, ffcore.GuidanceConfig(t1, t2, xf, sc.masses, steps=400, u_min=sc.thrust.u_min,
+                                                   u_max=sc.thrust.u_max))
+    assert g.nbytes == ffi.sizeof("FfGuidance") > 3_000_000
+    assert not g.have_plan and g.plan is None and g.report is None and g.replans == 0
+    with pytest.raises(ffcore.NotInitialisedError):
+        g.command(t1)
+    assert g.theta1 == pytest.approx(sc.theta1, abs=1e-15) and g.theta2 == pytest.approx(sc.theta2, abs=1e-15)
+    assert g.dtheta_nominal == pytest.approx((g.theta2 - g.theta1) / 400, rel=1e-15)
+    cmd, replanned = g.step(t1, x0)
+    assert replanned and g.have_plan and g.replans == 1 and g.plan_t == t1 and g.plan_steps == 400
+    assert cmd.shape == (3, 3)
+    ref = core.pmp_plan(orb, g.theta1, g.theta2, core.lvlh_dt_to_dtheta(orb, g.theta1, x0),
+                        core.lvlh_dt_to_dtheta(orb, g.theta2, xf), sc.masses, sc.thrust.u_min,
+                        sc.thrust.u_max, steps=400)
+    stored = g.plan
+    np.testing.assert_array_equal(stored.controls_clamped, ref.controls_clamped)
+    assert stored.cost == ref.cost and g.plan_cost == ref.cost
+    for t in (t1, t1 + 123.4, t1 + 399.0):
+        np.testing.assert_array_equal(g.command(t), ref.command(orb.time_to_true(t)))
+    np.testing.assert_array_equal(cmd, ref.command(g.theta1))
+    expect = closedloop.replan_instants(t1, t2, 400.0, 70.0, 1800.0)
+    assert g.next_replan == expect[1]
+    assert [g.next_replan_after(t) for t in expect[:-1]] == list(expect[1:])
+    assert g.next_replan_after(expect[-1]) == t2
+    cmd2, replanned = g.step(t1 + 200.0, x0 * 2.0)  # not due: states not read
+    assert not replanned and g.replans == 1
+    np.testing.assert_array_equal(cmd2, g.command(t1 + 200.0))
+    rep = g.report
+    assert rep.mode == "off" and rep.closest == pytest.approx(51.0, abs=1.0)  # closest reported even when off
+    np.testing.assert_array_equal(g.command(t2), np.zeros((3, 3)))
+    g.replan(t1 + 1000.0, x0)  # forced, off schedule
+    assert g.replans == 2 and g.plan_t == t1 + 1000.0 and g.next_replan == expect[expect > t1 + 1000.0][0]
+    assert g.plan_steps == math.ceil(400 * (g.theta2 - orb.time_to_true(t1 + 1000.0)) / (g.theta2 - g.theta1))
+    assert g.last_replan_status == 0 and g.last_replan_error is None
+    with pytest.raises(ffcore.OutOfRangeError):
+        g.command(t1 + 999.0)  # before the stored plan
+    with pytest.raises(ffcore.OutOfRangeError):
+        g.replan(t2 - 5.0, x0)  # less than min_replan_window left
+    assert isinstance(g.last_replan_error, ffcore.OutOfRangeError) and g.failed_replans == 1
+    assert g.have_plan  # an argument error keeps the plan
+    with pytest.raises(ffcore.NotFiniteError):
+        g.replan(t1 + 1100.0, np.full((3, 6), np.nan))
+    with pytest.raises(ValueError):
+        g.step(t1 + 1100.0, x0[:2])
+    assert "Guidance(N=3" in repr(g)
+
+
+def test_guidance_with_avoidance_reports_the_plan():
+    sc, orb, x0, xf = _gto_dt_problem()
+    av = ffcore.Avoidance(100.0, 300.0 * ffcore.avoidance_unit_weight(orb))
+    g = ffcore.Guidance(orb, ffcore.GuidanceConfig(sc.window.t1, sc.window.t2, xf, sc.masses, avoidance=av))
+    g.step(sc.window.t1, x0)
+    rep = g.report
+    assert rep.mode == "fixed" and rep.converged and rep.closest >= 90.0 and rep.unprotected_closest < 60.0
+
+
+@pytest.mark.parametrize("change, cls", [
+    (dict(steps=core.GUIDANCE_MIN_STEPS - 1), core.StepsRangeError),
+    (dict(t2=0.0), core.AngleOrderError),
+    (dict(masses=0.0), core.MassRangeError),
+    (dict(u_min=2.0, u_max=1.0), core.ThrustLimitsError),
+    (dict(final_window=-1.0), core.ScheduleRangeError),
+    (dict(min_replan_window=2000.0), core.ScheduleRangeError),
+    (dict(discretization="rk4"), core.BadModeError),
+    (dict(t1=float("nan")), core.NotFiniteError),
+    (dict(targets_lvlh_dt=np.zeros((core.MAX_SPACECRAFT + 1, 6))), core.SpacecraftRangeError),
+    (dict(avoidance=ffcore.Avoidance(0.0, 1e-12)), core.RhoMinRangeError),
+    (dict(avoidance=ffcore.Avoidance(100.0, "auto", auto_fraction=1.5)), core.ContinuationRangeError),
+])
+def test_guidance_bad_configuration(change, cls):
+    orb = ffcore.Orbit(2.66241e7, 0.7304)
+    base = dict(t1=0.0, t2=1000.0, targets_lvlh_dt=np.zeros(6), masses=1.0, steps=100)
+    with pytest.raises(cls):
+        ffcore.Guidance(orb, ffcore.GuidanceConfig(**dict(base, **change)))
+    with pytest.raises(ValueError):
+        ffcore.Guidance(orb, ffcore.GuidanceConfig(**dict(base, targets_lvlh_dt=np.zeros(5))))
