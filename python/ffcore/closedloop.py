@@ -8,12 +8,20 @@ hold) while the truth (:class:`ffcore.truth.TruthSim`, brahe, every perturbation
 
 Who decides. Two guidance back ends run the same schedule and the same plans:
 
-* ``"c"`` (default when the extension has it): the on-board guidance object of
-  ``ff_guidance.h`` (``ff_guidance_step_lvlhd_dt``): the C code decides when to replan, what to
-  plan and which command to apply; Python only moves data between it and the truth.
-* ``"python"``: the same schedule written in Python around ``ff_pmp_plan`` (the C planner), kept
-  as the reference the C object is tested against, and as the fallback when the extension was
-  built without ``ff_guidance.h``.
+* ``"c"`` (the default): the on-board guidance object of ``ff_guidance.h`` through
+  :class:`ffcore.core.Guidance` (``ff_guidance_step_lvlhd_dt``): the C code decides when to
+  replan, what to plan and which command to apply; Python only moves data between it and the
+  truth. It is handed the navigation estimate at every control cycle (a navigation filter's
+  output) and reads it only when it replans. Its ~3.1 MB ``FfGuidance`` is allocated once per
+  :func:`run`.
+* ``"python"``: the same schedule written in Python around ``ff_pmp_plan`` /
+  ``ff_pmp_plan_avoid`` (the C planner), kept only as the test oracle of the C object
+  (tests/python/test_closedloop.py: same replan instants, bit-identical commands on gto with
+  avoidance off and on). It measures only at its own replan instants.
+
+With a navigation error the two back ends draw the noise at different cycles (every cycle vs
+replans only), so their nav-error runs differ statistically, not in the mechanism; without
+one the measurement is the truth and they agree bit for bit.
 
 Schedule (both back ends, the C header's rule): replan instants are t1 + k replan_every before
 t_f = t2 - final_window, then t_f + m final_replan_every before t2, minus those with less than
@@ -60,9 +68,8 @@ import numpy as np
 
 from . import core
 from . import scenario as _scn
-from ._ffcore_cffi import ffi, lib
 
-__all__ = ["ClosedLoopResult", "run", "replan_instants", "has_c_guidance", "has_c_avoidance",
+__all__ = ["ClosedLoopResult", "run", "replan_instants", "guidance_config", "has_c_guidance", "has_c_avoidance",
            "DEFAULT_DT", "MIN_REPLAN_WINDOW", "GUIDANCE_MIN_STEPS"]
 
 #: Default truth step [s] (see the module docstring for its effect).
@@ -70,12 +77,12 @@ DEFAULT_DT = 10.0
 #: No replan with less than this left before t2 [s] (ff_guidance.h default).
 MIN_REPLAN_WINDOW = 10.0
 #: Fewest steps of a replan (FF_GUIDANCE_MIN_STEPS).
-GUIDANCE_MIN_STEPS = 16
+GUIDANCE_MIN_STEPS = core.GUIDANCE_MIN_STEPS
 
 
 def has_c_guidance() -> bool:
     """True when the compiled extension has the on-board guidance object (ff_guidance.h)."""
-    return hasattr(lib, "ff_guidance_init")
+    return core.has_guidance()
 
 
 def has_c_avoidance() -> bool:
@@ -101,6 +108,7 @@ class _PythonGuidance:
     """The schedule of ff_guidance.h in Python around ff_pmp_plan (see the module docstring)."""
 
     name = "python"
+    needs_states_every_cycle = False  # measured only when its own schedule says a replan is due
 
     def __init__(self, orbit: core.Orbit, sc: _scn.Scenario, targets_paper_dt: np.ndarray,
                  avoidance: bool) -> None:
@@ -156,75 +164,50 @@ class _PythonGuidance:
         return self.plan.command(float(self.orbit.time_to_true(t)))
 
 
+def guidance_config(sc: _scn.Scenario, avoidance: bool) -> core.GuidanceConfig:
+    """The :class:`ffcore.core.GuidanceConfig` of scenario ``sc`` (targets in LVLH_D paper order,
+    d/dt; the scenario's avoidance block when ``avoidance``)."""
+    g = sc.guidance
+    av = None
+    if avoidance:
+        av = core.Avoidance(sc.avoidance.rho_min, sc.avoidance.weight)
+    return core.GuidanceConfig(
+        t1=sc.window.t1, t2=sc.window.t2,
+        targets_lvlh_dt=core.lvlh_xyz_to_paper_order(sc.final_states("lvlh")), masses=sc.masses,
+        steps=g.steps, discretization=g.discretization, u_min=sc.thrust.u_min, u_max=sc.thrust.u_max,
+        avoidance=av, replan_every=g.replan_every, final_replan_every=g.final_replan_every,
+        final_window=g.final_window, min_replan_window=MIN_REPLAN_WINDOW)
+
+
 class _CGuidance:
-    """The on-board guidance object of ff_guidance.h (the C code decides)."""
+    """The on-board guidance object of ff_guidance.h through :class:`ffcore.core.Guidance`: the C
+    code decides when to replan and what to command. It is given the navigation estimate at every
+    cycle (``needs_states_every_cycle``), as a navigation filter would, and reads it only when
+    it replans. The ~3.1 MB C object is allocated once per run, here."""
 
     name = "c"
+    needs_states_every_cycle = True
 
     def __init__(self, orbit: core.Orbit, sc: _scn.Scenario, targets_paper_dt: np.ndarray,
                  avoidance: bool) -> None:
-        g = sc.guidance
-        n_sc = sc.n_spacecraft
-        self.n_sc = n_sc
-        self.orbit = orbit
-        self.t2 = sc.window.t2
-        cfg = ffi.new("FfGuidanceConfig *")
-        core.check_status(lib.ff_guidance_config_init(cfg))
-        cfg.t1_s, cfg.t2_s = sc.window.t1, sc.window.t2
-        cfg.num_spacecraft = n_sc
-        cfg.steps = g.steps
-        cfg.discretization = lib.FF_PMP_EULER if g.discretization == "euler" else lib.FF_PMP_EXACT
-        flat = np.asarray(targets_paper_dt, dtype=float).reshape(-1)
-        for i, v in enumerate(flat):
-            cfg.target_lvlhd_dt[i] = float(v)
-        for i, m in enumerate(sc.masses):
-            cfg.mass_kg[i] = float(m)
-        cfg.u_min_n, cfg.u_max_n = sc.thrust.u_min, sc.thrust.u_max
-        cfg.replan_every_s = g.replan_every
-        cfg.final_replan_every_s = g.final_replan_every
-        cfg.final_window_s = g.final_window
-        cfg.min_replan_window_s = MIN_REPLAN_WINDOW
-        if avoidance:
-            av = sc.avoidance
-            cfg.avoidance.rho_min_m = av.rho_min
-            if av.weight == "auto":
-                cfg.avoidance.mode = lib.FF_PMP_AVOID_AUTO
-                w = ffi.new("double *")
-                core.check_status(lib.ff_pmp_avoidance_unit_weight(orbit._c, w))
-                cfg.avoidance.delta0 = float(w[0])
-            else:
-                cfg.avoidance.mode = lib.FF_PMP_AVOID_FIXED
-                cfg.avoidance.delta0 = float(av.weight)
-        self._g = ffi.new("FfGuidance *")  # ~3 MB, zero-initialised by CFFI
-        core.check_status(lib.ff_guidance_init(self._g, orbit._c, cfg), "guidance configuration")
-        self._states = ffi.new("double[]", lib.FF_MAX_SPACECRAFT * 6)
-        self._cmd = ffi.new("double[]", lib.FF_GUIDANCE_CMD_LEN)
-        self._replanned = ffi.new("int *")
+        self.guidance = core.Guidance(orbit, guidance_config(sc, avoidance))
         self.last_plan_info: dict = {}
 
     @property
     def replans(self) -> int:
-        return int(self._g.replans)
+        return self.guidance.replans
 
     @property
     def next_replan(self) -> float:
-        return float(self._g.next_replan_s)
+        return self.guidance.next_replan
 
-    def replan_due(self, t: float) -> bool:
-        return (not self._g.have_plan) or (t >= self._g.next_replan_s and t <= self.t2 - MIN_REPLAN_WINDOW)
-
-    def step(self, t: float, states_paper_dt: Optional[np.ndarray]) -> Tuple[np.ndarray, bool]:
-        if states_paper_dt is not None:
-            for i, v in enumerate(np.asarray(states_paper_dt, dtype=float).reshape(-1)):
-                self._states[i] = float(v)
-        core.check_status(lib.ff_guidance_step_lvlhd_dt(self._g, t, self._states, self._cmd,
-                                                        self._replanned), "guidance step at t=%r s" % t)
-        replanned = bool(self._replanned[0])
+    def step(self, t: float, states_paper_dt: np.ndarray) -> Tuple[np.ndarray, bool]:
+        cmd, replanned = self.guidance.step(t, states_paper_dt)
         if replanned:
-            rep = self._g.report
-            self.last_plan_info = {"steps": int(self._g.plan.steps), "cost": float(self._g.plan.cost_energy),
-                                   "closest": float(rep.closest_m), "converged": bool(rep.converged)}
-        return np.array(ffi.unpack(self._cmd, 3 * self.n_sc)).reshape(self.n_sc, 3), replanned
+            rep = self.guidance.report
+            self.last_plan_info = {"steps": self.guidance.plan_steps, "cost": self.guidance.plan_cost,
+                                   "closest": rep.closest, "converged": rep.converged}
+        return cmd, replanned
 
 
 # ---------------------------------------------------------------------------------- results
@@ -279,6 +262,14 @@ class ClosedLoopResult:
     micrometeoroid_hits: int
     plan_info: List[dict] = field(default_factory=list)
 
+    @property
+    def unconverged_avoidance_replans(self) -> int:
+        """Replans whose avoidance iteration did not converge (0 with avoidance off): their
+        plans still meet the targets but may not keep rho_min (ff_pmp_plan_avoid's report)."""
+        if not self.avoidance:
+            return 0
+        return sum(1 for p in self.plan_info if p.get("converged") is False)
+
     def summary(self) -> dict:
         """The JSON object of ``ffcore gc --json`` (issue 3), plus run information."""
         return {
@@ -292,6 +283,7 @@ class ClosedLoopResult:
             "min_distance_time": float(self.min_distance_time),
             "replans": int(self.replans),
             "avoidance": bool(self.avoidance),
+            "unconverged_avoidance_replans": int(self.unconverged_avoidance_replans),
             "guidance": self.guidance,
             "dt": float(self.dt),
             "runtime_s": float(self.runtime_s),
@@ -435,11 +427,14 @@ def run(sc: _scn.Scenario, dt: float = DEFAULT_DT, avoidance: Optional[bool] = N
     eps = 1e-6
     u_max_acc = sc.thrust.u_max / sc.masses
     clamped_time = np.zeros(n_sc)
+    noisy = opts.position_sigma > 0.0 or opts.velocity_sigma > 0.0
     try:
         while t < t2 - eps:
             meas = None
-            if g.replan_due(t):
-                meas = core.lvlh_xyz_to_paper_order(sim.measured_relative_states("lvlh"))
+            if g.needs_states_every_cycle or g.replan_due(t):
+                # no navigation error: the measurement is the truth at t, already sampled
+                meas = core.lvlh_xyz_to_paper_order(sim.measured_relative_states("lvlh") if noisy
+                                                    else states[-1])
             cmd, replanned = g.step(t, meas)
             if replanned:
                 replan_times.append(t)

@@ -1,8 +1,10 @@
 """Closed loop on the built-in gto scenario (issue 3 acceptance): the C planner/guidance against
 the brahe truth with every perturbation on (EGM2008 8x8, Sun/Moon, SRP, drag, micrometeoroids).
 
-The full 4 h gto closed loop takes about 1.6 s here (truth at 10 s steps: docs/truth.md), so the
-acceptance case runs by default; nothing needs a cheaper variant.
+The full 4 h gto closed loop takes about 1.6 s here (2.5 s with avoidance; truth at 10 s steps:
+docs/truth.md), so the acceptance cases run by default; nothing needs a cheaper variant. The
+closed loop runs the C guidance object (ff_guidance.h) by default; the Python schedule is the
+oracle it is compared with.
 """
 
 import math
@@ -110,19 +112,40 @@ def test_gto_coarse_truth_step_still_converges(gto):
     assert np.all(r.final_velocity_error < PAPER_VEL_MPS)
 
 
+@pytest.fixture(scope="module")
+def gto_avoid_run(gto):
+    return closedloop.run(gto)  # the scenario's avoidance block: rho_min 100 m, delta0 1e-9
+
+
+def _assert_same_decisions(r, ref):
+    """Same replan instants and commands; measured: bit-identical (the C object and the Python
+    oracle call the same C planner with the same inputs: theta(t) by ff_time_to_true, states by
+    ff_lvlh_state_dt_to_dth, n = ceil(steps (theta2 - theta)/(theta2 - theta1)), the same floor
+    look-up of the plan step)."""
+    assert r.guidance == "python" and ref.guidance == "c"
+    assert r.replans == ref.replans == 58
+    assert np.allclose(r.replan_times, ref.replan_times, rtol=0.0, atol=1e-9)
+    assert r.commands.shape == ref.commands.shape
+    scale = np.max(np.abs(ref.commands))
+    assert np.max(np.abs(r.commands - ref.commands)) <= 1e-12 * scale
+    assert np.allclose(r.final_position_error, ref.final_position_error, rtol=1e-6, atol=1e-9)
+    assert r.min_distance == pytest.approx(ref.min_distance, rel=1e-9)
+
+
 def test_python_and_c_guidance_agree(gto, gto_run):
-    """When the extension has the on-board guidance object, it must decide exactly what the
-    Python schedule around ff_pmp_plan decides: same replans, same commands (the same C
-    planner on the same inputs: 1e-12 relative), same final errors."""
-    if not closedloop.has_c_guidance():
-        pytest.skip("the extension has no ff_guidance.h yet")
-    other = "python" if gto_run.guidance == "c" else "c"
-    r = closedloop.run(gto, avoidance=False, guidance=other)
-    assert r.replans == gto_run.replans
-    assert np.allclose(r.replan_times, gto_run.replan_times, rtol=0.0, atol=1e-9)
-    scale = np.max(np.abs(gto_run.commands))
-    assert np.max(np.abs(r.commands - gto_run.commands)) <= 1e-12 * scale
-    assert np.allclose(r.final_position_error, gto_run.final_position_error, rtol=1e-6, atol=1e-9)
+    """The on-board guidance object (the default back end) decides exactly what the Python
+    schedule around ff_pmp_plan decides (the oracle): avoidance off."""
+    assert gto_run.guidance == "c"
+    _assert_same_decisions(closedloop.run(gto, avoidance=False, guidance="python"), gto_run)
+
+
+def test_python_and_c_guidance_agree_with_avoidance(gto, gto_avoid_run):
+    """Same with the scenario's collision avoidance (ff_pmp_plan_avoid inside the C object vs
+    PmpAvoider in the oracle), including the avoidance reports of every replan."""
+    r = closedloop.run(gto, guidance="python")
+    _assert_same_decisions(r, gto_avoid_run)
+    assert [p["converged"] for p in r.plan_info] == [p["converged"] for p in gto_avoid_run.plan_info]
+    assert [p["closest"] for p in r.plan_info] == [p["closest"] for p in gto_avoid_run.plan_info]
 
 
 def test_bad_arguments(gto):
@@ -130,9 +153,9 @@ def test_bad_arguments(gto):
         closedloop.run(gto, dt=0.0)
     with pytest.raises(ValueError):
         closedloop.run(gto, guidance="fortran")
-    if not closedloop.has_c_avoidance():
-        with pytest.raises(NotImplementedError):
-            closedloop.run(gto, avoidance=True)
+    from dataclasses import replace
+    with pytest.raises(ValueError):
+        closedloop.run(replace(gto, avoidance=None), avoidance=True)
     with pytest.raises(core.StepsRangeError):
         from dataclasses import replace
         closedloop.run(replace(gto, guidance=replace(gto.guidance, steps=core.MAX_STEPS + 1)))
@@ -145,18 +168,24 @@ def test_replan_instants_rule():
     assert np.allclose(got, [0.0, 300.0, 600.0, 800.0, 870.0, 940.0])
 
 
-def test_gto_with_avoidance(gto):
+def test_gto_with_avoidance(gto, gto_avoid_run):
     """Issue 3 acceptance: with avoidance the closest approach stays >= 0.85 rho_min (the
     unprotected loop goes to 51 m, test above) and the targets are still met (paper's 0.1 m,
-    0.05 mm/s). Runs only when the C core has ff_pmp_plan_avoid."""
-    if not closedloop.has_c_avoidance():
-        pytest.skip("collision avoidance is not in the C core yet")
-    r = closedloop.run(gto)  # the scenario's avoidance block: rho_min 100 m, delta0 1e-9
+    0.05 mm/s). Measured: 149.2 m; final errors 1.5-4.5e-5 m, 0.7-2.2e-6 m/s.
+
+    Known weakness, reported: with the scenario's delta0 = 1e-9 1/s^4 (about 2.3e4 Gamma^-8)
+    the damped iteration does not converge on the long early horizons: the first 18 replans
+    return plans that keep the 51 m conjunction, and the later, shorter replans (t >= 21617 s)
+    converge and open it to ~149 m. The closed loop meets the bound, through those later
+    replans; the count is reported as unconverged_avoidance_replans."""
+    r = gto_avoid_run
     print("\ngto closed loop with avoidance: pos err %s m, vel err %s m/s, dv %s m/s, closest %.2f m "
-          "%s at %.0f s, replans %d, %.2f s" % (r.final_position_error, r.final_velocity_error, r.delta_v,
-                                               r.min_distance, r.min_distance_pair, r.min_distance_time,
-                                               r.replans, r.runtime_s))
-    assert r.avoidance
+          "%s at %.0f s, replans %d (%d unconverged), %.2f s"
+          % (r.final_position_error, r.final_velocity_error, r.delta_v, r.min_distance, r.min_distance_pair,
+             r.min_distance_time, r.replans, r.unconverged_avoidance_replans, r.runtime_s))
+    assert r.avoidance and r.guidance == "c"
     assert r.min_distance >= 0.85 * gto.avoidance.rho_min
     assert np.all(r.final_position_error < PAPER_POS_M)
     assert np.all(r.final_velocity_error < PAPER_VEL_MPS)
+    assert r.summary()["unconverged_avoidance_replans"] == r.unconverged_avoidance_replans < r.replans
+    assert all(p["converged"] for p in r.plan_info[-20:])  # the final approach is planned converged
