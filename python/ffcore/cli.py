@@ -517,7 +517,6 @@ def _run_cho2008(plots_dir: Optional[str]) -> CaseResult:
 DUMITRIU2005 = {"theta1_deg": 165.5566, "theta2_deg": 194.4434,
                 "final_position_error_m": 0.1, "final_velocity_error_mps": 0.05e-3,
                 "min_distance_fraction": 0.85}
-AVOIDANCE_PENDING = "avoidance not in C yet"
 
 
 def write_gc_plots(plots_dir: str, sc, result, prefix: str = "gc") -> List[str]:
@@ -565,16 +564,16 @@ def _run_gto(plots_dir: Optional[str]) -> CaseResult:
     for label, t, key in (("theta1 [deg]", sc.window.t1, "theta1_deg"), ("theta2 [deg]", sc.window.t2, "theta2_deg")):
         res.checks.append(Check(label, "paper sec. 4", paper[key], math.degrees(orbit.time_to_true(t)),
                                 1e-3, kind="abs", note="errata: half period"))
-    avoid_in_c = closedloop.has_c_avoidance()
-    runs = {}
-    runs["off"] = closedloop.run(sc, avoidance=False)
-    if avoid_in_c:
-        runs["on"] = closedloop.run(sc, avoidance=True)
-    main = runs["on"] if avoid_in_c else runs["off"]
+    if not (closedloop.has_c_avoidance() and closedloop.has_c_guidance()):
+        raise NotImplementedError("the C core lacks ff_pmp_plan_avoid or ff_guidance.h: the gto case "
+                                  "needs both (rebuild the extension)")
+    # both runs: the on-board guidance object decides (closedloop's default back end)
+    runs = {"off": closedloop.run(sc, avoidance=False), "on": closedloop.run(sc, avoidance=True)}
+    main = runs["on"]
     for i, name in enumerate(main.names):
         res.checks.append(Check("%s final position error [m]" % name, "paper sec. 4: 0.1 m",
                                 paper["final_position_error_m"], float(main.final_position_error[i]), 0.0,
-                                kind="max", note="avoidance %s" % ("on" if main.avoidance else "off")))
+                                kind="max", note="avoidance on, guidance %s" % main.guidance))
         res.checks.append(Check("%s final velocity error [m/s]" % name, "paper sec. 4: 0.05 mm/s",
                                 paper["final_velocity_error_mps"], float(main.final_velocity_error[i]), 0.0,
                                 kind="max", note="delta-v %.4f m/s" % main.delta_v[i]))
@@ -583,15 +582,13 @@ def _run_gto(plots_dir: Optional[str]) -> CaseResult:
     res.checks.append(Check("closest approach, no avoidance [m]", "scenario: violates rho_min", rho_min,
                             off.min_distance, 0.0, kind="max",
                             note="%s-%s at t = %.0f s" % (off.min_distance_pair + (off.min_distance_time,))))
-    if avoid_in_c:
-        on = runs["on"]
-        res.checks.append(Check("closest approach, avoidance [m]", "issue 3: >= 0.85 rho_min",
-                                paper["min_distance_fraction"] * rho_min, on.min_distance, 0.0, kind="min",
-                                note="%s-%s at t = %.0f s" % (on.min_distance_pair + (on.min_distance_time,))))
-    else:
-        res.checks.append(Check("closest approach, avoidance [m]", "issue 3: >= 0.85 rho_min",
-                                paper["min_distance_fraction"] * rho_min, math.nan, 0.0, kind="min",
-                                pending=AVOIDANCE_PENDING))
+    on = runs["on"]
+    res.checks.append(Check("closest approach, avoidance [m]", "issue 3: >= 0.85 rho_min",
+                            paper["min_distance_fraction"] * rho_min, on.min_distance, 0.0, kind="min",
+                            note="%s-%s at t = %.0f s; %d of %d replans converged"
+                            % (on.min_distance_pair + (on.min_distance_time,
+                                                       on.replans - on.unconverged_avoidance_replans,
+                                                       on.replans))))
     if plots_dir is not None:
         for key, r in runs.items():
             res.plots.extend(write_gc_plots(plots_dir, sc, r, prefix="gto_avoid_%s" % key))
@@ -701,8 +698,10 @@ def _format_gc(sc, result) -> str:
             result.clamped_fraction[i]))
     lines.append("closest approach %.3f m (%s-%s) at t = %.1f s" % (
         (result.min_distance,) + tuple(result.min_distance_pair) + (result.min_distance_time,)))
-    lines.append("replans %d, micrometeoroid hits %d, runtime %.2f s" % (
-        result.replans, result.micrometeoroid_hits, result.runtime_s))
+    lines.append("replans %d%s, micrometeoroid hits %d, runtime %.2f s" % (
+        result.replans,
+        (" (avoidance converged in %d)" % (result.replans - result.unconverged_avoidance_replans))
+        if result.avoidance else "", result.micrometeoroid_hits, result.runtime_s))
     return "\n".join(lines)
 
 

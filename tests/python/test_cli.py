@@ -229,7 +229,8 @@ def test_validate_plots_not_a_directory(tmp_path):
 def test_validate_gto_case(capsys):
     """The gto case reports theta1/theta2 vs the paper (1e-3 deg, errata), the final errors vs
     the paper's 0.1 m / 0.05 mm/s, the unprotected violation of rho_min, and the avoidance
-    check: evaluated when the C core has avoidance, otherwise PENDING -- never a silent pass."""
+    check (>= 0.85 rho_min), all evaluated: nothing is PENDING now that the C core has
+    avoidance and the guidance object."""
     from ffcore import cli
     (case,) = [c for c in cli.CASES if c.name == "gto"]
     res = case.run(None)
@@ -242,24 +243,20 @@ def test_validate_gto_case(capsys):
         assert checks["%s final velocity error [m/s]" % name].passed
     assert checks["closest approach, no avoidance [m]"].passed
     avoid = checks["closest approach, avoidance [m]"]
-    if closedloop.has_c_avoidance():
-        assert avoid.pending is None
-    else:
-        assert avoid.pending == "avoidance not in C yet"
-        assert not avoid.passed and avoid.as_dict()["passed"] is False
-        table = cli._format_table([res])
-        assert "PENDING: avoidance not in C yet" in table and "1 PENDING" in table
+    assert avoid.pending is None and avoid.passed  # evaluated: the C core has avoidance
+    assert not res.pending and res.passed
+    assert "guidance c" in checks["SC1 final position error [m]"].note
+    assert "replans converged" in avoid.note
 
 
-def test_validate_json_lists_pending():
+def test_validate_json_has_nothing_pending():
     res = run("validate", "--json")
     assert res.returncode == 0, res.stdout + res.stderr
     data = json.loads(res.stdout)
+    assert data["passed"] is True and data["pending"] == []
     (gto,) = [c for c in data["cases"] if c["name"] == "gto"]
-    if not closedloop.has_c_avoidance():
-        assert data["pending"] == [{"case": "gto", "quantity": "closest approach, avoidance [m]",
-                                    "reason": "avoidance not in C yet"}]
-        assert gto["pending"] == 1
+    assert gto["passed"] and gto["pending"] == 0
+    assert all(c["passed"] and c["pending"] is None for c in gto["checks"])
 
 
 # ---------------------------------------------------------------------------
