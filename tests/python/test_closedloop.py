@@ -174,9 +174,9 @@ def test_gto_with_avoidance(gto, gto_avoid_run):
     0.05 mm/s). Measured: 149.2 m; final errors 1.5-4.5e-5 m, 0.7-2.2e-6 m/s.
 
     Known weakness, reported: with the scenario's delta0 = 1e-9 1/s^4 (about 2.3e4 Gamma^-8)
-    the damped iteration does not converge on the long early horizons: the first 18 replans
-    return plans that keep the 51 m conjunction, and the later, shorter replans (t >= 21617 s)
-    converge and open it to ~149 m. The closed loop meets the bound, through those later
+    the damped iteration does not converge on the long early horizons: the first 19 replans
+    report converged = 0 (18 return plans that keep the 51 m conjunction, the 19th, at 21617 s,
+    over-opens it to 250 m); the later, shorter replans (t >= 22017 s) converge at ~149 m. The closed loop meets the bound, through those later
     replans; the count is reported as unconverged_avoidance_replans."""
     r = gto_avoid_run
     print("\ngto closed loop with avoidance: pos err %s m, vel err %s m/s, dv %s m/s, closest %.2f m "
