@@ -222,29 +222,31 @@ static FfStatus ff_kepler_principal(ff_real ecc, ff_real mean_p, ff_real *ecc_p,
         /* starter inside the bracket */
     }
 
-    for (it = 0; it < FF_KEPLER_MAX_ITER; ++it) {
+    /* one exit from the loop (MISRA C:2012 15.4): status leaves FF_ERR_NO_CONVERGENCE
+     * when f is exactly 0 or the step is below tolerance */
+    for (it = 0; (it < FF_KEPLER_MAX_ITER) && (status != FF_OK); ++it) {
         f = (e_cur - (ecc * FF_SIN(e_cur))) - mean_p;
         fp = FF_R(1.0) - (ecc * FF_COS(e_cur));
         taken = it + 1;
         if (f == FF_R(0.0)) {
-            status = FF_OK;
-            break;
-        } else if (f < FF_R(0.0)) {
-            lo = e_cur;
+            status = FF_OK; /* e_cur is the root */
         } else {
-            hi = e_cur;
-        }
-        e_new = e_cur - (f / fp);
-        if ((e_new < lo) || (e_new > hi)) {
-            e_new = FF_R(0.5) * (lo + hi);
-        } else {
-            /* Newton step accepted */
-        }
-        if (FF_FABS(e_new - e_cur) <= FF_KEPLER_TOL_BUILD_RAD) {
-            e_cur = e_new;
-            status = FF_OK;
-            break;
-        } else {
+            if (f < FF_R(0.0)) {
+                lo = e_cur;
+            } else {
+                hi = e_cur;
+            }
+            e_new = e_cur - (f / fp);
+            if ((e_new < lo) || (e_new > hi)) {
+                e_new = FF_R(0.5) * (lo + hi);
+            } else {
+                /* Newton step accepted */
+            }
+            if (FF_FABS(e_new - e_cur) <= FF_KEPLER_TOL_BUILD_RAD) {
+                status = FF_OK;
+            } else {
+                /* not converged yet */
+            }
             e_cur = e_new;
         }
     }
