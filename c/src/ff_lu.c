@@ -382,7 +382,7 @@ FfStatus ff_lu_solve(int n, const ff_real *a, const ff_real *b, ff_real *x,
     }
 
     if (status == FF_OK) {
-        for (i = 0; (i < FF_MAX_SOLVE_DIM * FF_MAX_SOLVE_DIM) && (i < n * n); i++) {
+        for (i = 0; (i < (FF_MAX_SOLVE_DIM * FF_MAX_SOLVE_DIM)) && (i < (n * n)); i++) {
             lu[i] = a[i];
         }
         status = ff_lu_factor(n, amax, lu, perm);

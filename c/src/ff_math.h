@@ -44,7 +44,7 @@
  */
 static inline int ff_is_finite(ff_real x)
 {
-    return ((x == x) && (x - x == FF_R(0.0))) ? 1 : 0;
+    return ((x == x) && ((x - x) == FF_R(0.0))) ? 1 : 0;
 }
 
 #endif /* FFCORE_FF_MATH_H */

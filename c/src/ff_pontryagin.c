@@ -1360,13 +1360,13 @@ static FfStatus ff_pmp_avoid_iterate(FfPmpStepper *st, const FfOrbit *orbit, con
             report->converged = (av->residual <= tol) ? 1 : 0;
             if ((avoid->adapt_relaxation != 0) && (res_prev >= FF_R(0.0)) &&
                 (av->residual >= res_prev)) {
-                av->omega = (FF_R(0.5) * av->omega > omega_min) ? (FF_R(0.5) * av->omega)
+                av->omega = ((FF_R(0.5) * av->omega) > omega_min) ? (FF_R(0.5) * av->omega)
                                                                 : omega_min;
             } else if ((avoid->adapt_relaxation != 0) && (res_prev >= FF_R(0.0)) &&
                        (av->residual < (FF_R(0.5) * res_prev))) {
                 /* fast decrease: grow back towards the caller's omega (keeps omega near the
                  * largest stable relaxation, which the slowest error modes need) */
-                av->omega = (FF_R(1.25) * av->omega < avoid->relaxation) ? (FF_R(1.25) * av->omega)
+                av->omega = ((FF_R(1.25) * av->omega) < avoid->relaxation) ? (FF_R(1.25) * av->omega)
                                                                         : avoid->relaxation;
             } else {
                 /* omega kept */
