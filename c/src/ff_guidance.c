@@ -397,7 +397,7 @@ FfStatus ff_guidance_command_lvlhd(const FfGuidance *guidance, ff_real t_s,
             int k;
             if (kr < FF_R(0.0)) {
                 k = 0;
-            } else if (kr > (ff_real)(n - 1)) {
+            } else if (kr > ((ff_real)n - FF_R(1.0))) {
                 k = n - 1;
             } else {
                 k = (int)kr;

@@ -228,7 +228,7 @@ static ff_real ff_lu_inverse_norm1_estimate(int n, const ff_real *lu, const int 
         /* alternating-sign vector v_i = (-1)^i (1 + i/(n-1)), ||v||_1 = 3n/2 */
         alt = FF_R(1.0);
         for (i = 0; (i < FF_MAX_SOLVE_DIM) && (i < n); i++) {
-            xv[i] = alt * (FF_R(1.0) + ((ff_real)i / (ff_real)(n - 1)));
+            xv[i] = alt * (FF_R(1.0) + ((ff_real)i / ((ff_real)n - FF_R(1.0))));
             alt = -alt;
         }
         ff_lu_apply_inverse(n, lu, perm, xv, yv);
