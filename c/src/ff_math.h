@@ -17,7 +17,6 @@
 #define FF_COS(x) cosf(x)
 #define FF_ATAN2(y, x) atan2f((y), (x))
 #define FF_FLOOR(x) floorf(x)
-#define FF_POW(x, y) powf((x), (y))
 #define FF_EPS (1.1920929e-7F)
 #else
 #define FF_SQRT(x) sqrt(x)
@@ -26,7 +25,6 @@
 #define FF_COS(x) cos(x)
 #define FF_ATAN2(y, x) atan2((y), (x))
 #define FF_FLOOR(x) floor(x)
-#define FF_POW(x, y) pow((x), (y))
 #define FF_EPS (2.220446049250313e-16)
 #endif
 
