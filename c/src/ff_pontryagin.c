@@ -319,7 +319,7 @@ static FfStatus ff_pmp_solve(int dim, const ff_real *q, const ff_real *rhs, ff_r
 {
     FfStatus status = FF_OK;
     ff_real rs[FF_LVLH_XZ_DIM];
-    ff_real cs[FF_LVLH_XZ_DIM];
+    ff_real cs[FF_LVLH_XZ_DIM] = {FF_R(0.0), FF_R(0.0), FF_R(0.0), FF_R(0.0)};
     int i;
     int j;
 
