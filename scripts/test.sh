@@ -21,6 +21,10 @@ done
 echo "== Cross targets: aarch64 and big-endian powerpc under qemu-user, Cortex-M4F/M7 firmware =="
 bash scripts/cross_test.sh aarch64-linux-gnu powerpc-linux-gnu cortex-m4f cortex-m7
 
+echo "== Flight evidence: footprint, stack budget, dependencies on 7 targets, MISRA/cppcheck/clang-tidy, float =="
+mkdir -p build && bash scripts/flight_report.sh > build/flight-report.log
+echo "flight report written: build/flight-report/report.md"
+
 echo "== Python tests =="
 set +e
 .venv/bin/python -m pytest tests/python -q "$@"
