@@ -609,7 +609,9 @@ def wilson(k: int, n: int, conf: float = 0.95) -> Tuple[float, float]:
     den = 1.0 + z * z / n
     c = (p + z * z / (2 * n)) / den
     h = z * math.sqrt(p * (1 - p) / n + z * z / (4 * n * n)) / den
-    return (max(0.0, c - h), min(1.0, c + h))
+    lo = 0.0 if k == 0 else max(0.0, c - h)  # exact ends (round-off would leave 1e-17)
+    hi = 1.0 if k == n else min(1.0, c + h)
+    return (lo, hi)
 
 
 def clopper_pearson(k: int, n: int, conf: float = 0.95) -> Tuple[float, float]:
@@ -865,7 +867,7 @@ def _connect(workers: Optional[int], scheduler: Optional[str], timeout: float):
                                 % (scheduler, " ".join(str(exc).split()) or type(exc).__name__)) from None
         return client, None
     n = workers or 1
-    cluster = LocalCluster(n_workers=n, threads_per_worker=1, processes=True, dashboard_address=None,
+    cluster = LocalCluster(n_workers=n, threads_per_worker=1, processes=True, dashboard_address=":0",
                            silence_logs=logging.ERROR)
     return Client(cluster), cluster
 
@@ -1061,6 +1063,8 @@ def add_campaign_parser(subparsers) -> argparse.ArgumentParser:
                    help="local cluster of W worker processes (default: the number of CPUs)")
     g.add_argument("--scheduler", default=None, metavar="ADDRESS",
                    help="address of a running dask scheduler, e.g. tcp://host:8786")
+    p.add_argument("--scheduler-timeout", type=_pos_real, default=10.0, metavar="S",
+                   help="give up connecting to --scheduler after S seconds (default 10)")
     p.add_argument("--out", default="campaign-out", metavar="DIR", help="output folder (default campaign-out)")
     p.add_argument("--resume", action="store_true", help="skip the runs already in DIR")
     p.add_argument("--csv", action="store_true", help="write runs.csv instead of runs.parquet")
@@ -1122,7 +1126,8 @@ def run_campaign_cli(args) -> int:
         workers = args.workers if args.workers or args.scheduler else (os.cpu_count() or 1)
         summary = run_campaign(spec, args.runs, args.out, workers=workers, scheduler=args.scheduler,
                                resume=args.resume, csv=args.csv, progress=not args.no_progress,
-                               figures=not args.no_figures, replay_cmd=_replay_cmd(args))
+                               figures=not args.no_figures, replay_cmd=_replay_cmd(args),
+                               connect_timeout=args.scheduler_timeout)
     except CampaignError as err:
         sys.stderr.write("ffcore campaign: error: %s\n" % " ".join(str(err).split()))
         return 2
