@@ -525,7 +525,9 @@ def periodic_velocity(sma, ecc, mu, theta, pos_rsw) -> np.ndarray:
 GTO_SEED = 36
 GTO_MASS_KG = 150.0
 GTO_RHO_MIN_M = 100.0
-GTO_DELTA0 = 1e-9  # [1/s^4]
+#: delta0 [1/s^4], about 498 Gamma^-8 of this orbit: every replan's damped avoidance iteration
+#: converges in the closed loop (docs/scenario.md, "delta0"; 1e-9 left the first 19 unconverged)
+GTO_DELTA0 = 2.155e-11
 GTO_STEPS = 2000
 #: SC2 of Table 1 (Dumitriu et al. 2005), LVLH, [x, y, z, vx, vy, vz] (velocities d/dt, m/s)
 GTO_SC2_INITIAL = (2996.28, 296.12, -866.78, -0.041224, -0.040155, -0.040108)
@@ -551,7 +553,7 @@ def gto(seed: int = GTO_SEED) -> Scenario:
     docs/scenario.md): 3 spacecraft of 150 kg, SC2 from Table 1, SC1/SC3 drawn with ``seed``,
     final isosceles triangle (apex SC1 at the LVLH origin, SC2 at Table 1's final position,
     SC3 at 250 m from SC1 turned 120 deg from SC2 in the orbital plane), drift-free final
-    velocities, rho_min 100 m, delta0 1e-9 1/s^4, n = 2000 exact steps."""
+    velocities, rho_min 100 m, delta0 2.155e-11 1/s^4, n = 2000 exact steps."""
     mu = 3.986e14  # the paper's value (section 2.2); reproduces theta1/theta2 (README)
     orbit = Orbit(26624.1e3, 0.7304, 7.0, 0.0, -90.0)
     window = Window(14416.94, 28816.94)

@@ -112,6 +112,28 @@ def test_gto_violates_rho_min_without_avoidance(gto):
     assert peak * gto.masses.max() < 0.25 * gto.thrust.u_max
 
 
+def test_gto_weight_converges_every_replan():
+    """delta0 = GTO_DELTA0 (2.155e-11 1/s^4, ~498 Gamma^-8; docs/scenario.md): in the closed
+    loop (C guidance, every perturbation, no navigation error) every one of the 58 replans'
+    damped avoidance iterations converges (the most any takes is 62 of the 64 allowed) and the
+    closest approach is >= 0.85 rho_min (measured 95.5 m, SC1-SC2); without avoidance the same
+    loop still goes to 51 m. Needs the compiled core with ff_pmp_plan_avoid."""
+    closedloop = pytest.importorskip("ffcore.closedloop")
+    if not closedloop.has_c_avoidance():
+        pytest.skip("C core without ff_pmp_plan_avoid")
+    from ffcore import scenario as scn
+    sc = scn.gto()
+    assert sc.avoidance.weight == scn.GTO_DELTA0 == 2.155e-11
+    r = closedloop.run(sc)
+    assert r.avoidance and r.replans == 58
+    assert r.unconverged_avoidance_replans == 0
+    assert all(p["converged"] is True for p in r.plan_info)
+    assert r.min_distance >= 0.85 * sc.avoidance.rho_min
+    assert r.min_distance == pytest.approx(95.5, abs=0.5) and r.min_distance_pair == ("SC1", "SC2")
+    off = closedloop.run(sc, avoidance=False)
+    assert off.min_distance < sc.avoidance.rho_min
+
+
 def test_json_round_trip(gto, tmp_path):
     again = S.loads(gto.to_json())
     assert again == gto
