@@ -872,6 +872,13 @@ def _connect(workers: Optional[int], scheduler: Optional[str], timeout: float):
     return Client(cluster), cluster
 
 
+def _rss_mb() -> float:
+    """Resident memory of this (worker) process [MB]."""
+    import psutil
+
+    return psutil.Process().memory_info().rss / 1e6
+
+
 def _check_output(out: Path, spec: CampaignSpec, resume: bool, csv: bool) -> List[dict]:
     """Rows already in ``out`` (for --resume); CampaignError on a clash. Writes nothing."""
     if out.exists() and not out.is_dir():
@@ -969,6 +976,10 @@ def run_campaign(spec: CampaignSpec, runs: int, out_dir, workers: Optional[int] 
         bar.close()
         wall = _time.perf_counter() - t0
         n_workers = len(client.scheduler_info().get("workers", {}))
+        try:
+            rss = client.run(_rss_mb)
+        except Exception:  # noqa: BLE001 -- a figure, not a result
+            rss = {}
     except BaseException:
         if created and not new_rows:  # nothing to keep: leave no half-made folder behind
             import shutil
@@ -998,7 +1009,8 @@ def run_campaign(spec: CampaignSpec, runs: int, out_dir, workers: Optional[int] 
             "run_wall_s_mean": float(np.mean([t["wall_s"] for t in timings])) if timings else None,
             "truth_s": float(sum(t["truth_s"] for t in timings)),
             "guidance_s": float(sum(t["guidance_s"] for t in timings)),
-            "run_wall_s_total": float(sum(t["wall_s"] for t in timings))}
+            "run_wall_s_total": float(sum(t["wall_s"] for t in timings)),
+            "worker_rss_mb": sorted(float(v) for v in rss.values())}
     summary["timing"] = tsum
     summary["lost"] = [{"run": k, "error": e} for k, e in lost]
     paths = {"table": str(table)}
