@@ -94,7 +94,11 @@ typedef struct {
     ff_real dtheta_nominal_rad;         /**< (theta2 - theta1) / steps: step size kept by replans [rad] */
     int have_plan;                      /**< 1 once a replan succeeded */
     int replans;                        /**< successful replans */
-    int failed_replans;                 /**< replans that returned an error (previous plan kept) */
+    int failed_replans;                 /**< replans that returned an error: an argument error
+                                             (NaN, t out of range) keeps the stored plan; a planner
+                                             error discards it (have_plan = 0, zero commands
+                                             until a replan succeeds); see
+                                             ff_guidance_replan_lvlhd_dt */
     FfStatus last_replan_status;        /**< status of the last replan attempt (::FF_OK before any) */
     ff_real plan_t_s;                   /**< time of the stored plan's start [s] */
     ff_real plan_theta_rad;             /**< theta at the stored plan's start [rad] */
