@@ -196,6 +196,7 @@ static void orbit_rows(void)
     OI("a = 0", FF_ERR_SMA_RANGE, 0.0, 0.1, 3.986e14);
     OI("a < 0", FF_ERR_SMA_RANGE, -7e6, 0.1, 3.986e14);
     OI("a = 1e300 (n underflows)", FF_ERR_SMA_RANGE, 1e300, 0.1, 3.986e14);
+    OI("a = 1e-300 (n overflows)", FF_ERR_SMA_RANGE, 1e-300, 0.1, 3.986e14);
     OI("e < 0", FF_ERR_ECC_RANGE, 7e6, -1e-3, 3.986e14);
     OI("e = 1", FF_ERR_ECC_RANGE, 7e6, 1.0, 3.986e14);
     OI("e > 1", FF_ERR_ECC_RANGE, 7e6, 1.5, 3.986e14);
@@ -207,6 +208,18 @@ static void orbit_rows(void)
         (o = orb, o.ecc = 1.5, ff_orbit_check(&o)), 1);
     ROW("ff_orbit_check", "marker set, eta NaN (corrupted)", FF_ERR_NOT_INITIALISED, "-",
         (o = orb, o.eta = (double)NAN, ff_orbit_check(&o)), 1);
+    ROW("ff_orbit_check", "marker set, e NaN (corrupted)", FF_ERR_NOT_INITIALISED, "-",
+        (o = orb, o.ecc = (double)NAN, ff_orbit_check(&o)), 1);
+    ROW("ff_orbit_check", "marker set, e < 0 (corrupted)", FF_ERR_NOT_INITIALISED, "-",
+        (o = orb, o.ecc = -0.1, ff_orbit_check(&o)), 1);
+    ROW("ff_orbit_check", "marker set, Gamma <= 0 (corrupted)", FF_ERR_NOT_INITIALISED, "-",
+        (o = orb, o.gamma_s05 = 0.0, ff_orbit_check(&o)), 1);
+    ROW("ff_orbit_check", "marker set, n NaN (corrupted)", FF_ERR_NOT_INITIALISED, "-",
+        (o = orb, o.n_rad_s = (double)NAN, ff_orbit_check(&o)), 1);
+    ROW("ff_orbit_check", "marker set, n <= 0 (corrupted)", FF_ERR_NOT_INITIALISED, "-",
+        (o = orb, o.n_rad_s = -1.0, ff_orbit_check(&o)), 1);
+    ROW("ff_orbit_check", "marker set, eta <= 0 (corrupted)", FF_ERR_NOT_INITIALISED, "-",
+        (o = orb, o.eta = 0.0, ff_orbit_check(&o)), 1);
 
 #define AN(fn, input, want, ecc, ang)                                                                 \
     ROW(#fn, input, want, "output 0", (R1, fn((ecc), (ang), &r1)), r1 == 0.0)
@@ -324,9 +337,13 @@ static void th_rows(void)
     ROW("ff_lvlh_vec_from_rsw", "output NULL", FF_ERR_NULL_POINTER, "-", ff_lvlh_vec_from_rsw(st6, NULL), 1);
     VR(ff_lvlh_vec_from_rsw, "input NULL", FF_ERR_NULL_POINTER, NULL);
     VR(ff_lvlh_vec_from_rsw, "element NaN", FF_ERR_NOT_FINITE, nan6);
+    VR(ff_lvlh_vec_from_rsw, "element 0 NaN", FF_ERR_NOT_FINITE, nan6 + 2);
+    VR(ff_lvlh_vec_from_rsw, "element 1 NaN", FF_ERR_NOT_FINITE, nan6 + 1);
     ROW("ff_lvlh_vec_to_rsw", "output NULL", FF_ERR_NULL_POINTER, "-", ff_lvlh_vec_to_rsw(st6, NULL), 1);
     VR(ff_lvlh_vec_to_rsw, "input NULL", FF_ERR_NULL_POINTER, NULL);
     VR(ff_lvlh_vec_to_rsw, "element NaN", FF_ERR_NOT_FINITE, nan6);
+    VR(ff_lvlh_vec_to_rsw, "element 0 NaN", FF_ERR_NOT_FINITE, nan6 + 2);
+    VR(ff_lvlh_vec_to_rsw, "element 1 NaN", FF_ERR_NOT_FINITE, nan6 + 1);
     ROW("ff_lvlh_input_scale", "output NULL", FF_ERR_NULL_POINTER, "-", ff_lvlh_input_scale(&orb, 1.0, NULL), 1);
     OT(ff_lvlh_input_scale, "orbit not initialised", FF_ERR_NOT_INITIALISED, &bad_orb, 1.0);
     OT(ff_lvlh_input_scale, "theta NaN", FF_ERR_NOT_FINITE, &orb, (double)NAN);
@@ -507,6 +524,20 @@ static void pmp_rows(void)
         (pmp_reset(), av.mode = FF_PMP_AVOID_FIXED, ff_pmp_plan_avoid(&orb, &pb, &av, &pw, NULL, &pp, &rep, &outs)),
         pmp_out_zero() && rep_zero(&rep));
     PA("mode not a FfPmpAvoidMode", FF_ERR_BAD_MODE, av.mode = (FfPmpAvoidMode)4);
+    ROW("ff_pmp_plan_avoid", "orbit NULL", FF_ERR_NULL_POINTER, "plan and report zeroed, traj buffer zeroed",
+        (pmp_reset(), ff_pmp_plan_avoid(NULL, &pb, &av, &pw, &aw, &pp, &rep, &outs)), pmp_out_zero() && rep_zero(&rep));
+    ROW("ff_pmp_plan_avoid", "problem NULL", FF_ERR_NULL_POINTER, "plan and report zeroed, traj buffer zeroed",
+        (pmp_reset(), ff_pmp_plan_avoid(&orb, NULL, &av, &pw, &aw, &pp, &rep, &outs)), pmp_out_zero() && rep_zero(&rep));
+    ROW("ff_pmp_plan_avoid", "work NULL", FF_ERR_NULL_POINTER, "plan and report zeroed, traj buffer zeroed",
+        (pmp_reset(), ff_pmp_plan_avoid(&orb, &pb, &av, NULL, &aw, &pp, &rep, &outs)), pmp_out_zero() && rep_zero(&rep));
+    ROW("ff_pmp_plan_avoid", "plan NULL", FF_ERR_NULL_POINTER, "report zeroed, traj buffer zeroed",
+        (pmp_reset(), ff_pmp_plan_avoid(&orb, &pb, &av, &pw, &aw, NULL, &rep, &outs)), rep_zero(&rep) && zero(traj, 84));
+    ROW("ff_pmp_plan_avoid", "orbit not initialised", FF_ERR_NOT_INITIALISED, "plan and report zeroed, traj buffer zeroed",
+        (pmp_reset(), ff_pmp_plan_avoid(&bad_orb, &pb, &av, &pw, &aw, &pp, &rep, &outs)), pmp_out_zero() && rep_zero(&rep));
+    PA("relaxation NaN", FF_ERR_NOT_FINITE, (av.mode = FF_PMP_AVOID_FIXED, av.relaxation = (double)NAN));
+    PA("tol_rel +Inf", FF_ERR_NOT_FINITE, (av.mode = FF_PMP_AVOID_FIXED, av.tol_rel = (double)INFINITY));
+    PA("auto_growth NaN", FF_ERR_NOT_FINITE, (av.mode = FF_PMP_AVOID_AUTO, av.delta0 = 1e-30, av.auto_growth = (double)NAN));
+    PA("auto_fraction NaN", FF_ERR_NOT_FINITE, (av.mode = FF_PMP_AVOID_AUTO, av.delta0 = 1e-30, av.auto_fraction = (double)NAN));
     PA("rho_min NaN", FF_ERR_NOT_FINITE, (av.mode = FF_PMP_AVOID_FIXED, av.rho_min_m = (double)NAN));
     PA("delta0 +Inf", FF_ERR_NOT_FINITE, (av.mode = FF_PMP_AVOID_FIXED, av.delta0 = (double)INFINITY));
     PA("rho_min = 0", FF_ERR_RHO_MIN_RANGE, (av.mode = FF_PMP_AVOID_FIXED, av.rho_min_m = 0.0));
@@ -563,6 +594,32 @@ static void guidance_rows(void)
     GI("final window < 0", FF_ERR_SCHEDULE_RANGE, gc.final_window_s = -1.0);
     GI("min replan window = 0", FF_ERR_SCHEDULE_RANGE, gc.min_replan_window_s = 0.0);
     GI("min replan window >= t2 - t1", FF_ERR_SCHEDULE_RANGE, gc.min_replan_window_s = gc.t2_s - gc.t1_s);
+    GI("t2 NaN", FF_ERR_NOT_FINITE, gc.t2_s = (double)NAN);
+    GI("mass NaN", FF_ERR_NOT_FINITE, gc.mass_kg[0] = (double)NAN);
+    GI("u_min NaN", FF_ERR_NOT_FINITE, gc.u_min_n = (double)NAN);
+    GI("u_max -Inf", FF_ERR_NOT_FINITE, gc.u_max_n = -(double)INFINITY);
+    GI("final replan period NaN", FF_ERR_NOT_FINITE, gc.final_replan_every_s = (double)NAN);
+    GI("final window +Inf", FF_ERR_NOT_FINITE, gc.final_window_s = (double)INFINITY);
+    GI("min replan window NaN", FF_ERR_NOT_FINITE, gc.min_replan_window_s = (double)NAN);
+    GI("u_min < 0", FF_ERR_THRUST_LIMITS, gc.u_min_n = -0.1);
+    GI("mass < 0 (second spacecraft)", FF_ERR_MASS_RANGE, (gc.num_spacecraft = 2, gc.mass_kg[1] = -1.0));
+#define GA(input, want, setup) GI(input, want, (gc.avoidance.mode = FF_PMP_AVOID_FIXED, gc.avoidance.delta0 = 1e-30, (setup)))
+    GA("avoidance rho_min NaN (FIXED)", FF_ERR_NOT_FINITE, gc.avoidance.rho_min_m = (double)NAN);
+    GA("avoidance delta0 NaN (FIXED)", FF_ERR_NOT_FINITE, gc.avoidance.delta0 = (double)NAN);
+    GA("avoidance relaxation NaN (FIXED)", FF_ERR_NOT_FINITE, gc.avoidance.relaxation = (double)NAN);
+    GA("avoidance tol_rel NaN (FIXED)", FF_ERR_NOT_FINITE, gc.avoidance.tol_rel = (double)NAN);
+    GA("avoidance auto_growth NaN (FIXED)", FF_ERR_NOT_FINITE, gc.avoidance.auto_growth = (double)NAN);
+    GA("avoidance auto_fraction Inf (FIXED)", FF_ERR_NOT_FINITE, gc.avoidance.auto_fraction = (double)INFINITY);
+    GA("avoidance delta0 < 0 (FIXED)", FF_ERR_WEIGHT_RANGE, gc.avoidance.delta0 = -1.0);
+    GA("avoidance delta0 = 0 (AUTO)", FF_ERR_WEIGHT_RANGE, (gc.avoidance.mode = FF_PMP_AVOID_AUTO, gc.avoidance.delta0 = 0.0));
+    GA("avoidance relaxation = 0 (FIXED)", FF_ERR_RELAXATION_RANGE, gc.avoidance.relaxation = 0.0);
+    GA("avoidance max_iterations = 0 (FIXED)", FF_ERR_ITERATIONS_RANGE, gc.avoidance.max_iterations = 0);
+    GA("avoidance max_iterations > FF_PMP_AVOID_MAX_ITER", FF_ERR_ITERATIONS_RANGE,
+       gc.avoidance.max_iterations = FF_PMP_AVOID_MAX_ITER + 1);
+    GA("avoidance tol_rel = 0 (FIXED)", FF_ERR_TOLERANCE_RANGE, gc.avoidance.tol_rel = 0.0);
+    GA("avoidance auto_growth = 1 (AUTO)", FF_ERR_CONTINUATION_RANGE, (gc.avoidance.mode = FF_PMP_AVOID_AUTO, gc.avoidance.auto_growth = 1.0));
+    GA("avoidance auto_fraction = 0 (AUTO)", FF_ERR_CONTINUATION_RANGE, (gc.avoidance.mode = FF_PMP_AVOID_AUTO, gc.avoidance.auto_fraction = 0.0));
+    GA("avoidance auto_fraction > 1 (AUTO)", FF_ERR_CONTINUATION_RANGE, (gc.avoidance.mode = FF_PMP_AVOID_AUTO, gc.avoidance.auto_fraction = 1.5));
     GI("avoidance rho_min = 0 (FIXED)", FF_ERR_RHO_MIN_RANGE, (gc.avoidance.mode = FF_PMP_AVOID_FIXED, gc.avoidance.rho_min_m = 0.0));
     GI("avoidance relaxation > 1 (FIXED)", FF_ERR_RELAXATION_RANGE, (gc.avoidance.mode = FF_PMP_AVOID_FIXED, gc.avoidance.relaxation = 2.0));
 
