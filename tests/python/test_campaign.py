@@ -437,3 +437,17 @@ def test_gto_campaign_full_fidelity(tmp_path):
     assert s["runs_ok"] == 20
     assert s["closest_approach"]["min"] >= 0.85 * sc.avoidance.rho_min
     print(cp.format_summary(s))
+
+
+def test_confidence_intervals():
+    """Clopper-Pearson: 0/10 -> [0, 1 - 0.025^(1/10)]; symmetric; Wilson 5/10 centred at 0.5;
+    both contain the estimate and shrink with n."""
+    lo, hi = cp.clopper_pearson(0, 10)
+    assert lo == 0.0 and hi == pytest.approx(1 - 0.025 ** 0.1, rel=1e-10)
+    lo2, hi2 = cp.clopper_pearson(10, 10)
+    assert hi2 == 1.0 and lo2 == pytest.approx(0.025 ** 0.1, rel=1e-10)
+    wl, wh = cp.wilson(5, 10)
+    assert (wl + wh) / 2 == pytest.approx(0.5, abs=1e-12) and wh - wl == pytest.approx(0.5268, abs=1e-3)
+    assert cp.wilson(0, 8) == (0.0, pytest.approx(0.3244, abs=1e-4))
+    a, b = cp.clopper_pearson(30, 1000), cp.clopper_pearson(3, 100)
+    assert a[0] < 0.03 < a[1] and b[1] - b[0] > a[1] - a[0]
