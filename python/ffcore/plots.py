@@ -1,4 +1,4 @@
-"""Figures of ``ffcore validate --plots`` (matplotlib, Agg canvas, no display).
+"""Figures of ``ffcore validate --plots`` and ``ffcore gc --plots`` (matplotlib, Agg canvas, no display).
 
 The functions take plain numpy arrays (RSW frame, SI units) and write one PNG
 each; they do not call the C core, so they can plot any source of data. The
@@ -6,7 +6,8 @@ figures follow Cho, Park & Choi (2008): Fig. 1 (3-D trajectory with the
 initial and final formations), Fig. 2 (thrust profiles) and, in place of
 their Fig. 3 (closed form vs Fourier-series solution), the difference between
 the closed-form thrust and an independent numerical solution of the same
-optimal-control problem.
+optimal-control problem. The closed-loop figures (``plot_gc_*``) follow Dumitriu, Lima &
+Udrea (2005), Figs. 2-4, plus the final-error history.
 """
 
 from __future__ import annotations
@@ -123,7 +124,8 @@ def plot_gc_trajectories_xy(path: str, positions_ipq: np.ndarray, names: Sequenc
     ax.set_aspect("equal", adjustable="datalim")
     ax.grid(True, lw=0.3)
     ax.legend(fontsize="small")
-    ax.set_title(title or "Relative trajectories, x-y projection in IPQ (square: start, circle: end)")
+    ax.set_title(title or ("Relative trajectories, x-y projection in IPQ\n(square: start, circle: end"
+                           + (", cross: target)" if targets_ipq is not None else ")")))
     return _save(fig, path)
 
 
