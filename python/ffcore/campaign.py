@@ -489,6 +489,7 @@ def run_one(spec: CampaignSpec, run: int, probe: Optional[dict] = None) -> dict:
         else:
             with _substituted(tcls, gcls):
                 result = closedloop.run(sc, **kw)
+        probe["result"], probe["scenario"] = result, sc
         if probe["truth_instances"] != 1 or probe["guidance_instances"] != 1:
             raise RuntimeError("dispersions not applied: closedloop.run built %d truth and %d guidance objects "
                                "through the campaign's subclasses (expected 1 and 1)"
@@ -1086,6 +1087,8 @@ def add_campaign_parser(subparsers) -> argparse.ArgumentParser:
     p.add_argument("--no-progress", action="store_true", help="no progress bar on stderr")
     p.add_argument("--replay", type=_nonneg_int, default=None, metavar="K",
                    help="rerun run K alone (no dask), print its rows as JSON, compare with DIR's table")
+    p.add_argument("--plots", metavar="DIR", default=None,
+                   help="with --replay: also draw the run's closed-loop figures (as ffcore gc --plots) into DIR")
     p.add_argument("--json", action="store_true", help="print the summary as JSON")
     p.set_defaults(handler=run_campaign_cli)
     return p
@@ -1119,8 +1122,20 @@ def run_campaign_cli(args) -> int:
             raise CampaignError("--dispersions" if (args.dispersions and in_disp) else "--scenario",
                                 str(err)) from None
         spec = CampaignSpec(sc, disp, seed=args.seed, dt=args.dt, avoidance=False if args.no_avoidance else None)
+        if args.plots is not None and args.replay is None:
+            raise CampaignError("--plots", "only with --replay")
+        if args.plots is not None and os.path.exists(args.plots) and not os.path.isdir(args.plots):
+            raise CampaignError("--plots", "not a directory: %r" % args.plots)
         if args.replay is not None:
-            rows = replay(spec, args.replay)
+            probe: dict = {}
+            rows = run_one(spec, args.replay, probe)["rows"]
+            if args.plots is not None and probe.get("result") is not None:
+                from .cli import write_gc_plots
+
+                os.makedirs(args.plots, exist_ok=True)
+                for path in write_gc_plots(args.plots, probe["scenario"], probe["result"],
+                                           prefix="run%d" % args.replay):
+                    sys.stderr.write("wrote %s\n" % path)
             for r in rows:
                 print(json.dumps(r))
             table_rows = [r for r in (read_table(args.out) if Path(args.out).is_dir() else [])
