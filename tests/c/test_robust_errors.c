@@ -197,6 +197,9 @@ static void orbit_rows(void)
     OI("a < 0", FF_ERR_SMA_RANGE, -7e6, 0.1, 3.986e14);
     OI("a = 1e300 (n underflows)", FF_ERR_SMA_RANGE, 1e300, 0.1, 3.986e14);
     OI("a = 1e-300 (n overflows)", FF_ERR_SMA_RANGE, 1e-300, 0.1, 3.986e14);
+    OI("a = 1e300, mu = 1e300 (h overflows)", FF_ERR_SMA_RANGE, 1e300, 0.0, 1e300);
+    OI("a = 1.7e308, mu = 4.9e-324 (Gamma overflows)", FF_ERR_SMA_RANGE, 1.7e308, 0.0, 4.9406564584124654e-324);
+    OI("a = 1e-10, mu = 4.9e-324 (h underflows to 0)", FF_ERR_SMA_RANGE, 1e-10, 0.0, 4.9406564584124654e-324);
     OI("e < 0", FF_ERR_ECC_RANGE, 7e6, -1e-3, 3.986e14);
     OI("e = 1", FF_ERR_ECC_RANGE, 7e6, 1.0, 3.986e14);
     OI("e > 1", FF_ERR_ECC_RANGE, 7e6, 1.5, 3.986e14);
@@ -622,6 +625,20 @@ static void guidance_rows(void)
     GA("avoidance auto_fraction > 1 (AUTO)", FF_ERR_CONTINUATION_RANGE, (gc.avoidance.mode = FF_PMP_AVOID_AUTO, gc.avoidance.auto_fraction = 1.5));
     GI("avoidance rho_min = 0 (FIXED)", FF_ERR_RHO_MIN_RANGE, (gc.avoidance.mode = FF_PMP_AVOID_FIXED, gc.avoidance.rho_min_m = 0.0));
     GI("avoidance relaxation > 1 (FIXED)", FF_ERR_RELAXATION_RANGE, (gc.avoidance.mode = FF_PMP_AVOID_FIXED, gc.avoidance.relaxation = 2.0));
+
+    /* valid variants (not table rows): the branches that accept them */
+    gc = gc_ok;
+    gc.discretization = FF_PMP_EULER;
+    FF_CHECK_STATUS(ff_guidance_init(&gd, &orb, &gc), FF_OK);
+    gc = gc_ok;
+    gc.avoidance.mode = FF_PMP_AVOID_AUTO;
+    gc.avoidance.delta0 = 1e-30;
+    FF_CHECK_STATUS(ff_guidance_init(&gd, &orb, &gc), FF_OK);
+    gc = gc_ok;
+    gc.final_window_s = 2.0 * (gc.t2_s - gc.t1_s); /* the fine grid starts before t1: clipped to t1 */
+    FF_CHECK_STATUS(ff_guidance_init(&gd, &orb, &gc), FF_OK);
+    FF_CHECK_STATUS(ff_guidance_next_replan_s(&gd, gc.t1_s, &r1), FF_OK);
+    FF_CHECK_NEAR(r1, gc.t1_s + gc.final_replan_every_s, 1e-6);
 
     /* a valid object without a plan */
     gc = gc_ok;
