@@ -396,6 +396,19 @@ static void linsolve_clamp_rows(void)
     LS("b element +Inf", FF_ERR_NOT_FINITE, "x zeroed, cond 0", 2, eye, inf_b, lx, &lw, zero(lx, 2) && (r1 == 0.0));
     LS("x overflows (huge b over tiny A)", FF_ERR_NOT_FINITE, "x zeroed, cond 0", 2, tiny, big_b, lx, &lw,
        zero(lx, 2) && (r1 == 0.0));
+    {
+        static const ff_real grow[4] = {1e308, 1e308, 1e308, -1e308};
+        static const ff_real huge[4] = {1e308, 0.0, 1e308, 1e308};
+        LS("elimination overflows (a22 - l a12 = -2e308)", FF_ERR_NOT_FINITE, "x zeroed, cond 0", 2, grow, b2, lx, &lw,
+           zero(lx, 2) && (r1 == 0.0));
+        LS("||A||_1 overflows (entries 1e308)", FF_ERR_ILL_CONDITIONED,
+           "x zeroed, cond = largest finite ff_real (never Inf)", 2, huge, b2, lx, &lw,
+           zero(lx, 2) && (r1 == (ff_real)1.7976931348623157e308));
+        ROW("ff_linsolve", "A singular, cond_estimate NULL (allowed)", FF_ERR_SINGULAR, "x zeroed",
+            (fill(lx, 4), ff_linsolve(2, sing, b2, lx, NULL, &lw)), zero(lx, 2));
+        FF_CHECK_STATUS(ff_linsolve(2, eye, b2, lx, NULL, &lw), FF_OK); /* success without an estimate */
+        FF_CHECK((lx[0] == 1.0) && (lx[1] == 2.0));
+    }
     LS("A singular", FF_ERR_SINGULAR, "x zeroed, cond 0", 2, sing, b2, lx, &lw, zero(lx, 2) && (r1 == 0.0));
     LS("A ill-conditioned (kappa ~ 4e13)", FF_ERR_ILL_CONDITIONED, "x zeroed, cond = the estimate (> FF_COND_MAX)", 2,
        ill, b2, lx, &lw, zero(lx, 2) && (r1 > FF_COND_MAX) && isfinite(r1));
@@ -513,6 +526,22 @@ static void pmp_rows(void)
     PB("traj capacity < 6 N (n + 1)", outs.traj_capacity = 83, 83);
     PB("u capacity < 3 N n", (outs.u_lvlhd_mps2 = traj, outs.u_capacity = 5, outs.traj_lvlhd_dth = NULL), 5);
     PB("negative capacity", outs.traj_capacity = -1, 0);
+    {
+        /* a capacity above the largest possible output: zeroed over the maximum length only */
+        static ff_real ubig[FF_PMP_CONTROL_MAX_LEN + 8];
+        fill(ubig, FF_PMP_CONTROL_MAX_LEN + 8);
+        ROW("ff_pmp_plan", "error with u capacity > FF_PMP_CONTROL_MAX_LEN", FF_ERR_SPACECRAFT_RANGE,
+            "plan zeroed; u zeroed over FF_PMP_CONTROL_MAX_LEN reals, the rest untouched",
+            (pmp_reset(), outs.traj_lvlhd_dth = NULL, outs.u_lvlhd_mps2 = ubig, outs.u_capacity = FF_PMP_CONTROL_MAX_LEN + 8,
+             pb.num_spacecraft = 0, plan_pb()),
+            pmp_zero(&pp) && zero(ubig, FF_PMP_CONTROL_MAX_LEN) && sent(ubig + FF_PMP_CONTROL_MAX_LEN, 8));
+    }
+    /* the longest plan (n = FF_MAX_STEPS): loop bounds at their compile-time limit */
+    pmp_reset();
+    pb.num_spacecraft = 1;
+    pb.steps = FF_MAX_STEPS;
+    FF_CHECK_STATUS(ff_pmp_plan(&orb, &pb, &pw, &pp, NULL), FF_OK);
+    FF_CHECK(pp.miss_pos_m < 1e-6);
 
 #define PA(input, want, setup)                                                                        \
     ROW("ff_pmp_plan_avoid", input, want, "plan and report zeroed, traj buffer zeroed",             \
@@ -639,6 +668,21 @@ static void guidance_rows(void)
     FF_CHECK_STATUS(ff_guidance_init(&gd, &orb, &gc), FF_OK);
     FF_CHECK_STATUS(ff_guidance_next_replan_s(&gd, gc.t1_s, &r1), FF_OK);
     FF_CHECK_NEAR(r1, gc.t1_s + gc.final_replan_every_s, 1e-6);
+
+    /* every spacecraft slot used (N = FF_MAX_SPACECRAFT): loop bounds at their compile-time limit */
+    gc = gc_ok;
+    gc.num_spacecraft = FF_MAX_SPACECRAFT;
+    gc.steps = FF_GUIDANCE_MIN_STEPS;
+    FF_CHECK_STATUS(ff_guidance_init(&gd, &orb, &gc), FF_OK);
+    FF_CHECK_STATUS(ff_guidance_step_lvlhd_dt(&gd, gc.t1_s, gstates, cmd, &i1), FF_OK);
+    FF_CHECK(i1 == 1);
+    gc.target_lvlhd_dt[(FF_MAX_SPACECRAFT * FF_STATE_DIM) - 1] = (double)NAN;
+    ROW("ff_guidance_init", "target element NaN (last slot, N = FF_MAX_SPACECRAFT)", FF_ERR_NOT_FINITE,
+        "valid_marker 0, scalar state zeroed", gd_init(), gd_zero());
+    gc.target_lvlhd_dt[(FF_MAX_SPACECRAFT * FF_STATE_DIM) - 1] = 0.0;
+    gc.mass_kg[FF_MAX_SPACECRAFT - 1] = 0.0;
+    ROW("ff_guidance_init", "mass = 0 (last slot, N = FF_MAX_SPACECRAFT)", FF_ERR_MASS_RANGE,
+        "valid_marker 0, scalar state zeroed", gd_init(), gd_zero());
 
     /* a valid object without a plan */
     gc = gc_ok;
