@@ -515,6 +515,8 @@ static void pmp_rows(void)
     PP("theta2 = theta1", FF_ERR_ANGLE_ORDER, pb.theta2_rad = pb.theta1_rad);
     PP("theta2 < theta1", FF_ERR_ANGLE_ORDER, pb.theta2_rad = pb.theta1_rad - 0.1);
     PP("span > FF_MAX_SPAN_REV rev", FF_ERR_SPAN_RANGE, pb.theta2_rad = pb.theta1_rad + ((FF_MAX_SPAN_REV + 0.01) * TWO_PI));
+    PP("finite states so large that the result overflows (1e300 m)", FF_ERR_NOT_FINITE,
+       (pb.initial_lvlhd_dth[0] = 1e300, pb.target_lvlhd_dth[0] = -1e300));
     PP("mass = 0", FF_ERR_MASS_RANGE, pb.mass_kg[0] = 0.0);
     PP("mass < 0", FF_ERR_MASS_RANGE, pb.mass_kg[1] = -1.0);
     PP("u_min < 0", FF_ERR_THRUST_LIMITS, pb.u_min_n = -1e-3);
@@ -556,6 +558,8 @@ static void pmp_rows(void)
         (pmp_reset(), av.mode = FF_PMP_AVOID_FIXED, ff_pmp_plan_avoid(&orb, &pb, &av, &pw, NULL, &pp, &rep, &outs)),
         pmp_out_zero() && rep_zero(&rep));
     PA("mode not a FfPmpAvoidMode", FF_ERR_BAD_MODE, av.mode = (FfPmpAvoidMode)4);
+    PA("finite states so large that the result overflows (1e300 m, FIXED)", FF_ERR_NOT_FINITE,
+       (av.mode = FF_PMP_AVOID_FIXED, av.delta0 = 1e-30, pb.initial_lvlhd_dth[0] = 1e300, pb.target_lvlhd_dth[0] = -1e300));
     ROW("ff_pmp_plan_avoid", "orbit NULL", FF_ERR_NULL_POINTER, "plan and report zeroed, traj buffer zeroed",
         (pmp_reset(), ff_pmp_plan_avoid(NULL, &pb, &av, &pw, &aw, &pp, &rep, &outs)), pmp_out_zero() && rep_zero(&rep));
     ROW("ff_pmp_plan_avoid", "problem NULL", FF_ERR_NULL_POINTER, "plan and report zeroed, traj buffer zeroed",
@@ -725,6 +729,13 @@ static void guidance_rows(void)
     GC("t before the stored plan's start", FF_ERR_OUT_OF_RANGE, &gd, gc.t1_s + 50.0);
     GC("t NaN", FF_ERR_NOT_FINITE, &gd, (double)NAN);
     GS("t before the stored plan's start", FF_ERR_OUT_OF_RANGE, &gd, gc.t1_s + 50.0, gstates);
+    gstates[0] = 1e300;
+    ROW("ff_guidance_replan_lvlhd_dt", "finite states so large that the plan overflows (planner error)", FF_ERR_NOT_FINITE,
+        "stored plan discarded (have_plan 0), failed_replans + 1",
+        (i1 = gd.failed_replans, ff_guidance_replan_lvlhd_dt(&gd, gc.t1_s + 200.0, gstates)),
+        (gd.have_plan == 0) && (gd.failed_replans == i1 + 1));
+    gstates[0] = 0.0;
+    GC("no plan after a failed replan", FF_ERR_NOT_INITIALISED, &gd, gc.t1_s + 300.0);
     /* a destroyed object */
     gd.valid_marker = 0u;
     GC("guidance not initialised (marker cleared)", FF_ERR_NOT_INITIALISED, &gd, gc.t1_s + 200.0);
