@@ -7,10 +7,11 @@
  * FF_ERR_ILL_CONDITIONED). Boundary conditions: ff_eo_state(theta0) = xi0 and
  * ff_eo_state(thetaf) = xif, and the two halves of eq. (32) meet at the split
  * (the states at the last theta of the first half and the next double), each to
- *     tol = 1e3 eps max(1, cond_estimate) (1 + revolutions) L,
+ *     tol = 1e3 eps (max(1, cond_estimate) + 1 / span) (1 + revolutions) L,
  * L = max(|r|, |v| / theta_dot_min) over xi0 and xif for positions, L theta_dot_max for
  * velocities (theta_dot at apogee and perigee): the rounding of the plan's coefficients is
- * about cond_estimate eps (ff_eo.h), carried by the free motion of at most 1 + revs revolutions.
+ * about cond_estimate eps, plus eps / span [rad] from the slope columns of the local basis that
+ * cond_estimate cannot see (both from ff_eo.h), carried by the free motion of 1 + revs revolutions.
  * Not checked when L < 1e-200 m (subnormal intermediate products; physically meaningless).
  */
 #include "fuzz_common.h"
@@ -115,7 +116,9 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
             L = fmax(L, fmax(fabs((double)xi0[i]), fabs((double)xif[i])));
             L = fmax(L, fmax(fabs((double)xi0[i + 3]), fabs((double)xif[i + 3])) / thd_min);
         }
-        tol_r = 1e3 * DBL_EPSILON * fmax(1.0, (double)plan.cond_estimate) * (1.0 + revs) * L;
+        tol_r = 1e3 * DBL_EPSILON *
+                (fmax(1.0, (double)plan.cond_estimate) + (1.0 / (double)(plan.thetaf_rad - plan.theta0_rad))) *
+                (1.0 + revs) * L;
         tol_v = tol_r * thd_max;
         if (L < 1e-200) {
             /* states below ~1e-200 m: the plan's intermediate products (scaled by Gamma^-3,
