@@ -5,7 +5,8 @@
 # corpus is not modified) and print libFuzzer's final stats (executions, coverage, features).
 # A crash, sanitizer report or failed invariant is recorded and fuzzing continues (fork mode);
 # at the end each distinct failure is printed with its smallest input, copied to
-# tests/fuzz/crashes/<harness>-<hash of the message>, and the script exits non-zero.
+# tests/fuzz/crashes/<harness>-<hash of the message with its numbers removed> (an existing
+# reproducer of the same failure is kept), and the script exits non-zero.
 # Stats line per harness (libFuzzer fork mode): #executions: cov: edges ft: features corp: inputs.
 # Usage: scripts/fuzz.sh [SECONDS] [HARNESS...]   (default: 60 s, every tests/fuzz/fuzz_*.c)
 # Needs clang's libFuzzer runtime (Debian: clang-14 ships it in libclang-rt-14-dev or clang-14).
@@ -64,8 +65,13 @@ for h in "${harnesses[@]}"; do
     while IFS='|' read -r key file msg; do
       ncrash=$((ncrash + 1))
       dest="tests/fuzz/crashes/$h-$(printf '%s' "$key" | sha1sum | cut -c1-10)"
-      cp "$file" "$dest"
-      echo "  FAILURE: $msg"
+      known=""
+      if [ -e "$dest" ]; then
+        known=" (known: kept the reproducer already there)"
+      else
+        cp "$file" "$dest"
+      fi
+      echo "  FAILURE$known: $msg"
       echo "           reproducer: $dest ($(stat -c %s "$dest") bytes): $build/$h $dest"
     done < <(for a in "$arts"/*; do
                m="$("$build/$h" "$a" 2>&1 | grep -m1 -E 'FUZZ INVARIANT FAILED|runtime error|ERROR: (Address|Leak|Undefined)Sanitizer|ERROR: libFuzzer: (timeout|out-of-memory)' || true)"

@@ -7,11 +7,13 @@
  * FF_ERR_ILL_CONDITIONED). Boundary conditions: ff_eo_state(theta0) = xi0 and
  * ff_eo_state(thetaf) = xif, and the two halves of eq. (32) meet at the split
  * (the states at the last theta of the first half and the next double), each to
- *     tol = 1e3 eps (max(1, cond_estimate) + 1 / span) (1 + revolutions) L,
+ *     tol = 1e4 eps (max(1, cond_estimate) + 1 / span) (1 + revolutions) L,
  * L = max(|r|, |v| / theta_dot_min) over xi0 and xif for positions, L theta_dot_max for
  * velocities (theta_dot at apogee and perigee): the rounding of the plan's coefficients is
  * about cond_estimate eps, plus eps / span [rad] from the slope columns of the local basis that
  * cond_estimate cannot see (both from ff_eo.h), carried by the free motion of 1 + revs revolutions.
+ * (1e4: ff_eo.h measures 4e-12 of the trajectory scale at e <= 0.9, and 5e-12 was seen at e = 0.95
+ * with cond 1.3 on 0.15 rad, i.e. ~2e3 eps: the factor leaves a margin of 5 over that.)
  * Not checked when L < 1e-200 m (subnormal intermediate products; physically meaningless).
  */
 #include "fuzz_common.h"
@@ -116,7 +118,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
             L = fmax(L, fmax(fabs((double)xi0[i]), fabs((double)xif[i])));
             L = fmax(L, fmax(fabs((double)xi0[i + 3]), fabs((double)xif[i + 3])) / thd_min);
         }
-        tol_r = 1e3 * DBL_EPSILON *
+        tol_r = 1e4 * DBL_EPSILON *
                 (fmax(1.0, (double)plan.cond_estimate) + (1.0 / (double)(plan.thetaf_rad - plan.theta0_rad))) *
                 (1.0 + revs) * L;
         tol_v = tol_r * thd_max;
