@@ -166,6 +166,9 @@ def build_parser() -> argparse.ArgumentParser:
                       help="largest truth step [s] (default 10; commands are held over each step)")
     p_gc.add_argument("--no-progress", action="store_true", help="no progress bar on stderr")
     p_gc.set_defaults(handler=_cmd_gc)
+
+    from ffcore.campaign import add_campaign_parser  # Monte Carlo campaigns on Dask (issue 6)
+    add_campaign_parser(sub)
     return parser
 
 
