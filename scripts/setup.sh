@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Install everything ffcore needs on a Debian machine, idempotently:
-#  - Debian packages (compilers, CMake, Ninja, pkg-config, LAPACKE for the solver test, and the
+#  - Debian packages (compilers, CMake, Ninja, pkg-config, LAPACKE for the solver test, the
+#    sanitizer/fuzzer runtime and valgrind for the robustness checks, and the
 #    cross compilers and emulators of the flight targets: scripts/setup_cross.sh),
 #  - a Python virtual environment in .venv with the ffcore package (its C extension is
 #    compiled from c/src by the package build) and the test and benchmark dependencies.
@@ -9,7 +10,7 @@ set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$here"
 
-apt_packages=(gcc clang cmake ninja-build make pkg-config liblapacke-dev
+apt_packages=(gcc clang libclang-rt-14-dev valgrind cmake ninja-build make pkg-config liblapacke-dev
               python3 python3-venv python3-dev)
 missing=()
 for pkg in "${apt_packages[@]}"; do

@@ -18,6 +18,9 @@ for compiler in gcc clang; do
   ctest --test-dir "$build" --output-on-failure -j "$jobs"
 done
 
+echo "== C tests under AddressSanitizer + UndefinedBehaviorSanitizer (clang) =="
+bash scripts/sanitize.sh asan
+
 echo "== Cross targets: aarch64 and big-endian powerpc under qemu-user, Cortex-M4F/M7 firmware =="
 bash scripts/cross_test.sh aarch64-linux-gnu powerpc-linux-gnu cortex-m4f cortex-m7
 
