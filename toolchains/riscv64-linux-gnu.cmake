@@ -5,32 +5,8 @@
 # or simply: scripts/cross_test.sh riscv64-linux-gnu   (docs/targets.md)
 # Debian packages: gcc-riscv64-linux-gnu libc6-dev-riscv64-cross qemu-user
 # (scripts/setup_cross.sh installs them).
-set(CMAKE_SYSTEM_NAME Linux)
 set(CMAKE_SYSTEM_PROCESSOR riscv64)
 set(FF_CROSS_TRIPLE riscv64-linux-gnu)
-set(FF_CROSS_SYSROOT "/usr/${FF_CROSS_TRIPLE}")
-
-find_program(FF_CROSS_CC ${FF_CROSS_TRIPLE}-gcc)
-if(NOT FF_CROSS_CC)
-  message(FATAL_ERROR "${FF_CROSS_TRIPLE}-gcc not found: install the Debian packages "
-                      "gcc-riscv64-linux-gnu and libc6-dev-riscv64-cross (scripts/setup_cross.sh does)")
-endif()
-find_program(FF_CROSS_QEMU qemu-riscv64)
-if(NOT FF_CROSS_QEMU)
-  message(FATAL_ERROR "qemu-riscv64 not found: install the Debian package qemu-user "
-                      "(scripts/setup_cross.sh does)")
-endif()
-if(NOT EXISTS "${FF_CROSS_SYSROOT}/lib/libc.so.6")
-  message(FATAL_ERROR "${FF_CROSS_SYSROOT}/lib/libc.so.6 not found: install the Debian package "
-                      "libc6-dev-riscv64-cross (scripts/setup_cross.sh does)")
-endif()
-
-set(CMAKE_C_COMPILER "${FF_CROSS_CC}")
-# Dynamically linked against Debian's cross libc; qemu finds the loader and libm in -L.
-set(CMAKE_CROSSCOMPILING_EMULATOR "${FF_CROSS_QEMU};-L;${FF_CROSS_SYSROOT}")
-
-set(CMAKE_FIND_ROOT_PATH "${FF_CROSS_SYSROOT}")
-set(CMAKE_FIND_ROOT_PATH_MODE_PROGRAM NEVER)
-set(CMAKE_FIND_ROOT_PATH_MODE_LIBRARY ONLY)
-set(CMAKE_FIND_ROOT_PATH_MODE_INCLUDE ONLY)
-set(CMAKE_FIND_ROOT_PATH_MODE_PACKAGE ONLY)
+set(FF_CROSS_LIBC_PACKAGE libc6-dev-riscv64-cross)
+set(FF_CROSS_QEMU_NAME qemu-riscv64)
+include("${CMAKE_CURRENT_LIST_DIR}/linux-qemu-common.cmake")
