@@ -89,6 +89,32 @@ static void ff_eo_zero_plan(FfEoPlan *plan)
     plan->valid_marker = 0u;
 }
 
+/** 1 if every computed real of a plan is finite (J, coefficients, matrices), else 0. */
+static int ff_eo_plan_finite(const FfEoPlan *plan)
+{
+    int ok = ((ff_is_finite(plan->cost_j) != 0) && (ff_is_finite(plan->cond_estimate) != 0)) ? 1 : 0;
+    const ff_real *const vecs[8] = {plan->k,           plan->lambda0,   plan->a0,
+                                    plan->sf_inv_ck,   plan->thrust_coef, plan->a0_mid,
+                                    plan->mu_local,    plan->af_end};
+    const ff_real *const mats[4] = {plan->s_f, plan->basis_m, plan->s_local, plan->state_map};
+    int i;
+    for (i = 0; i < 8; ++i) {
+        if (ff_int_all_finite(vecs[i], FF_STATE_DIM) == 0) {
+            ok = 0;
+        } else {
+            /* vector finite */
+        }
+    }
+    for (i = 0; i < 4; ++i) {
+        if (ff_int_all_finite(mats[i], FF_MAT6_LEN) == 0) {
+            ok = 0;
+        } else {
+            /* matrix finite */
+        }
+    }
+    return ok;
+}
+
 /** Check the arguments of ff_eo_plan() (order: NULL, orbit, finite, ranges). */
 static FfStatus ff_eo_check_plan_args(const FfOrbit *orbit, ff_real theta0_rad,
                                       ff_real thetaf_rad, const ff_real *xi0_rsw,
@@ -629,7 +655,13 @@ FfStatus ff_eo_plan(const FfOrbit *orbit, ff_real theta0_rad, ff_real thetaf_rad
             ff_eo_paper_gramian(c_inv, plan->s_local, plan->s_f);
         }
         plan->cond_estimate = use->cond;
-        plan->valid_marker = FF_EO_PLAN_VALID_MARKER;
+        if (ff_eo_plan_finite(plan) != 0) {
+            plan->valid_marker = FF_EO_PLAN_VALID_MARKER;
+        } else {
+            /* finite inputs whose plan overflowed (extreme states or Gamma^6): refused */
+            ff_eo_zero_plan(plan);
+            status = FF_ERR_NOT_FINITE;
+        }
     } else if (plan != NULL) {
         ff_eo_zero_plan(plan);
         if (status == FF_ERR_ILL_CONDITIONED) {

@@ -404,6 +404,19 @@ FfStatus ff_guidance_command_lvlhd(const FfGuidance *guidance, ff_real t_s,
             }
             for (i = 0; (i < FF_GUIDANCE_CMD_LEN) && (i < (3 * n_sc)); ++i) {
                 cmd_lvlhd_mps2[i] = guidance->u_clamped_lvlhd_mps2[(k * n_sc * 3) + i];
+                if (ff_is_finite(cmd_lvlhd_mps2[i]) == 0) {
+                    status = FF_ERR_NOT_FINITE;
+                } else {
+                    /* finite command */
+                }
+            }
+            if (status != FF_OK) {
+                /* never fly a non-finite command: all zero */
+                for (i = 0; i < FF_GUIDANCE_CMD_LEN; ++i) {
+                    cmd_lvlhd_mps2[i] = FF_R(0.0);
+                }
+            } else {
+                /* command kept */
             }
         } else {
             /* reported */

@@ -44,6 +44,29 @@ static void ff_lvlh_zero(ff_real *v, int n)
     }
 }
 
+/**
+ * FF_OK if all FF_STATE_DIM reals of a computed state are finite; else the state is zeroed
+ * and FF_ERR_NOT_FINITE returned (finite input whose scaling by theta_dot overflowed).
+ */
+static FfStatus ff_lvlh_check_result(ff_real *state)
+{
+    FfStatus status = FF_OK;
+    int i;
+    for (i = 0; i < FF_STATE_DIM; ++i) {
+        if (ff_is_finite(state[i]) == 0) {
+            status = FF_ERR_NOT_FINITE;
+        } else {
+            /* finite */
+        }
+    }
+    if (status != FF_OK) {
+        ff_lvlh_zero(state, FF_STATE_DIM);
+    } else {
+        /* result kept */
+    }
+    return status;
+}
+
 FfStatus ff_lvlh_input_scale(const FfOrbit *orbit, ff_real theta_rad, ff_real *scale_s2)
 {
     FfStatus status = FF_OK;
@@ -66,6 +89,13 @@ FfStatus ff_lvlh_input_scale(const FfOrbit *orbit, ff_real theta_rad, ff_real *s
         eta3 = orbit->eta * orbit->eta * orbit->eta;
         /* (1-e^2)^3 / (rho^4 n^2) = (eta^3 / (rho^2 n))^2 */
         *scale_s2 = (eta3 / ((rho * rho) * orbit->n_rad_s)) * (eta3 / ((rho * rho) * orbit->n_rad_s));
+        if (ff_is_finite(*scale_s2) == 0) {
+            /* 1/n^2 overflows (very slow orbit) */
+            *scale_s2 = FF_R(0.0);
+            status = FF_ERR_NOT_FINITE;
+        } else {
+            /* finite scale */
+        }
     } else {
         /* scale stays 0 */
     }
@@ -266,6 +296,14 @@ static FfStatus ff_lvlh_check_state(const FfOrbit *orbit, ff_real theta_rad, con
         rho = FF_R(1.0) + (orbit->ecc * FF_COS(theta_rad));
         /* theta_dot = h rho^2 / p^2 (ordered so that p^2 cannot overflow) */
         *theta_dot = ((orbit->h_m2_s / orbit->p_m) * (rho / orbit->p_m)) * rho;
+        if ((ff_is_finite(*theta_dot) == 0) || (*theta_dot <= FF_R(0.0))) {
+            /* the rate over- or underflows (extreme orbit) */
+            *theta_dot = FF_R(0.0);
+            ff_lvlh_zero(out, FF_STATE_DIM);
+            status = FF_ERR_NOT_FINITE;
+        } else {
+            /* usable rate */
+        }
     } else {
         ff_lvlh_zero(out, FF_STATE_DIM);
     }
@@ -292,6 +330,7 @@ FfStatus ff_lvlh_state_from_rsw_dt(const FfOrbit *orbit, ff_real theta_rad,
         state_lvlhd_dth[FF_LVLHD_ZP] = -in[3] / td;
         state_lvlhd_dth[FF_LVLHD_Y] = -in[2];
         state_lvlhd_dth[FF_LVLHD_YP] = -in[5] / td;
+        status = ff_lvlh_check_result(state_lvlhd_dth);
     } else {
         /* output zeroed by the check */
     }
@@ -318,6 +357,7 @@ FfStatus ff_lvlh_state_to_rsw_dt(const FfOrbit *orbit, ff_real theta_rad,
         state_rsw_dt[3] = -in[FF_LVLHD_ZP] * td;
         state_rsw_dt[4] = in[FF_LVLHD_XP] * td;
         state_rsw_dt[5] = -in[FF_LVLHD_YP] * td;
+        status = ff_lvlh_check_result(state_rsw_dt);
     } else {
         /* output zeroed by the check */
     }
@@ -340,6 +380,7 @@ FfStatus ff_lvlh_state_dt_to_dth(const FfOrbit *orbit, ff_real theta_rad,
             state_lvlhd_dth[i] = pos;
             state_lvlhd_dth[i + 1] = vel / td;
         }
+        status = ff_lvlh_check_result(state_lvlhd_dth);
     } else {
         /* output zeroed by the check */
     }
@@ -362,6 +403,7 @@ FfStatus ff_lvlh_state_dth_to_dt(const FfOrbit *orbit, ff_real theta_rad,
             state_lvlhd_dt[i] = pos;
             state_lvlhd_dt[i + 1] = vel * td;
         }
+        status = ff_lvlh_check_result(state_lvlhd_dt);
     } else {
         /* output zeroed by the check */
     }

@@ -381,6 +381,13 @@ FfStatus ff_true_to_time(const FfOrbit *orbit, ff_real theta_rad, ff_real *t_s)
     }
     if (status == FF_OK) {
         *t_s = mean_rad / orbit->n_rad_s;
+        if (ff_is_finite(*t_s) == 0) {
+            /* M / n overflows (a large angle on a very slow orbit) */
+            *t_s = FF_R(0.0);
+            status = FF_ERR_NOT_FINITE;
+        } else {
+            /* finite time */
+        }
     } else {
         /* t stays 0 */
     }
@@ -407,6 +414,13 @@ FfStatus ff_true_anomaly_rate(const FfOrbit *orbit, ff_real theta_rad, ff_real *
         rho = FF_R(1.0) + (orbit->ecc * FF_COS(theta_rad));
         /* theta_dot = h rho^2 / p^2, ordered so that p^2 cannot overflow */
         *theta_dot_rad_s = ((orbit->h_m2_s / orbit->p_m) * (rho / orbit->p_m)) * rho;
+        if (ff_is_finite(*theta_dot_rad_s) == 0) {
+            /* the rate overflows (a tiny orbit near e = 1) */
+            *theta_dot_rad_s = FF_R(0.0);
+            status = FF_ERR_NOT_FINITE;
+        } else {
+            /* finite rate */
+        }
     } else {
         /* rate stays 0 */
     }

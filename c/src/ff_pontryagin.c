@@ -926,6 +926,12 @@ static FfStatus ff_pmp_pass_controls(FfPmpStepper *st, const FfPmpProblem *pb, f
                 } else {
                     /* unchanged */
                 }
+                if (ff_is_finite(fc[j] * inv_m) == 0) {
+                    /* finite inputs, overflowing command (1/mass or the force) */
+                    status = FF_ERR_NOT_FINITE;
+                } else {
+                    /* finite clamped command */
+                }
                 if (u_out != NULL) {
                     u_out[(((k * n_sc) + i) * 3) + j] = u[j];
                 } else {
@@ -936,6 +942,12 @@ static FfStatus ff_pmp_pass_controls(FfPmpStepper *st, const FfPmpProblem *pb, f
                 } else {
                     /* not requested */
                 }
+            }
+            if (ff_pmp_all_finite(x, FF_STATE_DIM) == 0) {
+                /* the planned trajectory overflowed */
+                status = FF_ERR_NOT_FINITE;
+            } else {
+                /* finite state */
             }
             if (traj != NULL) {
                 for (j = 0; j < FF_STATE_DIM; ++j) {

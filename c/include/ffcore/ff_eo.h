@@ -150,7 +150,9 @@ typedef struct {
  * cond_estimate * machine epsilon plus the rounding of the local basis itself
  * (about eps / span in rad): measured against 40-digit mpmath, J to <= 7e-14 and
  * T to <= 7e-13 of max|T| on 0.05-0.2 rad arcs at e = 0.9 (docs/quadrature.md).
- * @return ::FF_OK; ::FF_ERR_NULL_POINTER; ::FF_ERR_NOT_INITIALISED; ::FF_ERR_NOT_FINITE;
+ * @return ::FF_OK; ::FF_ERR_NULL_POINTER; ::FF_ERR_NOT_INITIALISED; ::FF_ERR_NOT_FINITE
+ *         (NaN/Inf in an argument, or finite states so extreme that J, Lambda~0, the thrust
+ *         coefficients or a plan matrix overflow: plan zeroed);
  *         ::FF_ERR_ANGLE_ORDER; ::FF_ERR_SPAN_RANGE (span too long or below FF_EO_MIN_SPAN_RAD);
  *         ::FF_ERR_NODES_RANGE; ::FF_ERR_OUT_OF_RANGE; ::FF_ERR_SINGULAR or
  *         ::FF_ERR_ILL_CONDITIONED when S' cannot be trusted in either basis (a guard:

@@ -188,7 +188,8 @@ FfStatus ff_guidance_step_lvlhd_dt(FfGuidance *guidance, ff_real t_s,
  * @param[in]  t_s      time since perigee [s], >= the stored plan's start
  * @param[out] cmd_lvlhd_mps2 as ff_guidance_step_lvlhd_dt(); zeroed on error
  * @return ::FF_OK; ::FF_ERR_NULL_POINTER; ::FF_ERR_NOT_INITIALISED (object or no plan);
- *         ::FF_ERR_NOT_FINITE; ::FF_ERR_OUT_OF_RANGE (t before the plan's start).
+ *         ::FF_ERR_NOT_FINITE (t NaN/Inf, or a stored command not finite: command zeroed,
+ *         never flown); ::FF_ERR_OUT_OF_RANGE (t before the plan's start).
  */
 FfStatus ff_guidance_command_lvlhd(const FfGuidance *guidance, ff_real t_s,
                                    ff_real cmd_lvlhd_mps2[FF_GUIDANCE_CMD_LEN]);

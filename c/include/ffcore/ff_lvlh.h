@@ -65,7 +65,8 @@ extern "C" {
  * @param[in]  theta_rad true anomaly of the chief [rad] (unwrapped)
  * @param[out] scale_s2  1/theta_dot^2 [s^2] (multiplies an acceleration in m/s^2
  *                       to give d^2/dtheta^2 in m/rad^2); 0 on error
- * @return ::FF_OK; ::FF_ERR_NULL_POINTER; ::FF_ERR_NOT_INITIALISED; ::FF_ERR_NOT_FINITE;
+ * @return ::FF_OK; ::FF_ERR_NULL_POINTER; ::FF_ERR_NOT_INITIALISED; ::FF_ERR_NOT_FINITE
+ *         (also when 1/theta_dot^2 overflows);
  *         ::FF_ERR_OUT_OF_RANGE (|theta| > FF_MAX_ABS_ANGLE_RAD).
  */
 FfStatus ff_lvlh_input_scale(const FfOrbit *orbit, ff_real theta_rad, ff_real *scale_s2);
@@ -132,8 +133,9 @@ FfStatus ff_lvlh_vec_to_rsw(const ff_real v_lvlhd_xyz[3], ff_real v_rsw[3]);
  * @param[in]  theta_rad    true anomaly of the chief [rad]
  * @param[in]  state_rsw_dt [x y z vx vy vz] RSW, m and m/s (rotating-frame d/dt)
  * @param[out] state_lvlhd_dth [x, x', z, z', y, y'] LVLH_D, m and m/rad; zeroed on error
- * @return ::FF_OK; ::FF_ERR_NULL_POINTER; ::FF_ERR_NOT_INITIALISED; ::FF_ERR_NOT_FINITE;
- *         ::FF_ERR_OUT_OF_RANGE.
+ * @return ::FF_OK; ::FF_ERR_NULL_POINTER; ::FF_ERR_NOT_INITIALISED; ::FF_ERR_NOT_FINITE
+ *         (NaN/Inf in the state, or a finite state whose velocity scaled by theta_dot
+ *         overflows; the four state conversions alike); ::FF_ERR_OUT_OF_RANGE.
  */
 FfStatus ff_lvlh_state_from_rsw_dt(const FfOrbit *orbit, ff_real theta_rad,
                                    const ff_real state_rsw_dt[FF_STATE_DIM],

@@ -117,12 +117,16 @@ FfStatus ff_mean_to_true(ff_real ecc, ff_real mean_anom_rad, ff_real *theta_rad)
  */
 FfStatus ff_time_to_true(const FfOrbit *orbit, ff_real t_s, ff_real *theta_rad);
 
-/** @brief Unwrapped true anomaly to time since perigee [s]. Errors as ff_time_to_true(). */
+/**
+ * @brief Unwrapped true anomaly to time since perigee [s]. Errors as ff_time_to_true();
+ *        ::FF_ERR_NOT_FINITE also when M / n overflows (t then 0).
+ */
 FfStatus ff_true_to_time(const FfOrbit *orbit, ff_real theta_rad, ff_real *t_s);
 
 /**
  * @brief True-anomaly rate theta_dot = h (1 + e cos theta)^2 / p^2 [rad/s].
- * @return as ff_time_to_true() without ::FF_ERR_NO_CONVERGENCE.
+ * @return as ff_time_to_true() without ::FF_ERR_NO_CONVERGENCE; ::FF_ERR_NOT_FINITE also
+ *         when the rate overflows (rate then 0).
  */
 FfStatus ff_true_anomaly_rate(const FfOrbit *orbit, ff_real theta_rad, ff_real *theta_dot_rad_s);
 

@@ -273,7 +273,8 @@ FfStatus ff_pmp_problem_init(FfPmpProblem *problem);
  *         ::FF_ERR_SPACECRAFT_RANGE N outside [1, FF_MAX_SPACECRAFT];
  *         ::FF_ERR_STEPS_RANGE n outside [FF_PMP_MIN_STEPS, FF_MAX_STEPS];
  *         ::FF_ERR_BAD_MODE unknown discretization;
- *         ::FF_ERR_NOT_FINITE NaN/Inf in an angle, state, mass or limit (or in the result);
+ *         ::FF_ERR_NOT_FINITE NaN/Inf in an angle, state, mass or limit, or in the result
+ *         (cost, miss, a planned state or a clamped command u_clamped overflows);
  *         ::FF_ERR_OUT_OF_RANGE |theta| > FF_MAX_ABS_ANGLE_RAD;
  *         ::FF_ERR_ANGLE_ORDER theta2 <= theta1;
  *         ::FF_ERR_SPAN_RANGE theta2 - theta1 > FF_MAX_SPAN_REV revolutions;

@@ -79,7 +79,8 @@ FfStatus ff_th_stm(const FfOrbit *orbit, ff_real theta_rad, ff_real theta0_rad,
  * @param[in]  theta_rad true anomaly of the chief [rad]
  * @param[in]  state_rsw [x y z vx vy vz] RSW, m and m/s
  * @param[out] pseudo    [x~ y~ z~ x~' y~' z~'] (x~ in m s^-1/2, ' = d/dtheta); zeroed on error
- * @return ::FF_OK; ::FF_ERR_NULL_POINTER; ::FF_ERR_NOT_INITIALISED; ::FF_ERR_NOT_FINITE;
+ * @return ::FF_OK; ::FF_ERR_NULL_POINTER; ::FF_ERR_NOT_INITIALISED; ::FF_ERR_NOT_FINITE
+ *         (NaN/Inf in the state, or a finite state whose scaled result overflows);
  *         ::FF_ERR_OUT_OF_RANGE.
  */
 FfStatus ff_th_physical_to_pseudo(const FfOrbit *orbit, ff_real theta_rad,

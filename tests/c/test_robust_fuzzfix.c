@@ -1,0 +1,275 @@
+/**
+ * @file test_robust_fuzzfix.c
+ * @brief Reproducers of the libFuzzer findings of tests/fuzz/crashes/README.md (docs/errors.md,
+ *        "Where the code and the headers disagree"), each now checked against its defined
+ *        answer: finite extreme inputs whose results overflow return an error status with the
+ *        outputs zeroed, never FF_OK with Inf/NaN.
+ *
+ * The numbers are the decoded inputs printed by `FZ_VERBOSE=1 build/fuzz/<harness> <file>`
+ * (17 significant digits, so each call is the fuzzer's call).
+ */
+#include <float.h>
+#include <math.h>
+#include <string.h>
+
+#include "ff_test.h"
+#include "ffcore/ffcore.h"
+
+#define MU_EARTH (398600441800000.0)
+
+static int all_zero(const ff_real *v, int n)
+{
+    int i;
+    int ok = 1;
+    for (i = 0; i < n; i++) {
+        ok = (v[i] == (ff_real)0) ? ok : 0;
+    }
+    return ok;
+}
+
+static int all_finite(const ff_real *v, int n)
+{
+    int i;
+    int ok = 1;
+    for (i = 0; i < n; i++) {
+        ok = isfinite((double)v[i]) ? ok : 0;
+    }
+    return ok;
+}
+
+static void fill(ff_real *v, int n)
+{
+    int i;
+    for (i = 0; i < n; i++) {
+        v[i] = (ff_real)12345.0;
+    }
+}
+
+/* Finding 1: FF_OK with Inf/NaN outputs from finite extreme inputs (orbit, TH, LVLH). */
+static void finding1_orbit_th_lvlh(void)
+{
+    FfOrbit o;
+    ff_real r = (ff_real)1.0;
+    ff_real out[6];
+
+    /* fuzz_orbit-true_to_time-inf: n subnormal, M / n overflows */
+    if (ff_orbit_init(&o, 1.298492691912207e+219, 9.01285756841504e-188, MU_EARTH) == FF_OK) {
+        r = (ff_real)1.0;
+        FF_CHECK_STATUS(ff_true_to_time(&o, 2261634.8549019606, &r), FF_ERR_NOT_FINITE);
+        FF_CHECK(r == 0.0);
+    } else {
+        FF_CHECK_STATUS(ff_orbit_init(&o, 1.298492691912207e+219, 9.01285756841504e-188, MU_EARTH),
+                        FF_ERR_SMA_RANGE);
+    }
+    /* fuzz_orbit-badf5c700e: n = 1.2e303 rad/s and e = 1 - 1e-12: theta_dot overflows */
+    if (ff_orbit_init(&o, 6.6894007628131242e-198, 0.99999999999900002, MU_EARTH) == FF_OK) {
+        r = (ff_real)1.0;
+        FF_CHECK_STATUS(ff_true_anomaly_rate(&o, 0.0, &r), FF_ERR_NOT_FINITE);
+        FF_CHECK(r == 0.0);
+    } else {
+        FF_CHECK_STATUS(ff_orbit_init(&o, 6.6894007628131242e-198, 0.99999999999900002, MU_EARTH),
+                        FF_ERR_SMA_RANGE);
+    }
+
+    /* fuzz_th-70e0e5fbec / -000b75986f: an ordinary orbit, a velocity of DBL_MAX */
+    FF_CHECK_STATUS(ff_orbit_init(&o, 24800277.714198519, 0.12988479438467995, MU_EARTH), FF_OK);
+    {
+        const ff_real v1[6] = {26707.866025787735, 55764.09552147708, -97653.162432288096,
+                               1.7976931348623157e+308, 2.2250738585072014e-308, -60936.903944457161};
+        const ff_real v2[6] = {1.7976931348623157e+308, -99505.60769054704, -98724.345769436186,
+                               6283185.307179587, 6283185.307179587, 6283185.307179587};
+        fill(out, 6);
+        FF_CHECK_STATUS(ff_th_physical_to_pseudo(&o, 125.66370614359172, v1, out), FF_ERR_NOT_FINITE);
+        FF_CHECK(all_zero(out, 6));
+        /* pseudo -> physical multiplies a position by Gamma / rho (~ 80 here) */
+        fill(out, 6);
+        FF_CHECK_STATUS(ff_th_pseudo_to_physical(&o, 20.0, v2, out), FF_ERR_NOT_FINITE);
+        FF_CHECK(all_zero(out, 6));
+        /* the other pairs: finite results (or refused, never FF_OK with Inf) */
+        fill(out, 6);
+        {
+            const FfStatus s = ff_th_physical_to_pseudo(&o, 20.0, v2, out);
+            FF_CHECK(((s == FF_OK) && all_finite(out, 6)) || ((s == FF_ERR_NOT_FINITE) && all_zero(out, 6)));
+        }
+        fill(out, 6);
+        {
+            const FfStatus s = ff_th_pseudo_to_physical(&o, 125.66370614359172, v1, out);
+            FF_CHECK(((s == FF_OK) && all_finite(out, 6)) || ((s == FF_ERR_NOT_FINITE) && all_zero(out, 6)));
+        }
+        /* aliased output (in = out): same answer */
+        (void)memcpy(out, v1, sizeof out);
+        FF_CHECK_STATUS(ff_th_physical_to_pseudo(&o, 125.66370614359172, out, out), FF_ERR_NOT_FINITE);
+        FF_CHECK(all_zero(out, 6));
+    }
+
+    /* fuzz_th-698ba27bfb: a = pi m (theta_dot ~ 1e6 rad/s), velocity -5.5e303 m/rad */
+    FF_CHECK_STATUS(ff_orbit_init(&o, 3.1415926535897931, 0.0, MU_EARTH), FF_OK);
+    {
+        const ff_real v[6] = {100000.0, 99368.276493476762, 99938.963912413223, -5.4861252337263246e+303,
+                              -56249.332417792022, 0.0};
+        fill(out, 6);
+        FF_CHECK_STATUS(ff_lvlh_state_to_rsw_dt(&o, 0.0, v, out), FF_ERR_NOT_FINITE);
+        FF_CHECK(all_zero(out, 6));
+        fill(out, 6);
+        FF_CHECK_STATUS(ff_lvlh_state_dth_to_dt(&o, 0.0, v, out), FF_ERR_NOT_FINITE);
+        FF_CHECK(all_zero(out, 6));
+    }
+    /* fuzz_th-4a1fd2a1ce: GEO-like orbit, a d/dt velocity of -2.9e304 m/s divided by theta_dot */
+    FF_CHECK_STATUS(ff_orbit_init(&o, 42856699.473563746, 2.8992141603723199e-05, MU_EARTH), FF_OK);
+    {
+        const ff_real v[6] = {9.9138292433946936e-130, -2.9001157822485852e+304, 9.532824124368238e-130,
+                              9.5328238248826869e-130, 9.5328238248826869e-130, 9.5328238248826869e-130};
+        fill(out, 6);
+        FF_CHECK_STATUS(ff_lvlh_state_dt_to_dth(&o, 19.981689173723964, v, out), FF_ERR_NOT_FINITE);
+        FF_CHECK(all_zero(out, 6));
+        /* aliased */
+        (void)memcpy(out, v, sizeof out);
+        FF_CHECK_STATUS(ff_lvlh_state_dt_to_dth(&o, 19.981689173723964, out, out), FF_ERR_NOT_FINITE);
+        FF_CHECK(all_zero(out, 6));
+    }
+    /* fuzz_th-e314b2352a: mu = 125.7 m^3/s^2 (theta_dot ~ 4e-13 rad/s), v = -7.2e300 m/s */
+    FF_CHECK_STATUS(ff_orbit_init(&o, 996093690.39835203, 0.074117647058823566, 125.66370614359172), FF_OK);
+    {
+        const ff_real v[6] = {7000000.0, 99465.934233615641, 0.99999999999900002, -7.164401757347115e+300,
+                              81960.784313725482, -2.2250738585072014e-308};
+        fill(out, 6);
+        FF_CHECK_STATUS(ff_lvlh_state_from_rsw_dt(&o, 20.0, v, out), FF_ERR_NOT_FINITE);
+        FF_CHECK(all_zero(out, 6));
+    }
+    /* fuzz_th-984dbae588: mu = DBL_MIN: n = 5.6e-172 rad/s, 1/n^2 overflows */
+    if (ff_orbit_init(&o, 890196078.54117644, 0.031764705882352945, 2.2250738585072009e-308) == FF_OK) {
+        r = (ff_real)1.0;
+        FF_CHECK_STATUS(ff_lvlh_input_scale(&o, 2.2250738585072009e-308, &r), FF_ERR_NOT_FINITE);
+        FF_CHECK(r == 0.0);
+    } else {
+        FF_CHECK_STATUS(ff_orbit_init(&o, 890196078.54117644, 0.031764705882352945, 2.2250738585072009e-308),
+                        FF_ERR_SMA_RANGE);
+    }
+    /* ordinary inputs still pass */
+    FF_CHECK_STATUS(ff_orbit_init(&o, 2.66241e7, 0.7304, MU_EARTH), FF_OK);
+    FF_CHECK_STATUS(ff_true_to_time(&o, 1.0e6, &r), FF_OK);
+    FF_CHECK(isfinite((double)r) && (r > 0.0));
+    FF_CHECK_STATUS(ff_lvlh_input_scale(&o, 1.0, &r), FF_OK);
+    FF_CHECK(isfinite((double)r) && (r > 0.0));
+}
+
+/* Finding 1: ff_eo_plan FF_OK with cost_j / lambda0 non-finite. */
+static void finding1_eo(void)
+{
+    FfOrbit o;
+    static FfEoPlan plan;
+    static FfEoWork work;
+
+    /* fuzz_eo-eeae4ebf5a */
+    FF_CHECK_STATUS(ff_orbit_init(&o, 883146410.43195236, 0.0031265735866331107, 832150759136339.62), FF_OK);
+    {
+        const ff_real xi0[6] = {295682634965.37848, 295682634965.37848, 295682634965.37848,
+                                295682634.96537846, 329415470.58823532, 329415470.58823532};
+        const ff_real xif[6] = {9.7338905409923294e+276, 295682634965.37848, 295682634965.37848,
+                                295682634.96537846, 329415470.58823532, 5.0146384232528151e-254};
+        (void)memset(&plan, 0x5a, sizeof plan);
+        FF_CHECK_STATUS(ff_eo_plan(&o, 2.4705882352941178, 25.97709364333069, xi0, xif, 48, &plan, &work),
+                        FF_ERR_NOT_FINITE);
+        FF_CHECK((plan.valid_marker == 0u) && (plan.cost_j == 0.0) && all_zero(plan.lambda0, 6) &&
+                 all_zero(plan.thrust_coef, 6) && (plan.cond_estimate == 0.0));
+    }
+    /* fuzz_eo-73e15dc363: e = 0.95, target velocity -5.5e301 m/s */
+    FF_CHECK_STATUS(ff_orbit_init(&o, 43000000.0, 0.94999999999999996, MU_EARTH), FF_OK);
+    {
+        const ff_real xi0[6] = {55079.414648661026, 1.1687650959866542e-309, -35207.625834242142,
+                                -35.207625834242144, -35.251329649939564, -28.482280964804659};
+        const ff_real xif[6] = {7.6596198451322082e-305, 7.8267175897395632e-301, -35207.625834242142,
+                                45.170414897265381, -5.507941464866103e+301, -0.0};
+        (void)memset(&plan, 0x5a, sizeof plan);
+        FF_CHECK_STATUS(ff_eo_plan(&o, 10.0, 47.699111843077517, xi0, xif, 48, &plan, &work),
+                        FF_ERR_NOT_FINITE);
+        FF_CHECK((plan.valid_marker == 0u) && (plan.cost_j == 0.0) && all_zero(plan.lambda0, 6));
+        /* the same orbit and arc with ordinary states: a finite plan */
+        FF_CHECK_STATUS(ff_eo_plan(&o, 10.0, 11.0, xi0, xi0, 48, &plan, &work), FF_OK);
+        FF_CHECK(isfinite((double)plan.cost_j) && all_finite(plan.thrust_coef, 6));
+    }
+}
+
+/* Finding 1 (and 3): Pontryagin plans and guidance commands never FF_OK with a NaN/Inf command. */
+static void finding1_pmp_guidance(void)
+{
+    FfOrbit o;
+    static FfPmpProblem pb;
+    static FfPmpAvoidance av;
+    static FfPmpWork pw;
+    static FfPmpAvoidWork aw;
+    static FfPmpPlan plan;
+    static FfPmpAvoidReport rep;
+    static ff_real uc[2 * 6 * 3];
+    FfPmpOutputs outs;
+    int i;
+    FfStatus s;
+
+    FF_CHECK_STATUS(ff_orbit_init(&o, 2.66241e7, 0.7304, MU_EARTH), FF_OK);
+    FF_CHECK_STATUS(ff_pmp_problem_init(&pb), FF_OK);
+    FF_CHECK_STATUS(ff_pmp_avoidance_init(&av), FF_OK);
+    pb.num_spacecraft = 2;
+    pb.steps = 6;
+    pb.theta1_rad = 0.5;
+    pb.theta2_rad = 1.5;
+    for (i = 0; i < 12; i++) {
+        pb.initial_lvlhd_dth[i] = (ff_real)(10.0 * (double)(i + 1));
+        pb.target_lvlhd_dth[i] = (ff_real)(-5.0 * (double)(i + 1));
+    }
+    pb.u_max_n = 1.0;
+    (void)memset(&outs, 0, sizeof outs);
+    outs.u_clamped_lvlhd_mps2 = uc;
+    outs.u_clamped_capacity = 2 * 6 * 3;
+    /* fuzz_pmp-85fc670af8: a subnormal mass (4.9e-324 kg passes "mass > 0") */
+    pb.mass_kg[1] = 4.9406564584124654e-324;
+    fill(uc, 36);
+    s = ff_pmp_plan(&o, &pb, &pw, &plan, &outs);
+    FF_CHECK((s == FF_ERR_NOT_FINITE) || (s == FF_ERR_MASS_RANGE));
+    FF_CHECK(all_zero(uc, 36) && (plan.valid_marker == 0u));
+    fill(uc, 36);
+    s = ff_pmp_plan_avoid(&o, &pb, &av, &pw, &aw, &plan, &rep, &outs);
+    FF_CHECK((s == FF_ERR_NOT_FINITE) || (s == FF_ERR_MASS_RANGE));
+    FF_CHECK(all_zero(uc, 36) && (plan.valid_marker == 0u));
+    pb.mass_kg[1] = 1.0;
+    FF_CHECK_STATUS(ff_pmp_plan(&o, &pb, &pw, &plan, &outs), FF_OK);
+    FF_CHECK(all_finite(uc, 36));
+
+    /* fuzz_guidance-2bce3a86f9 / -0256906101: the same through the guidance object */
+    {
+        static FfGuidance gd;
+        static FfGuidanceConfig gc;
+        static ff_real states[FF_MAX_SPACECRAFT * FF_STATE_DIM];
+        ff_real cmd[FF_GUIDANCE_CMD_LEN];
+        int replanned = 1;
+        FF_CHECK_STATUS(ff_guidance_config_init(&gc), FF_OK);
+        gc.t1_s = 14416.94;
+        gc.t2_s = 28816.94;
+        gc.steps = 64;
+        gc.num_spacecraft = 1;
+        gc.u_max_n = 1.0;
+        gc.mass_kg[0] = 5.876838217645854e-310;
+        for (i = 0; i < FF_STATE_DIM; i++) {
+            states[i] = (ff_real)(100.0 * (double)(i + 1));
+        }
+        s = ff_guidance_init(&gd, &o, &gc);
+        if (s == FF_OK) {
+            fill(cmd, FF_GUIDANCE_CMD_LEN);
+            FF_CHECK_STATUS(ff_guidance_step_lvlhd_dt(&gd, gc.t1_s, states, cmd, &replanned), FF_ERR_NOT_FINITE);
+            FF_CHECK(all_zero(cmd, FF_GUIDANCE_CMD_LEN) && (replanned == 0) && (gd.have_plan == 0));
+        } else {
+            FF_CHECK(s == FF_ERR_MASS_RANGE);
+        }
+        gc.mass_kg[0] = 100.0;
+        FF_CHECK_STATUS(ff_guidance_init(&gd, &o, &gc), FF_OK);
+        FF_CHECK_STATUS(ff_guidance_step_lvlhd_dt(&gd, gc.t1_s, states, cmd, &replanned), FF_OK);
+        FF_CHECK(all_finite(cmd, FF_GUIDANCE_CMD_LEN) && (replanned == 1));
+    }
+}
+
+int main(void)
+{
+    finding1_orbit_th_lvlh();
+    finding1_eo();
+    finding1_pmp_guidance();
+    FF_TEST_END();
+}
