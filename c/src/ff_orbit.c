@@ -8,6 +8,7 @@
  * added back, so every conversion is continuous and monotone across
  * revolutions and the revolution is preserved.
  */
+#include <float.h>
 #include <stddef.h>
 
 #include "ffcore/ff_orbit.h"
@@ -16,6 +17,40 @@
 
 /** Eccentricity from which the Kepler starter is Danby's instead of M + e sin M. */
 #define FF_KEPLER_HIGH_ECC FF_R(0.8)
+
+/** Smallest normal ff_real: the lower end of the documented range of ff_orbit_init(). */
+#if FF_REAL_IS_FLOAT
+#define FF_ORBIT_REAL_MIN FLT_MIN
+#else
+#define FF_ORBIT_REAL_MIN DBL_MIN
+#endif
+
+/** 1 if x is finite and in [FF_ORBIT_REAL_MIN, 1 / FF_ORBIT_REAL_MIN], else 0. */
+static int ff_orbit_in_range(ff_real x)
+{
+    return ((ff_is_finite(x) != 0) && (x >= FF_ORBIT_REAL_MIN) &&
+            (x <= (FF_R(1.0) / FF_ORBIT_REAL_MIN))) ? 1 : 0;
+}
+
+/**
+ * 1 if the derived constants the planners use stay normal and finite (ff_orbit.h):
+ * n, p, h, Gamma and Gamma^8 (Gamma^3, Gamma^4 = eta^6 / n^2, Gamma^6 lie between 1 and
+ * Gamma^8 or 1/Gamma^8), theta_dot at perigee and the square of theta_dot at apogee
+ * (1/theta_dot^2 is ff_lvlh_input_scale()), each in [REAL_MIN, 1/REAL_MIN].
+ */
+static int ff_orbit_derived_ok(ff_real ecc, ff_real p_m, ff_real h, ff_real n, ff_real gam)
+{
+    const ff_real g2 = gam * gam;
+    const ff_real g8 = (g2 * g2) * (g2 * g2);
+    const ff_real rho_p = FF_R(1.0) + ecc;
+    const ff_real rho_a = FF_R(1.0) - ecc;
+    const ff_real td_p = ((h / p_m) * (rho_p / p_m)) * rho_p;
+    const ff_real td_a = ((h / p_m) * (rho_a / p_m)) * rho_a;
+    return ((ff_orbit_in_range(p_m) != 0) && (ff_orbit_in_range(h) != 0) &&
+            (ff_orbit_in_range(n) != 0) && (ff_orbit_in_range(gam) != 0) &&
+            (ff_orbit_in_range(g8) != 0) && (ff_orbit_in_range(td_p) != 0) &&
+            (ff_orbit_in_range(td_a * td_a) != 0)) ? 1 : 0;
+}
 
 /** Common check of (ecc, angle) arguments: non-finite first, then ranges. */
 static FfStatus ff_orbit_check_ecc_angle(ff_real ecc, ff_real angle_rad)
@@ -73,10 +108,9 @@ FfStatus ff_orbit_init(FfOrbit *orbit, ff_real sma_m, ff_real ecc, ff_real mu_m3
         h = FF_SQRT(mu_m3s2 * p_m);
         n = FF_SQRT(mu_m3s2 / sma_m) / sma_m;
         gam = (h * FF_SQRT(h)) / mu_m3s2;
-        /* a or mu so extreme that a derived constant over/underflows */
-        if ((ff_is_finite(p_m) == 0) || (ff_is_finite(h) == 0) || (ff_is_finite(n) == 0) ||
-            (ff_is_finite(gam) == 0) || (p_m <= FF_R(0.0)) || (h <= FF_R(0.0)) ||
-            (n <= FF_R(0.0)) || (gam <= FF_R(0.0))) {
+        /* a or mu so extreme that a derived constant, or a power of it that the
+           planners form, leaves the normal range (ff_orbit.h) */
+        if (ff_orbit_derived_ok(ecc, p_m, h, n, gam) == 0) {
             status = FF_ERR_SMA_RANGE;
         } else {
             orbit->sma_m = sma_m;

@@ -266,9 +266,49 @@ static void finding1_pmp_guidance(void)
     }
 }
 
+/* Finding 2: degenerate orbits (subnormal constants, overflowing planner powers) refused. */
+static void finding2_orbit_range(void)
+{
+    FfOrbit o;
+    /* fuzz_orbit-true_to_time-inf / -1460005bb0: n = 4.2e-322 rad/s (subnormal) */
+    FF_CHECK_STATUS(ff_orbit_init(&o, 1.298492691912207e+219, 9.01285756841504e-188, MU_EARTH), FF_ERR_SMA_RANGE);
+    FF_CHECK(o.valid_marker == 0u);
+    /* fuzz_eo-63de5f3662: Gamma finite but Gamma^3 (and Gamma^8) overflow */
+    FF_CHECK_STATUS(ff_orbit_init(&o, 1.6556891152534724e+171, 0.39862745098039215, MU_EARTH), FF_ERR_SMA_RANGE);
+    /* fuzz_orbit-badf5c700e: n = 1.2e303 rad/s, e = 1 - 1e-12: the perigee rate overflows */
+    FF_CHECK_STATUS(ff_orbit_init(&o, 6.6894007628131242e-198, 0.99999999999900002, MU_EARTH), FF_ERR_SMA_RANGE);
+    /* fuzz_th-984dbae588: mu = DBL_MIN: Gamma^8 = p^6/mu^2 overflows */
+    FF_CHECK_STATUS(ff_orbit_init(&o, 890196078.54117644, 0.031764705882352945, 2.2250738585072009e-308),
+                    FF_ERR_SMA_RANGE);
+    /* fuzz_eo-b3f405b7cf: mu = 1.6e202: Gamma^8 underflows */
+    FF_CHECK_STATUS(ff_orbit_init(&o, 883146410.43195236, 0.007795834287022213, 1.6029728949126433e+202),
+                    FF_ERR_SMA_RANGE);
+    /* the documented ends for mu = FF_MU_EARTH_M3S2, e = 0: 3.9e-47 m .. 1.38e56 m (Gamma^8) */
+    FF_CHECK_STATUS(ff_orbit_init(&o, 1.3e56, 0.0, MU_EARTH), FF_OK);
+    FF_CHECK_STATUS(ff_orbit_init(&o, 1.4e56, 0.0, MU_EARTH), FF_ERR_SMA_RANGE);
+    FF_CHECK_STATUS(ff_orbit_init(&o, 4.0e-47, 0.0, MU_EARTH), FF_OK);
+    FF_CHECK_STATUS(ff_orbit_init(&o, 3.8e-47, 0.0, MU_EARTH), FF_ERR_SMA_RANGE);
+    /* ordinary orbits unchanged: GTO, e = 0.95, a = pi m (the fuzzers' small orbit) */
+    FF_CHECK_STATUS(ff_orbit_init(&o, 2.66241e7, 0.7304, MU_EARTH), FF_OK);
+    FF_CHECK_STATUS(ff_orbit_init(&o, 4.3e7, 0.95, MU_EARTH), FF_OK);
+    FF_CHECK_STATUS(ff_orbit_init(&o, 3.1415926535897931, 0.0, MU_EARTH), FF_OK);
+    /* on the edge orbit every planner constant is finite: an EO plan is finite or refused */
+    {
+        static FfEoPlan plan;
+        static FfEoWork work;
+        const ff_real st[6] = {100.0, -50.0, 20.0, 0.01, -0.02, 0.005};
+        FfStatus s;
+        FF_CHECK_STATUS(ff_orbit_init(&o, 1.3e56, 0.0, MU_EARTH), FF_OK);
+        s = ff_eo_plan(&o, 0.0, 1.0, st, st, FF_DEFAULT_NODES, &plan, &work);
+        FF_CHECK(((s == FF_OK) && isfinite((double)plan.cost_j) && all_finite(plan.thrust_coef, 6)) ||
+                 ((s != FF_OK) && (plan.valid_marker == 0u)));
+    }
+}
+
 int main(void)
 {
     finding1_orbit_th_lvlh();
+    finding2_orbit_range();
     finding1_eo();
     finding1_pmp_guidance();
     FF_TEST_END();

@@ -57,8 +57,18 @@ typedef struct {
  * @param[in]  ecc       eccentricity [-], 0 <= e < 1
  * @param[in]  mu_m3s2   gravitational parameter [m^3/s^2], > 0
  * @return ::FF_OK; ::FF_ERR_NULL_POINTER; ::FF_ERR_NOT_FINITE;
- *         ::FF_ERR_SMA_RANGE (also when a derived constant n, p, h or Gamma
- *         over- or underflows, e.g. a = 1e300 m); ::FF_ERR_ECC_RANGE; ::FF_ERR_MU_RANGE.
+ *         ::FF_ERR_SMA_RANGE (also when a derived constant leaves the normal range, see
+ *         below); ::FF_ERR_ECC_RANGE; ::FF_ERR_MU_RANGE.
+ *
+ * Physical range accepted (FF_ERR_SMA_RANGE outside it): with R = the smallest normal
+ * ff_real (DBL_MIN = 2.2e-308, or FLT_MIN), each of p, h, n, Gamma, Gamma^8 = p^6/mu^2,
+ * theta_dot at perigee h (1+e)^2/p^2 and theta_dot^2 at apogee must lie in [R, 1/R].
+ * Gamma^8 bounds every power the planners form (Gamma^3 and Gamma^6 in ff_eo_plan,
+ * Gamma^4 = (1-e^2)^3/n^2 and Gamma^8 in ff_pmp_plan), and the apogee rate bounds
+ * 1/theta_dot^2 (ff_lvlh_input_scale); no subnormal constant is accepted. For
+ * mu = FF_MU_EARTH_M3S2 and e = 0 (double) this is 3.9e-47 m <= a <= 1.38e56 m (both ends
+ * set by Gamma^8; e > 0 narrows it through the perigee and apogee rates): e.g.
+ * a = 1.3e219 m (subnormal n) and a = 1.66e171 m (Gamma^3 overflows) are refused.
  */
 FfStatus ff_orbit_init(FfOrbit *orbit, ff_real sma_m, ff_real ecc, ff_real mu_m3s2);
 
