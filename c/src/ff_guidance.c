@@ -115,8 +115,8 @@ static FfStatus ff_gd_check_config(const FfGuidanceConfig *c)
         status = FF_ERR_SCHEDULE_RANGE;
     } else {
         for (i = 0; (i < FF_MAX_SPACECRAFT) && (i < n_sc); ++i) {
-            if (c->mass_kg[i] <= FF_R(0.0)) {
-                status = FF_ERR_MASS_RANGE;
+            if (c->mass_kg[i] < FF_R(FF_PMP_MIN_MASS_KG)) {
+                status = FF_ERR_MASS_RANGE; /* zero, negative or tiny (subnormal) */
             } else {
                 /* positive */
             }

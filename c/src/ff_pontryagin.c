@@ -425,10 +425,10 @@ static FfStatus ff_pmp_check_problem(const FfPmpProblem *pb)
         status = FF_ERR_THRUST_LIMITS;
     } else {
         for (i = 0; (i < FF_MAX_SPACECRAFT) && (i < n_sc); ++i) {
-            if (pb->mass_kg[i] <= FF_R(0.0)) {
-                status = FF_ERR_MASS_RANGE;
+            if (pb->mass_kg[i] < FF_R(FF_PMP_MIN_MASS_KG)) {
+                status = FF_ERR_MASS_RANGE; /* zero, negative or tiny (subnormal) */
             } else {
-                /* positive mass */
+                /* mass in range */
             }
         }
     }

@@ -46,7 +46,7 @@ static const char ff_status_messages[][FF_STATUS_MSG_LEN] = {
     [FF_ERR_SPACECRAFT_RANGE] = "spacecraft count out of range: need 1 <= N <= "
                                 FF_STATUS_STR(FF_MAX_SPACECRAFT),
     [FF_ERR_STEPS_RANGE] = "step count out of range: need 2 <= n <= " FF_STATUS_STR(FF_MAX_STEPS),
-    [FF_ERR_MASS_RANGE] = "spacecraft mass out of range: need mass > 0",
+    [FF_ERR_MASS_RANGE] = "spacecraft mass out of range: need mass >= 1e-6 kg (FF_PMP_MIN_MASS_KG)",
     [FF_ERR_BUFFER_SIZE] = "output buffer too small for the requested output",
     [FF_ERR_RHO_MIN_RANGE] = "avoidance distance out of range: need rho_min > 0",
     [FF_ERR_WEIGHT_RANGE] = "avoidance weight out of range: need delta0 >= 0 (> 0 in auto mode)",

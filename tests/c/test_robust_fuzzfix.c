@@ -190,7 +190,7 @@ static void finding1_eo(void)
     }
 }
 
-/* Finding 1 (and 3): Pontryagin plans and guidance commands never FF_OK with a NaN/Inf command. */
+/* Findings 1 and 3: no FF_OK with a NaN/Inf command; a subnormal mass is FF_ERR_MASS_RANGE. */
 static void finding1_pmp_guidance(void)
 {
     FfOrbit o;
@@ -223,13 +223,19 @@ static void finding1_pmp_guidance(void)
     /* fuzz_pmp-85fc670af8: a subnormal mass (4.9e-324 kg passes "mass > 0") */
     pb.mass_kg[1] = 4.9406564584124654e-324;
     fill(uc, 36);
-    s = ff_pmp_plan(&o, &pb, &pw, &plan, &outs);
-    FF_CHECK((s == FF_ERR_NOT_FINITE) || (s == FF_ERR_MASS_RANGE));
+    FF_CHECK_STATUS(ff_pmp_plan(&o, &pb, &pw, &plan, &outs), FF_ERR_MASS_RANGE);
     FF_CHECK(all_zero(uc, 36) && (plan.valid_marker == 0u));
     fill(uc, 36);
-    s = ff_pmp_plan_avoid(&o, &pb, &av, &pw, &aw, &plan, &rep, &outs);
-    FF_CHECK((s == FF_ERR_NOT_FINITE) || (s == FF_ERR_MASS_RANGE));
+    FF_CHECK_STATUS(ff_pmp_plan_avoid(&o, &pb, &av, &pw, &aw, &plan, &rep, &outs), FF_ERR_MASS_RANGE);
     FF_CHECK(all_zero(uc, 36) && (plan.valid_marker == 0u));
+    /* finding 3: the documented minimum FF_PMP_MIN_MASS_KG is accepted, just below is not */
+    pb.mass_kg[1] = FF_PMP_MIN_MASS_KG * (1.0 - 1e-15);
+    FF_CHECK_STATUS(ff_pmp_plan(&o, &pb, &pw, &plan, &outs), FF_ERR_MASS_RANGE);
+    pb.mass_kg[1] = 8.0e-310; /* fuzz_pmp-85fc670af8's spacecraft 2 */
+    FF_CHECK_STATUS(ff_pmp_plan_avoid(&o, &pb, &av, &pw, &aw, &plan, &rep, &outs), FF_ERR_MASS_RANGE);
+    pb.mass_kg[1] = FF_PMP_MIN_MASS_KG;
+    s = ff_pmp_plan(&o, &pb, &pw, &plan, &outs);
+    FF_CHECK(((s == FF_OK) && all_finite(uc, 36)) || ((s == FF_ERR_NOT_FINITE) && all_zero(uc, 36)));
     pb.mass_kg[1] = 1.0;
     FF_CHECK_STATUS(ff_pmp_plan(&o, &pb, &pw, &plan, &outs), FF_OK);
     FF_CHECK(all_finite(uc, 36));
@@ -251,14 +257,13 @@ static void finding1_pmp_guidance(void)
         for (i = 0; i < FF_STATE_DIM; i++) {
             states[i] = (ff_real)(100.0 * (double)(i + 1));
         }
-        s = ff_guidance_init(&gd, &o, &gc);
-        if (s == FF_OK) {
-            fill(cmd, FF_GUIDANCE_CMD_LEN);
-            FF_CHECK_STATUS(ff_guidance_step_lvlhd_dt(&gd, gc.t1_s, states, cmd, &replanned), FF_ERR_NOT_FINITE);
-            FF_CHECK(all_zero(cmd, FF_GUIDANCE_CMD_LEN) && (replanned == 0) && (gd.have_plan == 0));
-        } else {
-            FF_CHECK(s == FF_ERR_MASS_RANGE);
-        }
+        FF_CHECK_STATUS(ff_guidance_init(&gd, &o, &gc), FF_ERR_MASS_RANGE);
+        FF_CHECK(gd.valid_marker == 0u);
+        gc.mass_kg[0] = 2.793447161586408e-319; /* fuzz_guidance-0256906101 */
+        FF_CHECK_STATUS(ff_guidance_init(&gd, &o, &gc), FF_ERR_MASS_RANGE);
+        fill(cmd, FF_GUIDANCE_CMD_LEN);
+        FF_CHECK_STATUS(ff_guidance_step_lvlhd_dt(&gd, gc.t1_s, states, cmd, &replanned), FF_ERR_NOT_INITIALISED);
+        FF_CHECK(all_zero(cmd, FF_GUIDANCE_CMD_LEN) && (replanned == 0));
         gc.mass_kg[0] = 100.0;
         FF_CHECK_STATUS(ff_guidance_init(&gd, &o, &gc), FF_OK);
         FF_CHECK_STATUS(ff_guidance_step_lvlhd_dt(&gd, gc.t1_s, states, cmd, &replanned), FF_OK);

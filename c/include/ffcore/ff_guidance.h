@@ -71,7 +71,7 @@ typedef struct {
     FfPmpDiscretization discretization; /**< ::FF_PMP_EXACT (default) or ::FF_PMP_EULER */
     /** targets at t2: LVLH_D [x, dx/dt, z, dz/dt, y, dy/dt] in m and m/s, 6 per spacecraft */
     ff_real target_lvlhd_dt[FF_MAX_SPACECRAFT * FF_STATE_DIM];
-    ff_real mass_kg[FF_MAX_SPACECRAFT]; /**< masses [kg], > 0 */
+    ff_real mass_kg[FF_MAX_SPACECRAFT]; /**< masses [kg], >= FF_PMP_MIN_MASS_KG */
     ff_real u_min_n;                    /**< per-axis dead band of eq. (9) [N], >= 0 */
     ff_real u_max_n;                    /**< per-axis saturation of eq. (9) [N], >= u_min_n */
     FfPmpAvoidance avoidance;           /**< collision avoidance of every replan (ff_pmp_plan_avoid()) */
@@ -134,7 +134,7 @@ FfStatus ff_guidance_config_init(FfGuidanceConfig *config);
  *         ::FF_ERR_STEPS_RANGE (steps outside [FF_GUIDANCE_MIN_STEPS, FF_MAX_STEPS]);
  *         ::FF_ERR_BAD_MODE (discretization or avoidance mode);
  *         ::FF_ERR_ANGLE_ORDER (t2 <= t1); ::FF_ERR_SPAN_RANGE; ::FF_ERR_OUT_OF_RANGE
- *         (|theta| too large); ::FF_ERR_MASS_RANGE; ::FF_ERR_THRUST_LIMITS;
+ *         (|theta| too large); ::FF_ERR_MASS_RANGE (a mass < FF_PMP_MIN_MASS_KG); ::FF_ERR_THRUST_LIMITS;
  *         ::FF_ERR_SCHEDULE_RANGE (a period <= 0, final_window_s < 0 or
  *         min_replan_window_s <= 0 or >= t2 - t1); the avoidance statuses of
  *         ff_pmp_plan_avoid() (::FF_ERR_RHO_MIN_RANGE ... ::FF_ERR_CONTINUATION_RANGE).

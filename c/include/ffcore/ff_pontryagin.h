@@ -47,6 +47,13 @@ extern "C" {
 
 /** Smallest step count: one step has too few controls to reach a 4-dimensional target. */
 #define FF_PMP_MIN_STEPS (2)
+/**
+ * Smallest accepted spacecraft mass [kg] (::FF_ERR_MASS_RANGE below it; also used by
+ * ff_guidance_init()). A subnormal mass passes "mass > 0" but 1/mass overflows and the
+ * clamped commands become Inf/NaN; 1 mg is far below any spacecraft and keeps
+ * u_max / mass finite for every u_max up to 1e300 N.
+ */
+#define FF_PMP_MIN_MASS_KG (1.0e-6)
 /** Default step count (the closed-form agreement of docs/pontryagin.md is measured at it). */
 #define FF_PMP_DEFAULT_STEPS (2000)
 /** Gauss-Legendre nodes per step of the ::FF_PMP_EXACT input integral Bbar (docs/pontryagin.md). */
@@ -102,7 +109,7 @@ typedef struct {
     ff_real initial_lvlhd_dth[FF_MAX_SPACECRAFT * FF_STATE_DIM];
     /** b: target states at theta2, same frame, units and layout */
     ff_real target_lvlhd_dth[FF_MAX_SPACECRAFT * FF_STATE_DIM];
-    ff_real mass_kg[FF_MAX_SPACECRAFT]; /**< spacecraft masses [kg], > 0 (eq. 9 forces -> accelerations) */
+    ff_real mass_kg[FF_MAX_SPACECRAFT]; /**< spacecraft masses [kg], >= FF_PMP_MIN_MASS_KG (eq. 9 forces -> accelerations) */
     ff_real u_min_n;                    /**< per-axis dead band of eq. (9) [N], >= 0 */
     ff_real u_max_n;                    /**< per-axis saturation of eq. (9) [N], >= u_min_n */
 } FfPmpProblem;
@@ -278,7 +285,7 @@ FfStatus ff_pmp_problem_init(FfPmpProblem *problem);
  *         ::FF_ERR_OUT_OF_RANGE |theta| > FF_MAX_ABS_ANGLE_RAD;
  *         ::FF_ERR_ANGLE_ORDER theta2 <= theta1;
  *         ::FF_ERR_SPAN_RANGE theta2 - theta1 > FF_MAX_SPAN_REV revolutions;
- *         ::FF_ERR_MASS_RANGE a mass <= 0;
+ *         ::FF_ERR_MASS_RANGE a mass < FF_PMP_MIN_MASS_KG (1e-6 kg; zero, negative or subnormal);
  *         ::FF_ERR_THRUST_LIMITS u_min < 0 or u_min > u_max;
  *         ::FF_ERR_BUFFER_SIZE a non-NULL output buffer with too small a capacity;
  *         ::FF_ERR_SINGULAR / ::FF_ERR_ILL_CONDITIONED Q(n-1) cannot be trusted.

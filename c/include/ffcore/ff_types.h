@@ -48,7 +48,7 @@ typedef enum {
     FF_ERR_BAD_MODE,            /**< enumerated argument not one of its values */
     FF_ERR_SPACECRAFT_RANGE,    /**< spacecraft count outside [1, FF_MAX_SPACECRAFT] */
     FF_ERR_STEPS_RANGE,         /**< step count outside [FF_PMP_MIN_STEPS, FF_MAX_STEPS] */
-    FF_ERR_MASS_RANGE,          /**< spacecraft mass not > 0 */
+    FF_ERR_MASS_RANGE,          /**< spacecraft mass below FF_PMP_MIN_MASS_KG (1e-6 kg) */
     FF_ERR_BUFFER_SIZE,         /**< caller buffer smaller than the output it must hold */
     FF_ERR_RHO_MIN_RANGE,       /**< collision-avoidance distance rho_min not > 0 */
     FF_ERR_WEIGHT_RANGE,        /**< avoidance weight delta0 < 0 (or not > 0 where a start weight is needed) */
