@@ -3,6 +3,7 @@
  * @brief ff_clamp_thrust(): per-axis dead band and saturation (Dumitriu et
  *        al. eq. 9) or the same on the Euclidean norm, keeping the direction.
  */
+#include <float.h>
 #include <stddef.h>
 
 #include "ffcore/ff_clamp.h"
@@ -10,6 +11,16 @@
 
 /** Component count of a thrust command. */
 #define FF_CLAMP_DIM 3
+
+/** Machine epsilon of ff_real (the shrink step of the norm limit). */
+#if FF_REAL_IS_FLOAT
+#define FF_CLAMP_EPS FLT_EPSILON
+#else
+#define FF_CLAMP_EPS DBL_EPSILON
+#endif
+
+/** Bound on the shrink steps that take a rounded |u| = u_max (1 + few eps) to <= u_max. */
+#define FF_CLAMP_SHRINK_MAX 4
 
 /**
  * |u|_2 computed as s |u/s|_2 with s = max|u_i|, so that finite components
@@ -87,10 +98,30 @@ FfStatus ff_clamp_thrust(FfClampMode mode, const ff_real u_in[3], ff_real u_min,
                     v[i] = FF_R(0.0);
                 }
             } else if (norm > u_max) {
-                /* direction kept; u_max/norm < 1, so no overflow */
-                ff_real scale = u_max / norm;
+                /* direction kept. Scale first by s = max|u_i| (w = u/s, 1 <= |w| <= sqrt 3),
+                   then by u_max/|w| in [u_max/sqrt 3, u_max]: a factor u_max/|u| itself would be
+                   subnormal (imprecise) for |u| near DBL_MAX or a tiny u_max */
+                ff_real s = FF_R(0.0);
+                ff_real wnorm;
+                ff_real scale;
+                int it;
+                for (i = 0; i < FF_CLAMP_DIM; i++) {
+                    s = (FF_FABS(v[i]) > s) ? FF_FABS(v[i]) : s;
+                }
+                for (i = 0; i < FF_CLAMP_DIM; i++) {
+                    v[i] = v[i] / s; /* s > 0 since norm > u_max >= 0 */
+                }
+                wnorm = ff_clamp_norm3(v);
+                scale = u_max / wnorm;
                 for (i = 0; i < FF_CLAMP_DIM; i++) {
                     v[i] = v[i] * scale;
+                }
+                /* rounding may leave the computed |v| an ulp or two above u_max: shrink by
+                   one eps (bounded) until it is <= u_max; 1 - eps is exact in ff_real */
+                for (it = 0; (it < FF_CLAMP_SHRINK_MAX) && (ff_clamp_norm3(v) > u_max); it++) {
+                    for (i = 0; i < FF_CLAMP_DIM; i++) {
+                        v[i] = v[i] * (FF_R(1.0) - FF_CLAMP_EPS);
+                    }
                 }
             } else {
                 /* inside [u_min, u_max]: unchanged */

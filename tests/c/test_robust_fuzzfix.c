@@ -310,10 +310,107 @@ static void finding2_orbit_range(void)
     }
 }
 
+/** |u|_2 in long double, scaled by max|u_i| (independent of ff_clamp.c's double arithmetic). */
+/** |u|_2 in double, scaled by max|u_i| (the arithmetic of ff_clamp.c's norm). */
+static double norm3_d(const ff_real u[3])
+{
+    double s = 0.0;
+    double sum = 0.0;
+    int i;
+    for (i = 0; i < 3; i++) {
+        s = (fabs(u[i]) > s) ? fabs(u[i]) : s;
+    }
+    if (s > 0.0) {
+        for (i = 0; i < 3; i++) {
+            const double q = u[i] / s;
+            sum += q * q;
+        }
+    }
+    return s * sqrt(sum);
+}
+
+static long double norm3_ld(const ff_real u[3])
+{
+    long double s = 0.0L;
+    long double sum = 0.0L;
+    int i;
+    for (i = 0; i < 3; i++) {
+        s = (fabsl((long double)u[i]) > s) ? fabsl((long double)u[i]) : s;
+    }
+    if (s > 0.0L) {
+        for (i = 0; i < 3; i++) {
+            const long double q = (long double)u[i] / s;
+            sum += q * q;
+        }
+    }
+    return s * sqrtl(sum);
+}
+
+/* Finding 4: ff_clamp_thrust (NORM) never returns |u_out| > u_max. */
+static void finding4_clamp_norm(void)
+{
+    ff_real out[3];
+    int clamped = 0;
+    int k;
+    int bad = 0;
+    int dir_bad = 0;
+    unsigned long long seed = 0x9e0e06ff2bULL;
+    /* fuzz_clamp-9e0e06ff2b: 10 ulp above u_max before */
+    {
+        const ff_real u[3] = {-1.7976931348623157e+308, -1.8518196383611811, -3.0};
+        FF_CHECK_STATUS(ff_clamp_thrust(FF_CLAMP_NORM, u, 0.18814373998626688, 0.38272678721293962, out, &clamped),
+                        FF_OK);
+        FF_CHECK(norm3_d(out) <= 0.38272678721293962);
+        FF_CHECK(norm3_ld(out) <= (long double)0.38272678721293962 * (1.0L + 2.0L * (long double)DBL_EPSILON));
+        FF_CHECK_NEAR(out[0], -0.38272678721293962, 16.0 * DBL_EPSILON * 0.38272678721293962);
+        FF_CHECK((clamped == 1) && (out[1] <= 0.0) && (out[2] <= 0.0));
+    }
+    /* fuzz_clamp-norm-subnormal-factor: u_max/|u| = 5.6e-321 (subnormal) before, 8.9e-5 above */
+    {
+        const ff_real u[3] = {-1.7976931348623157e+308, 3.1415926535897931, -3.0};
+        FF_CHECK_STATUS(ff_clamp_thrust(FF_CLAMP_NORM, u, 1e-12, 1e-12, out, &clamped), FF_OK);
+        FF_CHECK(norm3_d(out) <= 1e-12);
+        FF_CHECK(norm3_ld(out) <= (long double)1e-12 * (1.0L + 2.0L * (long double)DBL_EPSILON));
+        FF_CHECK(norm3_ld(out) >= (long double)1e-12 * (1.0L - 8.0L * (long double)DBL_EPSILON));
+    }
+    /* random directions and magnitudes 1e-300..1e308, u_max 1e-300..1e300: the scaled double
+       norm of u_out <= u_max, its exact norm (long double) in [u_max (1 - 8 eps), u_max (1 + 2 eps)], and the direction kept to 8 eps per component (relative to |u|) */
+    for (k = 0; k < 20000; k++) {
+        ff_real u[3];
+        const ff_real mag = pow(10.0, ff_test_uniform(&seed, -300.0, 308.0));
+        const ff_real umax = pow(10.0, ff_test_uniform(&seed, -300.0, 300.0));
+        int i;
+        for (i = 0; i < 3; i++) {
+            u[i] = ff_test_uniform(&seed, -1.0, 1.0) * mag;
+        }
+        if ((ff_clamp_thrust(FF_CLAMP_NORM, u, 0.0, umax, out, &clamped) != FF_OK) ||
+            (norm3_d(out) > umax) ||
+            (norm3_ld(out) > (long double)umax * (1.0L + 2.0L * (long double)DBL_EPSILON))) {
+            bad++;
+        } else if ((norm3_ld(u) > (long double)umax) &&
+                   (norm3_ld(out) < (long double)umax * (1.0L - 8.0L * (long double)DBL_EPSILON))) {
+            bad++;
+        } else if (norm3_ld(u) > (long double)umax) {
+            for (i = 0; i < 3; i++) {
+                const long double want = ((long double)u[i] / norm3_ld(u)) * (long double)umax;
+                if (fabsl((long double)out[i] - want) > 8.0L * (long double)DBL_EPSILON * (long double)umax) {
+                    dir_bad++;
+                }
+            }
+        } else {
+            /* inside the limit: unchanged */
+            bad += ((out[0] != u[0]) || (out[1] != u[1]) || (out[2] != u[2])) ? 1 : 0;
+        }
+    }
+    FF_CHECK(bad == 0);
+    FF_CHECK(dir_bad == 0);
+}
+
 int main(void)
 {
     finding1_orbit_th_lvlh();
     finding2_orbit_range();
+    finding4_clamp_norm();
     finding1_eo();
     finding1_pmp_guidance();
     FF_TEST_END();

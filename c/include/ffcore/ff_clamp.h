@@ -15,7 +15,11 @@ extern "C" {
 typedef enum {
     /** per axis: |u_i| < u_min -> 0, |u_i| > u_max -> sign(u_i) u_max (Dumitriu et al. eq. 9) */
     FF_CLAMP_PER_AXIS = 0,
-    /** on the norm: |u| < u_min -> 0, |u| > u_max -> u u_max/|u| (direction kept) */
+    /** on the norm: |u| < u_min -> 0, |u| > u_max -> u u_max/|u| (direction kept; formed as
+        (u/s) u_max/|u/s| with s = max|u_i|, then shrunk by an ulp while needed, so that the
+        result's norm as computed in ff_real (scaled, as here) never exceeds u_max, also for
+        components near DBL_MAX or a tiny normal u_max; the exact norm is within
+        [u_max (1 - 8 eps), u_max (1 + 2 eps)] (the norm's own rounding)) */
     FF_CLAMP_NORM = 1
 } FfClampMode;
 
