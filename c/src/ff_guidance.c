@@ -60,8 +60,6 @@ static FfStatus ff_gd_check_avoid(const FfPmpAvoidance *av)
     const FfPmpAvoidMode m = av->mode;
     if ((m != FF_PMP_AVOID_OFF) && (m != FF_PMP_AVOID_FIXED) && (m != FF_PMP_AVOID_AUTO)) {
         status = FF_ERR_BAD_MODE;
-    } else if (m == FF_PMP_AVOID_OFF) {
-        status = FF_OK;
     } else if ((ff_is_finite(av->rho_min_m) == 0) || (ff_is_finite(av->delta0) == 0) ||
                (ff_is_finite(av->relaxation) == 0) || (ff_is_finite(av->tol_rel) == 0) ||
                (ff_is_finite(av->auto_growth) == 0) || (ff_is_finite(av->auto_fraction) == 0)) {

@@ -1203,7 +1203,12 @@ FfStatus ff_pmp_avoidance_unit_weight(const FfOrbit *orbit, ff_real *delta0)
     return status;
 }
 
-/** Argument checks of the avoidance settings (after the problem checks). */
+/**
+ * Argument checks of the avoidance settings (after the problem checks). The settings are
+ * validated in every mode, ::FF_PMP_AVOID_OFF included (it uses none of them, but a NaN or
+ * out-of-range setting is a bad input all the same); only the auto-specific ones (delta0 > 0,
+ * continuation) and the reference are checked in their modes alone.
+ */
 static FfStatus ff_pmp_check_avoid(const FfPmpAvoidance *av, const FfPmpAvoidWork *aw,
                                    const FfPmpProblem *pb)
 {
@@ -1212,10 +1217,8 @@ static FfStatus ff_pmp_check_avoid(const FfPmpAvoidance *av, const FfPmpAvoidWor
     if ((m != FF_PMP_AVOID_OFF) && (m != FF_PMP_AVOID_FIXED) && (m != FF_PMP_AVOID_AUTO) &&
         (m != FF_PMP_AVOID_REFERENCE)) {
         status = FF_ERR_BAD_MODE;
-    } else if (m == FF_PMP_AVOID_OFF) {
-        status = FF_OK; /* settings ignored */
-    } else if (aw == NULL) {
-        status = FF_ERR_NULL_POINTER;
+    } else if ((m != FF_PMP_AVOID_OFF) && (aw == NULL)) {
+        status = FF_ERR_NULL_POINTER; /* only OFF runs without a reference workspace */
     } else if ((ff_is_finite(av->rho_min_m) == 0) || (ff_is_finite(av->delta0) == 0) ||
                (ff_is_finite(av->relaxation) == 0) || (ff_is_finite(av->tol_rel) == 0) ||
                (ff_is_finite(av->auto_growth) == 0) || (ff_is_finite(av->auto_fraction) == 0)) {

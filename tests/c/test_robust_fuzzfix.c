@@ -406,11 +406,75 @@ static void finding4_clamp_norm(void)
     FF_CHECK(dir_bad == 0);
 }
 
+/* Finding 5: ff_pmp_plan_avoid (and ff_guidance_init) validate the settings in mode OFF too. */
+static void finding5_avoid_off(void)
+{
+    FfOrbit o;
+    static FfPmpProblem pb;
+    static FfPmpAvoidance av;
+    static FfPmpAvoidance av_ok;
+    static FfPmpWork pw;
+    static FfPmpPlan plan;
+    static FfPmpAvoidReport rep;
+    static FfGuidance gd;
+    static FfGuidanceConfig gc;
+    int i;
+
+    FF_CHECK_STATUS(ff_orbit_init(&o, 2.66241e7, 0.7304, MU_EARTH), FF_OK);
+    FF_CHECK_STATUS(ff_pmp_problem_init(&pb), FF_OK);
+    FF_CHECK_STATUS(ff_pmp_avoidance_init(&av_ok), FF_OK);
+    FF_CHECK(av_ok.mode == FF_PMP_AVOID_OFF);
+    pb.num_spacecraft = 2;
+    pb.steps = 6;
+    pb.theta1_rad = 0.5;
+    pb.theta2_rad = 1.5;
+    for (i = 0; i < 12; i++) {
+        pb.initial_lvlhd_dth[i] = (ff_real)(10.0 * (double)(i + 1));
+        pb.target_lvlhd_dth[i] = (ff_real)(-5.0 * (double)(i + 1));
+    }
+    /* OFF with valid defaults and no reference workspace: a plan */
+    FF_CHECK_STATUS(ff_pmp_plan_avoid(&o, &pb, &av_ok, &pw, NULL, &plan, &rep, NULL), FF_OK);
+#define OFF_BAD(field, value, want)                                                              \
+    do {                                                                                         \
+        av = av_ok;                                                                              \
+        av.field = (value);                                                                      \
+        (void)memset(&rep, 0x5a, sizeof rep);                                                    \
+        FF_CHECK_STATUS(ff_pmp_plan_avoid(&o, &pb, &av, &pw, NULL, &plan, &rep, NULL), (want)); \
+        FF_CHECK((plan.valid_marker == 0u) && (rep.closest_m == 0.0));                            \
+    } while (0)
+    /* the three cases of docs/errors.md disagreement 3, then every other range */
+    OFF_BAD(rho_min_m, (ff_real)NAN, FF_ERR_NOT_FINITE);
+    OFF_BAD(tol_rel, (ff_real)-INFINITY, FF_ERR_NOT_FINITE);
+    OFF_BAD(relaxation, 5.0, FF_ERR_RELAXATION_RANGE);
+    OFF_BAD(rho_min_m, 0.0, FF_ERR_RHO_MIN_RANGE);
+    OFF_BAD(delta0, -1.0, FF_ERR_WEIGHT_RANGE);
+    OFF_BAD(max_iterations, 0, FF_ERR_ITERATIONS_RANGE);
+    OFF_BAD(tol_rel, 0.0, FF_ERR_TOLERANCE_RANGE);
+#undef OFF_BAD
+    /* auto-only settings stay unchecked outside AUTO (documented) */
+    av = av_ok;
+    av.auto_growth = 0.5;
+    av.delta0 = 0.0;
+    FF_CHECK_STATUS(ff_pmp_plan_avoid(&o, &pb, &av, &pw, NULL, &plan, &rep, NULL), FF_OK);
+    /* the guidance object checks the same way */
+    FF_CHECK_STATUS(ff_guidance_config_init(&gc), FF_OK);
+    gc.t1_s = 14416.94;
+    gc.t2_s = 28816.94;
+    gc.steps = 64;
+    gc.num_spacecraft = 1;
+    gc.u_max_n = 1.0;
+    gc.avoidance.rho_min_m = (ff_real)NAN;
+    FF_CHECK_STATUS(ff_guidance_init(&gd, &o, &gc), FF_ERR_NOT_FINITE);
+    gc.avoidance.rho_min_m = 50.0;
+    FF_CHECK_STATUS(ff_guidance_init(&gd, &o, &gc), FF_OK);
+}
+
 int main(void)
 {
     finding1_orbit_th_lvlh();
     finding2_orbit_range();
     finding4_clamp_norm();
+    finding5_avoid_off();
     finding1_eo();
     finding1_pmp_guidance();
     FF_TEST_END();

@@ -338,11 +338,13 @@ FfStatus ff_pmp_avoidance_unit_weight(const FfOrbit *orbit, ff_real *delta0);
  * @param[out] plan     the plan; zeroed on error
  * @param[out] report   what happened; zeroed on error (closest_i/j/step then 0)
  * @param[in,out] outputs optional buffers, as ff_pmp_plan() (the returned plan's values)
+ * The settings are validated in every mode, ::FF_PMP_AVOID_OFF included (it uses none of
+ * them); delta0 > 0 and the continuation settings only in ::FF_PMP_AVOID_AUTO.
  * @return the statuses of ff_pmp_plan(), and
  *         ::FF_ERR_NULL_POINTER avoid or report NULL, or avoid_work NULL with a penalty;
  *         ::FF_ERR_BAD_MODE unknown avoidance mode;
  *         ::FF_ERR_NOT_FINITE NaN/Inf in a setting or in the given reference;
- *         ::FF_ERR_RHO_MIN_RANGE rho_min <= 0 (modes other than OFF);
+ *         ::FF_ERR_RHO_MIN_RANGE rho_min <= 0;
  *         ::FF_ERR_WEIGHT_RANGE delta0 < 0, or delta0 <= 0 in ::FF_PMP_AVOID_AUTO;
  *         ::FF_ERR_RELAXATION_RANGE relaxation outside (0, 1];
  *         ::FF_ERR_ITERATIONS_RANGE max_iterations outside [1, FF_PMP_AVOID_MAX_ITER];
