@@ -435,6 +435,19 @@ static FfStatus ff_pmp_check_problem(const FfPmpProblem *pb)
     return status;
 }
 
+/** max |a_i|, |b_i| over every component of the initial and target states [m, m/rad]. */
+static ff_real ff_pmp_state_scale(const FfPmpProblem *pb)
+{
+    ff_real s = FF_R(0.0);
+    int i;
+    for (i = 0; (i < (FF_MAX_SPACECRAFT * FF_STATE_DIM)) && (i < (pb->num_spacecraft * FF_STATE_DIM));
+         ++i) {
+        s = (FF_FABS(pb->initial_lvlhd_dth[i]) > s) ? FF_FABS(pb->initial_lvlhd_dth[i]) : s;
+        s = (FF_FABS(pb->target_lvlhd_dth[i]) > s) ? FF_FABS(pb->target_lvlhd_dth[i]) : s;
+    }
+    return s;
+}
+
 /** Check one optional buffer: NULL, or capacity >= need. */
 static FfStatus ff_pmp_check_buffer(const ff_real *buf, int capacity, int need)
 {
@@ -1015,8 +1028,18 @@ static FfStatus ff_pmp_pass_controls(FfPmpStepper *st, const FfPmpProblem *pb, f
             ((ff_is_finite(cost) == 0) || (ff_is_finite(plan->miss_pos_m) == 0) ||
              (ff_is_finite(plan->miss_vel_m_rad) == 0))) {
             status = FF_ERR_NOT_FINITE;
+        } else if (status == FF_OK) {
+            /* a plan that misses its own target by more than FF_PMP_MISS_REL of the state
+               scale (cancellation in b - P a - S that cond_xz does not see) is refused */
+            const ff_real bound = (FF_R(FF_PMP_MISS_REL) * ff_pmp_state_scale(pb)) +
+                                  FF_R(FF_PMP_MISS_ABS_M);
+            if ((plan->miss_pos_m > bound) || (plan->miss_vel_m_rad > bound)) {
+                status = FF_ERR_ILL_CONDITIONED;
+            } else {
+                /* target met */
+            }
         } else {
-            /* finite, or an earlier error */
+            /* an earlier error */
         }
     } else {
         /* S/V only */

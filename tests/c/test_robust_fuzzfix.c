@@ -469,12 +469,100 @@ static void finding5_avoid_off(void)
     FF_CHECK_STATUS(ff_guidance_init(&gd, &o, &gc), FF_OK);
 }
 
+/* Finding 6: a Pontryagin plan that misses its own target is refused (FF_ERR_ILL_CONDITIONED). */
+static void finding6_pmp_miss(void)
+{
+    FfOrbit o;
+    static FfPmpProblem pb;
+    static FfPmpWork pw;
+    static FfPmpPlan plan;
+    static ff_real traj[(FF_MAX_STEPS + 1) * 6];
+    FfPmpOutputs outs;
+    const double big = 62831853071.795868;
+    /* fuzz_pmp-c13d4aec47: EULER, N = 4, n = 58 over 20 revolutions at e = 0.95 */
+    const ff_real a0[24] = {10000, 10000, 10000, big, big, big, big, big, big, big, big, big,
+                            big, big, 5486.076142519265, 9939.2690928511493, big, big, big, 5000, 5000, 5000,
+                            5000, -5607.8431372549021};
+    const ff_real b0[24] = {10000, 10000, 10000, big, big, big, big, big, big, big, big, big,
+                            big, -4.9406564584124654e-320, big, big, big, big, big, 5000, 5000, 5000,
+                            5000, big};
+    int i;
+    FfStatus s;
+
+    FF_CHECK_STATUS(ff_orbit_init(&o, 43000000.0, 0.94999999999999996, MU_EARTH), FF_OK);
+    FF_CHECK_STATUS(ff_pmp_problem_init(&pb), FF_OK);
+    pb.num_spacecraft = 4;
+    pb.steps = 58;
+    pb.discretization = FF_PMP_EULER;
+    pb.theta1_rad = 10.0;
+    pb.theta2_rad = 135.66370614359172;
+    for (i = 0; i < 24; i++) {
+        pb.initial_lvlhd_dth[i] = a0[i];
+        pb.target_lvlhd_dth[i] = b0[i];
+    }
+    for (i = 0; i < 4; i++) {
+        pb.mass_kg[i] = 6283185.307179587;
+    }
+    pb.u_min_n = 6283185.307179587;
+    pb.u_max_n = 6283185.307179587;
+    (void)memset(&plan, 0x5a, sizeof plan);
+    FF_CHECK_STATUS(ff_pmp_plan(&o, &pb, &pw, &plan, NULL), FF_ERR_ILL_CONDITIONED);
+    FF_CHECK((plan.valid_marker == 0u) && (plan.miss_pos_m == 0.0));
+
+    /* docs/errors.md 7: FF_PMP_EXACT, ordinary states, e = 0.95, 20 revolutions, n = 58:
+       the plan missed by 12.8 km with FF_OK; now refused (measured: n = 200, 2000, 8192 too) */
+    FF_CHECK_STATUS(ff_pmp_problem_init(&pb), FF_OK);
+    pb.num_spacecraft = 1;
+    pb.theta1_rad = 10.0;
+    pb.theta2_rad = 10.0 + 20.0 * 6.283185307179586;
+    {
+        const ff_real a1[6] = {1.0e4, 1.0, 2.0e4, -2.0, 3.0e4, 0.5};
+        const ff_real b1[6] = {6.0e4, -1.0, -4.0e4, 3.0, 5.0e4, -0.5};
+        double scale = 0.0;
+        for (i = 0; i < 6; i++) {
+            pb.initial_lvlhd_dth[i] = a1[i];
+            pb.target_lvlhd_dth[i] = b1[i];
+            scale = (fabs(a1[i]) > scale) ? fabs(a1[i]) : scale;
+            scale = (fabs(b1[i]) > scale) ? fabs(b1[i]) : scale;
+        }
+        pb.steps = 58;
+        FF_CHECK_STATUS(ff_pmp_plan(&o, &pb, &pw, &plan, NULL), FF_ERR_ILL_CONDITIONED);
+        FF_CHECK(plan.valid_marker == 0u);
+        /* whatever the status, an FF_OK plan now meets its target: check X(n) from the trajectory */
+        pb.steps = 2000;
+        (void)memset(&outs, 0, sizeof outs);
+        outs.traj_lvlhd_dth = traj;
+        outs.traj_capacity = (int)(sizeof traj / sizeof traj[0]);
+        s = ff_pmp_plan(&o, &pb, &pw, &plan, &outs);
+        if (s == FF_OK) {
+            double miss = 0.0;
+            for (i = 0; i < 6; i += 2) {
+                miss += (traj[2000 * 6 + i] - b1[i]) * (traj[2000 * 6 + i] - b1[i]);
+            }
+            FF_CHECK(sqrt(miss) <= FF_PMP_MISS_REL * scale + FF_PMP_MISS_ABS_M);
+        } else {
+            FF_CHECK(s == FF_ERR_ILL_CONDITIONED);
+        }
+    }
+    /* e = 0.7, 20 revolutions, n = 2000 (miss 1.3e-5 m measured) and an ordinary GTO plan
+       (1 revolution) are unaffected */
+    FF_CHECK_STATUS(ff_orbit_init(&o, 43000000.0, 0.7, MU_EARTH), FF_OK);
+    FF_CHECK_STATUS(ff_pmp_plan(&o, &pb, &pw, &plan, NULL), FF_OK);
+    FF_CHECK(plan.miss_pos_m <= FF_PMP_MISS_REL * 6.0e4 + FF_PMP_MISS_ABS_M);
+    FF_CHECK_STATUS(ff_orbit_init(&o, 2.66241e7, 0.7304, MU_EARTH), FF_OK);
+    pb.theta1_rad = 0.5;
+    pb.theta2_rad = 0.5 + 6.283185307179586;
+    FF_CHECK_STATUS(ff_pmp_plan(&o, &pb, &pw, &plan, NULL), FF_OK);
+    FF_CHECK(plan.miss_pos_m <= 1.0e-6 * 6.0e4);
+}
+
 int main(void)
 {
     finding1_orbit_th_lvlh();
     finding2_orbit_range();
     finding4_clamp_norm();
     finding5_avoid_off();
+    finding6_pmp_miss();
     finding1_eo();
     finding1_pmp_guidance();
     FF_TEST_END();

@@ -48,6 +48,21 @@ extern "C" {
 /** Smallest step count: one step has too few controls to reach a 4-dimensional target. */
 #define FF_PMP_MIN_STEPS (2)
 /**
+ * Largest accepted planned miss, relative part: a plan whose X(n) misses b (position [m] or
+ * d/dtheta velocity [m/rad], per spacecraft) by more than FF_PMP_MISS_REL S + FF_PMP_MISS_ABS_M,
+ * S = max |a_i|, |b_i| over all initial and target components, is refused with
+ * ::FF_ERR_ILL_CONDITIONED (cond_xz does not see the cancellation in b - P a - S).
+ * 1e-6 in double; 1e-2 with FF_REAL=float, whose plans miss by about 1e-4 S already on one
+ * revolution (firmware validation case: 0.066 m on S = 1000 m, cond_xz 2.1e3).
+ */
+#if FF_REAL_IS_FLOAT
+#define FF_PMP_MISS_REL (1.0e-2)
+#else
+#define FF_PMP_MISS_REL (1.0e-6)
+#endif
+/** Largest accepted planned miss, absolute part [m] (see FF_PMP_MISS_REL). */
+#define FF_PMP_MISS_ABS_M (1.0e-9)
+/**
  * Smallest accepted spacecraft mass [kg] (::FF_ERR_MASS_RANGE below it; also used by
  * ff_guidance_init()). A subnormal mass passes "mass > 0" but 1/mass overflows and the
  * clamped commands become Inf/NaN; 1 mg is far below any spacecraft and keeps
@@ -288,7 +303,9 @@ FfStatus ff_pmp_problem_init(FfPmpProblem *problem);
  *         ::FF_ERR_MASS_RANGE a mass < FF_PMP_MIN_MASS_KG (1e-6 kg; zero, negative or subnormal);
  *         ::FF_ERR_THRUST_LIMITS u_min < 0 or u_min > u_max;
  *         ::FF_ERR_BUFFER_SIZE a non-NULL output buffer with too small a capacity;
- *         ::FF_ERR_SINGULAR / ::FF_ERR_ILL_CONDITIONED Q(n-1) cannot be trusted.
+ *         ::FF_ERR_SINGULAR / ::FF_ERR_ILL_CONDITIONED Q(n-1) cannot be trusted, or
+ *         (::FF_ERR_ILL_CONDITIONED) the planned X(n) misses b by more than
+ *         FF_PMP_MISS_REL S + FF_PMP_MISS_ABS_M (plan zeroed).
  */
 FfStatus ff_pmp_plan(const FfOrbit *orbit, const FfPmpProblem *problem, FfPmpWork *work,
                      FfPmpPlan *plan, FfPmpOutputs *outputs);
