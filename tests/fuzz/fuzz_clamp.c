@@ -62,8 +62,13 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
                 }
             }
         } else {
-            const double no = sqrt(((double)out[0] * (double)out[0]) + ((double)out[1] * (double)out[1]) +
-                                   ((double)out[2] * (double)out[2]));
+            /* Scaled norm: the plain sum of squares underflows for u_max below ~1e-154 and
+             * would flag a correct output (a false alarm seen at u_max ~ 1e-159). */
+            const double sc = fmax(fabs((double)out[0]), fmax(fabs((double)out[1]), fabs((double)out[2])));
+            const double n0 = (sc > 0.0) ? ((double)out[0] / sc) : 0.0;
+            const double n1 = (sc > 0.0) ? ((double)out[1] / sc) : 0.0;
+            const double n2 = (sc > 0.0) ? ((double)out[2] / sc) : 0.0;
+            const double no = sc * sqrt((n0 * n0) + (n1 * n1) + (n2 * n2));
             if (isfinite(no) && (no > (umax * (1.0 + (4.0 * DBL_EPSILON))))) {
                 FZ_FAIL("norm: |u_out| = %.17g > u_max %.17g", no, umax);
             }
