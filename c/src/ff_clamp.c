@@ -69,7 +69,8 @@ FfStatus ff_clamp_thrust(FfClampMode mode, const ff_real u_in[3], ff_real u_min,
                (ff_is_finite(u_in[2]) == 0) || (ff_is_finite(u_min) == 0) ||
                (ff_is_finite(u_max) == 0)) {
         status = FF_ERR_NOT_FINITE;
-    } else if ((u_min < FF_R(0.0)) || (u_max < FF_R(0.0)) || (u_min > u_max)) {
+    } else if ((u_min < FF_R(0.0)) || (u_max < FF_R(0.0)) || (u_min > u_max) ||
+               ((u_max > FF_R(0.0)) && (u_max < FF_REAL_MIN_NORMAL))) {
         status = FF_ERR_THRUST_LIMITS;
     } else {
         /* valid arguments */

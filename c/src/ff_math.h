@@ -7,6 +7,7 @@
 #ifndef FFCORE_FF_MATH_H
 #define FFCORE_FF_MATH_H
 
+#include <float.h>
 #include <math.h>
 #include "ffcore/ff_types.h"
 
@@ -26,6 +27,13 @@
 #define FF_ATAN2(y, x) atan2((y), (x))
 #define FF_FLOOR(x) floor(x)
 #define FF_EPS (2.220446049250313e-16)
+#endif
+
+/** Smallest normal ff_real (FLT_MIN or DBL_MIN): the lower end of documented ranges. */
+#if FF_REAL_IS_FLOAT
+#define FF_REAL_MIN_NORMAL FLT_MIN
+#else
+#define FF_REAL_MIN_NORMAL DBL_MIN
 #endif
 
 /** A real literal in ff_real precision. */

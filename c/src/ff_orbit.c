@@ -19,11 +19,7 @@
 #define FF_KEPLER_HIGH_ECC FF_R(0.8)
 
 /** Smallest normal ff_real: the lower end of the documented range of ff_orbit_init(). */
-#if FF_REAL_IS_FLOAT
-#define FF_ORBIT_REAL_MIN FLT_MIN
-#else
-#define FF_ORBIT_REAL_MIN DBL_MIN
-#endif
+#define FF_ORBIT_REAL_MIN FF_REAL_MIN_NORMAL
 
 /** 1 if x is finite and in [FF_ORBIT_REAL_MIN, 1 / FF_ORBIT_REAL_MIN], else 0. */
 static int ff_orbit_in_range(ff_real x)

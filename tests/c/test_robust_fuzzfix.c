@@ -404,6 +404,19 @@ static void finding4_clamp_norm(void)
     }
     FF_CHECK(bad == 0);
     FF_CHECK(dir_bad == 0);
+    /* fuzz_clamp after the scaled harness norm: u_max = DBL_TRUE_MIN gave |u_out| one ulp of the
+       subnormal grid above u_max; a subnormal u_max is now refused, u_max = 0 still accepted */
+    {
+        const ff_real u[3] = {1.0, -2.0, 3.0};
+        FF_CHECK_STATUS(ff_clamp_thrust(FF_CLAMP_NORM, u, 0.0, 4.9406564584124654e-324, out, &clamped),
+                        FF_ERR_THRUST_LIMITS);
+        FF_CHECK((out[0] == 0.0) && (out[1] == 0.0) && (out[2] == 0.0) && (clamped == 0));
+        FF_CHECK_STATUS(ff_clamp_thrust(FF_CLAMP_PER_AXIS, u, 0.0, DBL_MIN / 2.0, out, &clamped),
+                        FF_ERR_THRUST_LIMITS);
+        FF_CHECK_STATUS(ff_clamp_thrust(FF_CLAMP_NORM, u, 0.0, DBL_MIN, out, &clamped), FF_OK);
+        FF_CHECK_STATUS(ff_clamp_thrust(FF_CLAMP_NORM, u, 0.0, 0.0, out, &clamped), FF_OK);
+        FF_CHECK((out[0] == 0.0) && (out[1] == 0.0) && (out[2] == 0.0) && (clamped == 1));
+    }
 }
 
 /* Finding 5: ff_pmp_plan_avoid (and ff_guidance_init) validate the settings in mode OFF too. */

@@ -28,7 +28,9 @@ typedef enum {
  * @param[in]  mode    ::FF_CLAMP_PER_AXIS or ::FF_CLAMP_NORM
  * @param[in]  u_in    command, 3 components
  * @param[in]  u_min   dead band, >= 0
- * @param[in]  u_max   saturation, >= u_min
+ * @param[in]  u_max   saturation, >= u_min; 0 or a normal number (a subnormal u_max is
+ *                     refused with ::FF_ERR_THRUST_LIMITS: no relative bound holds on the
+ *                     subnormal grid)
  * @param[out] u_out   clamped command (may alias u_in); zeroed on error
  * @param[out] clamped 1 if any component changed, else 0 (may be NULL); 0 on error
  * @return ::FF_OK; ::FF_ERR_NULL_POINTER; ::FF_ERR_NOT_FINITE; ::FF_ERR_THRUST_LIMITS;
