@@ -119,9 +119,13 @@ FfStatus ff_clamp_thrust(FfClampMode mode, const ff_real u_in[3], ff_real u_min,
                 }
                 /* rounding may leave the computed |v| an ulp or two above u_max: shrink by
                    one eps (bounded) until it is <= u_max; 1 - eps is exact in ff_real */
-                for (it = 0; (it < FF_CLAMP_SHRINK_MAX) && (ff_clamp_norm3(v) > u_max); it++) {
-                    for (i = 0; i < FF_CLAMP_DIM; i++) {
-                        v[i] = v[i] * (FF_R(1.0) - FF_CLAMP_EPS);
+                for (it = 0; it < FF_CLAMP_SHRINK_MAX; it++) {
+                    if (ff_clamp_norm3(v) > u_max) {
+                        for (i = 0; i < FF_CLAMP_DIM; i++) {
+                            v[i] = v[i] * (FF_R(1.0) - FF_CLAMP_EPS);
+                        }
+                    } else {
+                        /* within the limit: nothing more to shrink */
                     }
                 }
             } else {
