@@ -99,14 +99,14 @@ static int ff_eo_plan_finite(const FfEoPlan *plan)
     const ff_real *const mats[4] = {plan->s_f, plan->basis_m, plan->s_local, plan->state_map};
     int i;
     for (i = 0; i < 8; ++i) {
-        if (ff_int_all_finite(vecs[i], FF_STATE_DIM) == 0) {
+        if (ff_all_finite(vecs[i], FF_STATE_DIM) == 0) {
             ok = 0;
         } else {
             /* vector finite */
         }
     }
     for (i = 0; i < 4; ++i) {
-        if (ff_int_all_finite(mats[i], FF_MAT6_LEN) == 0) {
+        if (ff_all_finite(mats[i], FF_MAT6_LEN) == 0) {
             ok = 0;
         } else {
             /* matrix finite */
@@ -130,8 +130,8 @@ static FfStatus ff_eo_check_plan_args(const FfOrbit *orbit, ff_real theta0_rad,
     }
     if (status == FF_OK) {
         if ((ff_is_finite(theta0_rad) == 0) || (ff_is_finite(thetaf_rad) == 0) ||
-            (ff_int_all_finite(xi0_rsw, FF_STATE_DIM) == 0) ||
-            (ff_int_all_finite(xif_rsw, FF_STATE_DIM) == 0)) {
+            (ff_all_finite(xi0_rsw, FF_STATE_DIM) == 0) ||
+            (ff_all_finite(xif_rsw, FF_STATE_DIM) == 0)) {
             status = FF_ERR_NOT_FINITE;
         } else if ((ff_int_check_angle(theta0_rad) != FF_OK) ||
                    (ff_int_check_angle(thetaf_rad) != FF_OK)) {

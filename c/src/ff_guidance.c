@@ -39,20 +39,6 @@ FfStatus ff_guidance_config_init(FfGuidanceConfig *config)
     return status;
 }
 
-static int ff_gd_all_finite(const ff_real *v, int n)
-{
-    int ok = 1;
-    int i;
-    for (i = 0; (i < (FF_MAX_SPACECRAFT * FF_STATE_DIM)) && (i < n); ++i) {
-        if (ff_is_finite(v[i]) == 0) {
-            ok = 0;
-        } else {
-            /* finite */
-        }
-    }
-    return ok;
-}
-
 /** Avoidance settings as ff_pmp_plan_avoid() checks them (reference mode not allowed here). */
 static FfStatus ff_gd_check_avoid(const FfPmpAvoidance *av)
 {
@@ -96,8 +82,8 @@ static FfStatus ff_gd_check_config(const FfGuidanceConfig *c)
     } else if ((c->discretization != FF_PMP_EXACT) && (c->discretization != FF_PMP_EULER)) {
         status = FF_ERR_BAD_MODE;
     } else if ((ff_is_finite(c->t1_s) == 0) || (ff_is_finite(c->t2_s) == 0) ||
-               (ff_gd_all_finite(c->target_lvlhd_dt, n_sc * FF_STATE_DIM) == 0) ||
-               (ff_gd_all_finite(c->mass_kg, n_sc) == 0) || (ff_is_finite(c->u_min_n) == 0) ||
+               (ff_all_finite(c->target_lvlhd_dt, n_sc * FF_STATE_DIM) == 0) ||
+               (ff_all_finite(c->mass_kg, n_sc) == 0) || (ff_is_finite(c->u_min_n) == 0) ||
                (ff_is_finite(c->u_max_n) == 0) || (ff_is_finite(c->replan_every_s) == 0) ||
                (ff_is_finite(c->final_replan_every_s) == 0) ||
                (ff_is_finite(c->final_window_s) == 0) ||
@@ -299,7 +285,7 @@ FfStatus ff_guidance_replan_lvlhd_dt(FfGuidance *guidance, ff_real t_s,
     if (status == FF_OK) {
         n_sc = guidance->config.num_spacecraft;
         if ((ff_is_finite(t_s) == 0) ||
-            (ff_gd_all_finite(states_lvlhd_dt, n_sc * FF_STATE_DIM) == 0)) {
+            (ff_all_finite(states_lvlhd_dt, n_sc * FF_STATE_DIM) == 0)) {
             status = FF_ERR_NOT_FINITE;
         } else if ((t_s < guidance->config.t1_s) ||
                    (t_s > (guidance->config.t2_s - guidance->config.min_replan_window_s))) {

@@ -20,21 +20,6 @@
 #define FF_KEPLER_TOL_BUILD_RAD FF_R(FF_KEPLER_TOL_RAD)
 #endif
 
-/** 1 if every one of the n reals in v is finite, else 0 (n <= FF_MAT6_LEN). */
-static inline int ff_int_all_finite(const ff_real *v, int n)
-{
-    int ok = 1;
-    int i;
-    for (i = 0; (i < FF_MAT6_LEN) && (i < n); ++i) {
-        if (ff_is_finite(v[i]) == 0) {
-            ok = 0;
-        } else {
-            /* element finite */
-        }
-    }
-    return ok;
-}
-
 /** Set the n reals of v to zero (n <= FF_MAT6_LEN); v may be NULL. */
 static inline void ff_int_zero(ff_real *v, int n)
 {

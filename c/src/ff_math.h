@@ -53,4 +53,25 @@ static inline int ff_is_finite(ff_real x)
     return ((x == x) && ((x - x) == FF_R(0.0))) ? 1 : 0;
 }
 
+/**
+ * Largest array any public function checks for NaN/Inf: the avoidance reference
+ * trajectory, (FF_MAX_STEPS + 1) x FF_MAX_SPACECRAFT x 3 positions (ff_pontryagin.h).
+ */
+#define FF_ALL_FINITE_MAX_LEN ((FF_MAX_STEPS + 1) * FF_MAX_SPACECRAFT * 3)
+
+/** 1 if each of the n reals of v is finite, else 0 (n <= FF_ALL_FINITE_MAX_LEN, the loop bound). */
+static inline int ff_all_finite(const ff_real *v, int n)
+{
+    int ok = 1;
+    int i;
+    for (i = 0; (i < FF_ALL_FINITE_MAX_LEN) && (i < n); ++i) {
+        if (ff_is_finite(v[i]) == 0) {
+            ok = 0;
+        } else {
+            /* element finite */
+        }
+    }
+    return ok;
+}
+
 #endif /* FFCORE_FF_MATH_H */

@@ -379,21 +379,6 @@ static FfStatus ff_pmp_solve(int dim, const ff_real *q, const ff_real *rhs, ff_r
     return status;
 }
 
-/** 1 if the n reals of v are finite (n bounded by the problem arrays). */
-static int ff_pmp_all_finite(const ff_real *v, int n)
-{
-    int ok = 1;
-    int i;
-    for (i = 0; (i < (FF_MAX_SPACECRAFT * FF_STATE_DIM)) && (i < n); ++i) {
-        if (ff_is_finite(v[i]) == 0) {
-            ok = 0;
-        } else {
-            /* finite */
-        }
-    }
-    return ok;
-}
-
 /** Argument checks of ff_pmp_plan() after the pointer and orbit checks. */
 static FfStatus ff_pmp_check_problem(const FfPmpProblem *pb)
 {
@@ -416,9 +401,9 @@ static FfStatus ff_pmp_check_problem(const FfPmpProblem *pb)
         status = FF_ERR_ANGLE_ORDER;
     } else if ((pb->theta2_rad - pb->theta1_rad) > (FF_TWO_PI * FF_R(FF_MAX_SPAN_REV))) {
         status = FF_ERR_SPAN_RANGE;
-    } else if ((ff_pmp_all_finite(pb->initial_lvlhd_dth, n_sc * FF_STATE_DIM) == 0) ||
-               (ff_pmp_all_finite(pb->target_lvlhd_dth, n_sc * FF_STATE_DIM) == 0) ||
-               (ff_pmp_all_finite(pb->mass_kg, n_sc) == 0) ||
+    } else if ((ff_all_finite(pb->initial_lvlhd_dth, n_sc * FF_STATE_DIM) == 0) ||
+               (ff_all_finite(pb->target_lvlhd_dth, n_sc * FF_STATE_DIM) == 0) ||
+               (ff_all_finite(pb->mass_kg, n_sc) == 0) ||
                (ff_is_finite(pb->u_min_n) == 0) || (ff_is_finite(pb->u_max_n) == 0)) {
         status = FF_ERR_NOT_FINITE;
     } else if ((pb->u_min_n < FF_R(0.0)) || (pb->u_max_n < pb->u_min_n)) {
@@ -956,7 +941,7 @@ static FfStatus ff_pmp_pass_controls(FfPmpStepper *st, const FfPmpProblem *pb, f
                     /* not requested */
                 }
             }
-            if (ff_pmp_all_finite(x, FF_STATE_DIM) == 0) {
+            if (ff_all_finite(x, FF_STATE_DIM) == 0) {
                 /* the planned trajectory overflowed */
                 status = FF_ERR_NOT_FINITE;
             } else {
@@ -1262,7 +1247,7 @@ static FfStatus ff_pmp_check_avoid(const FfPmpAvoidance *av, const FfPmpAvoidWor
                 (av->auto_fraction > FF_R(1.0)))) {
         status = FF_ERR_CONTINUATION_RANGE;
     } else if ((m == FF_PMP_AVOID_REFERENCE) &&
-               (ff_pmp_all_finite(aw->ref_pos_lvlhd_m,
+               (ff_all_finite(aw->ref_pos_lvlhd_m,
                                   (pb->steps + 1) * pb->num_spacecraft * 3) == 0)) {
         status = FF_ERR_NOT_FINITE;
     } else {

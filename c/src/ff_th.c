@@ -509,7 +509,7 @@ static FfStatus ff_th_check_transform(const FfOrbit *orbit, ff_real theta_rad,
         /* pointer or orbit error reported */
     }
     if (status == FF_OK) {
-        if (ff_int_all_finite(in, FF_STATE_DIM) == 0) {
+        if (ff_all_finite(in, FF_STATE_DIM) == 0) {
             status = FF_ERR_NOT_FINITE;
         } else {
             status = FF_OK;
@@ -541,7 +541,7 @@ FfStatus ff_th_physical_to_pseudo(const FfOrbit *orbit, ff_real theta_rad,
             pseudo[i] = (rho / gam) * r;
             pseudo[i + 3] = ((gam / rho) * v) - ((esin / gam) * r);
         }
-        if (ff_int_all_finite(pseudo, FF_STATE_DIM) == 0) {
+        if (ff_all_finite(pseudo, FF_STATE_DIM) == 0) {
             /* finite input, overflowing scaling (extreme state or orbit) */
             ff_int_zero(pseudo, FF_STATE_DIM);
             status = FF_ERR_NOT_FINITE;
@@ -575,7 +575,7 @@ FfStatus ff_th_pseudo_to_physical(const FfOrbit *orbit, ff_real theta_rad,
             state_rsw[i] = (gam / rho) * rt;
             state_rsw[i + 3] = ((esin / gam) * rt) + ((rho / gam) * vt);
         }
-        if (ff_int_all_finite(state_rsw, FF_STATE_DIM) == 0) {
+        if (ff_all_finite(state_rsw, FF_STATE_DIM) == 0) {
             /* finite input, overflowing scaling (extreme state or orbit) */
             ff_int_zero(state_rsw, FF_STATE_DIM);
             status = FF_ERR_NOT_FINITE;

@@ -1171,6 +1171,11 @@ static void test_avoid_bad_input(void)
                     FF_ERR_NULL_POINTER);
     avoid_work.ref_pos_lvlhd_m[5] = (double)NAN;
     AV_FAIL(av.mode = FF_PMP_AVOID_REFERENCE, FF_ERR_NOT_FINITE);
+    /* ... anywhere in it: the last position of the last spacecraft too (the check once read only
+       the first FF_MAX_SPACECRAFT x 6 reals of the (n+1) N 3 reference) */
+    avoid_work.ref_pos_lvlhd_m[5] = 0.0;
+    avoid_work.ref_pos_lvlhd_m[((pb.steps + 1) * pb.num_spacecraft * 3) - 1] = (double)NAN;
+    AV_FAIL(av.mode = FF_PMP_AVOID_REFERENCE, FF_ERR_NOT_FINITE);
     /* problem errors come first, as in ff_pmp_plan */
     pb.num_spacecraft = 0;
     AV_FAIL((void)0, FF_ERR_SPACECRAFT_RANGE);
