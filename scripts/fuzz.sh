@@ -9,6 +9,7 @@
 # reproducer of the same failure is kept), and the script exits non-zero.
 # Stats line per harness (libFuzzer fork mode): #executions: cov: edges ft: features corp: inputs.
 # Usage: scripts/fuzz.sh [SECONDS] [HARNESS...]   (default: 60 s, every tests/fuzz/fuzz_*.c)
+# FZ_BUILD_DIR=DIR builds and works in DIR instead of build/fuzz (two runs side by side).
 # Needs clang's libFuzzer runtime (Debian: clang-14 ships it in libclang-rt-14-dev or clang-14).
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -16,7 +17,7 @@ cd "$here"
 seconds="${1:-60}"
 shift || true
 jobs="$(nproc 2>/dev/null || echo 2)"
-build="$here/build/fuzz"
+build="${FZ_BUILD_DIR:-$here/build/fuzz}"
 san="-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer"
 warn="-Wall -Wextra -Wpedantic -Wconversion -Wshadow -Wstrict-prototypes -Wmissing-prototypes
       -Wdouble-promotion -Wundef -Werror"
