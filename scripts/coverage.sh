@@ -6,6 +6,7 @@
 #   build/coverage/branches.txt          gcovr text report (branch metric, missing branches per file)
 #   build/coverage/uncovered_branches.txt every uncovered branch: file:line, function, branch, source
 #   build/coverage/coverage.json         gcovr JSON (input of the list above)
+# FF_COVERAGE_BUILD_DIR=DIR builds in DIR instead of build/coverage (reports go there too).
 # Exit status 0 whatever the figure; FF_COVERAGE_FAIL_UNDER=95 makes it fail below 95 %.
 # The script tests (check_symbols*, consumer_install) do not exercise the instrumented
 # library and are excluded.
@@ -15,7 +16,7 @@ cd "$here"
 gcovr="$here/.venv/bin/gcovr"
 [ -x "$gcovr" ] || { echo "coverage.sh: gcovr not found in .venv (.venv/bin/pip install gcovr)" >&2; exit 1; }
 jobs="$(nproc 2>/dev/null || echo 2)"
-build=build/coverage
+build="${FF_COVERAGE_BUILD_DIR:-build/coverage}"
 out="$build"
 find "$build" -name '*.gcda' -delete 2>/dev/null || true
 cmake -S . -B "$build" -G Ninja -DCMAKE_TOOLCHAIN_FILE=toolchains/host-gcc.cmake \
@@ -27,9 +28,11 @@ ctest --test-dir "$build" --output-on-failure -j "$jobs" \
 
 common=(--root "$here" --filter "$here/c/src/" --object-directory "$build"
         --exclude-unreachable-branches --gcov-executable gcov)
+# Search path = this build directory only: by default gcovr reads every .gcda under --root,
+# so another coverage build in build/ (same sources) would be merged in.
 "$gcovr" "${common[@]}" --json-pretty -o "$out/coverage.json" \
   --txt "$out/branches.txt" --txt-metric branch \
-  --html-details "$out/index.html" >/dev/null
+  --html-details "$out/index.html" "$build" >/dev/null
 
 "$here/.venv/bin/python" - "$out/coverage.json" "$out/uncovered_branches.txt" "$here" <<'PY'
 import json, sys, collections, os
