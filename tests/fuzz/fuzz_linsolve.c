@@ -4,9 +4,15 @@
  * Invariants: FF_OK -> x finite, cond_estimate finite and >= 1 - 1e-12, and the backward
  * error of GEPP with one refinement step, ||b - A x||_inf <= 64 n eps (||A||_inf ||x||_inf +
  * ||b||_inf) (a growth-factor-free bound would need 2^(n-1): this is the practical one; a
- * failure here names a pathological growth case), plus 4 n ||A||_inf DBL_TRUE_MIN for an x that
- * underflows to a subnormal or to 0 (b = 2.2e-308 over A = 1.6e38 gives x = 0 and FF_OK: the
- * subnormal spacing is the best absolute accuracy x can have). FF_ERR_ILL_CONDITIONED -> cond_estimate
+ * failure here names a pathological growth case), plus 4 n (1 + ||A||_inf) DBL_TRUE_MIN for
+ * results in the subnormal range: with gradual underflow a product or quotient carries an
+ * absolute error up to DBL_TRUE_MIN / 2 besides the relative eps (Higham, Accuracy and Stability
+ * of Numerical Algorithms, 2nd ed., sec. 2.1, the model fl(x op y) = (x op y)(1 + d) + e), so an
+ * x that underflows is off by up to ~DBL_TRUE_MIN, which A turns into ||A|| DBL_TRUE_MIN of
+ * residual (b = 2.2e-308 over A = 1.6e38 gives x = 0 and FF_OK), and this harness's own residual
+ * sum of n subnormal products is off by up to n DBL_TRUE_MIN / 2 whatever ||A|| is (the 1 + ;
+ * found by the fuzzer: n = 2, ||A|| = 2e-25, ||x|| = 2.3e-296, ||b|| = 4.9e-324, residual one
+ * subnormal ulp, tests/fuzz/crashes/fuzz_linsolve-1528dcd38d). FF_ERR_ILL_CONDITIONED -> cond_estimate
  * finite and > FF_COND_MAX, x zeroed. Other errors: x zeroed (untouched with
  * FF_ERR_DIM_RANGE), cond_estimate 0.
  */
@@ -36,6 +42,13 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         x[i] = (ff_real)7;
     }
     st = ff_linsolve(n, a, b, x, &cond, &work);
+    if (fz_verbose() != 0) {
+        (void)fprintf(stderr, "n %d scale %.17g; ff_linsolve status %d cond %.17g\n", n, scale, (int)st,
+                      (double)cond);
+        fz_print_reals("A (row-major)", a, (size_t)(nn * nn));
+        fz_print_reals("b", b, (size_t)nn);
+        fz_print_reals("x", x, (size_t)nn);
+    }
     fz_check_status("ff_linsolve", st);
     if (st == FF_OK) {
         double na = 0.0;
@@ -57,7 +70,8 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
             na = fmax(na, row);
             res = fmax(res, fabs(r));
         }
-        if (res > ((64.0 * (double)n * DBL_EPSILON * ((na * nx) + nb)) + (4.0 * (double)n * na * 4.9406564584124654e-324))) {
+        if (res > ((64.0 * (double)n * DBL_EPSILON * ((na * nx) + nb)) +
+                   (4.0 * (double)n * (1.0 + na) * 4.9406564584124654e-324))) {
             FZ_FAIL("ff_linsolve n %d residual %.3g > bound (||A|| %.3g ||x|| %.3g ||b|| %.3g cond %.3g)",
                     n, res, na, nx, nb, (double)cond);
         }
