@@ -13,17 +13,25 @@ Every function here calls the same C code as the flight build. Conventions:
 * 6x6 matrices are returned as numpy arrays of shape (6, 6) (the C side uses
   row-major arrays of 36 reals).
 * Every C call is followed by one status check: a non-zero status raises a
-  subclass of :class:`FfcoreError` that keeps the C status ``.code`` and the C
-  message ``.message``. Shape errors of Python inputs (which the C side cannot
-  see) raise ``ValueError``.
+  subclass of :class:`FfcoreError` that keeps the C status ``.code``, the C
+  message ``.message`` and the Python argument it points at, ``.argument``
+  (e.g. ``"initial[3]"`` for a NaN element; None when the status names no single
+  argument, such as a result that overflows). What the C side cannot see is
+  refused before the call: ``TypeError`` for a value that is not a real number
+  (None, str, bool, complex) or an integer argument that is not an integer,
+  or an object of the wrong class; ``ValueError`` for a wrong array shape. An
+  integer too large for the C ``int`` gets the range status of its argument
+  (e.g. StepsRangeError). docs/errors.md, "Through Python and the CLI", lists
+  the mapping; tests/python/test_errors_api.py checks it row by row.
 """
 
 from __future__ import annotations
 
 import math
+import numbers
 import operator
 from dataclasses import dataclass
-from typing import Callable, Dict, Optional, Tuple, Type, Union
+from typing import Any, Callable, Dict, Optional, Sequence, Tuple, Type, Union
 
 import numpy as np
 import numpy.typing as npt
@@ -98,15 +106,19 @@ class FfcoreError(Exception):
         code: the C ``FfStatus`` value (int).
         message: the C message of that status (``ff_status_message``).
         detail: optional context added by the Python layer (argument values), or None.
+        argument: the Python argument the status points at (``"ecc"``, ``"masses[1]"``,
+            ``"avoidance.rho_min"``, ...), or None when no single argument is at fault.
     """
 
     #: C name of the status this class stands for (None for the base class).
     status_name: Optional[str] = None
 
-    def __init__(self, code: int, message: str, detail: Optional[str] = None) -> None:
+    def __init__(self, code: int, message: str, detail: Optional[str] = None,
+                 argument: Optional[str] = None) -> None:
         self.code = int(code)
         self.message = str(message)
         self.detail = detail
+        self.argument = argument
         text = self.message if detail is None else "%s (%s)" % (self.message, detail)
         super().__init__(text)
 
@@ -290,15 +302,16 @@ def status_message(code: int) -> str:
     return ffi.string(out[0]).decode("ascii", "replace")
 
 
-def error_for_status(code: int, detail: Optional[str] = None) -> FfcoreError:
-    """Exception instance for a non-OK C status.
+def error_for_status(code: int, detail: Optional[str] = None,
+                     argument: Optional[str] = None) -> FfcoreError:
+    """Exception instance for a non-OK C status (``argument``: the Python argument at fault).
 
     A status this binding has no class for (for example one appended to the C
     enum after the binding was written) gives the base :class:`FfcoreError`
     carrying the code and the C message, never a crash.
     """
     cls = _CLASS_BY_CODE.get(int(code), FfcoreError)
-    return cls(int(code), status_message(code), detail)
+    return cls(int(code), status_message(code), detail, argument)
 
 
 def check_status(code: int, detail: Optional[str] = None) -> None:
@@ -308,11 +321,46 @@ def check_status(code: int, detail: Optional[str] = None) -> None:
 
 
 # ---------------------------------------------------------------------------
-# Array helpers
+# Argument conversion and status checks
 # ---------------------------------------------------------------------------
+_INT_BITS = 8 * int(ffi.sizeof("int"))
+_INT_MIN, _INT_MAX = -(2 ** (_INT_BITS - 1)), 2 ** (_INT_BITS - 1) - 1
+_KIND_NAMES = {"b": "bool", "U": "str", "S": "bytes", "c": "complex", "M": "datetime64",
+               "m": "timedelta64", "V": "void"}
+
+
+def _reals(x: Any, name: str) -> np.ndarray:
+    """float64 array of ``x``; TypeError unless it holds real numbers only (int or float).
+
+    numpy would silently turn None into NaN, "7e6" into 7e6, True into 1 and drop the
+    imaginary part of a complex number; none of these reaches the C side.
+    """
+    if x is None:
+        raise TypeError("%s must be a real number or an array of them, got None" % name)
+    try:
+        arr = np.asarray(x)
+    except (ValueError, TypeError) as err:  # ragged nested lists
+        raise ValueError("%s is not a rectangular array of real numbers (%s)" % (name, err)) from None
+    kind = arr.dtype.kind
+    if kind in "iuf":
+        return arr.astype(np.float64, copy=False)
+    if kind == "O":
+        flat = arr.ravel()
+        bad = [v for v in flat if isinstance(v, (bool, np.bool_)) or not isinstance(v, numbers.Real)]
+        if not bad:
+            try:
+                return np.array([float(v) for v in flat], dtype=np.float64).reshape(arr.shape)
+            except OverflowError:
+                raise ValueError("%s holds an integer too large for a double" % name) from None
+        what = "None" if bad[0] is None else type(bad[0]).__name__
+    else:
+        what = _KIND_NAMES.get(kind, str(arr.dtype))
+    raise TypeError("%s must hold real numbers (int or float), got %s" % (name, what))
+
+
 def _array_in(x: npt.ArrayLike, shape: Tuple[int, ...], name: str):
     """Contiguous float64 copy/view of ``x`` with ``shape`` and its C buffer."""
-    arr = np.ascontiguousarray(x, dtype=np.float64)
+    arr = np.ascontiguousarray(_reals(x, name))
     if arr.shape != shape:
         raise ValueError("%s must have shape %s, got %s" % (name, shape, arr.shape))
     return arr, ffi.from_buffer("double[]", arr)
@@ -325,15 +373,93 @@ def _array_out(shape: Tuple[int, ...]):
 
 def _scalar(x: Scalar, name: str) -> float:
     """A Python float from a real scalar (0-d arrays allowed)."""
-    arr = np.asarray(x, dtype=np.float64)
+    arr = _reals(x, name)
     if arr.ndim != 0:
         raise ValueError("%s must be a scalar, got shape %s" % (name, arr.shape))
     return float(arr)
 
 
-def _elementwise(fn: Callable[[float], float], x: npt.ArrayLike):
+def _index(x: Any, name: str, range_status: int) -> int:
+    """A Python int for a C ``int`` argument: TypeError unless ``x`` is an integer (not a
+    bool or a float), the range status ``range_status`` if it does not fit a C int."""
+    if isinstance(x, (bool, np.bool_)):
+        raise TypeError("%s must be an integer, got bool %r" % (name, x))
+    try:
+        value = operator.index(x)
+    except TypeError:
+        raise TypeError("%s must be an integer, got %s %r" % (name, type(x).__name__, x)) from None
+    if not _INT_MIN <= value <= _INT_MAX:
+        raise error_for_status(range_status, "argument %s: %d does not fit a C int" % (name, value), name)
+    return value
+
+
+def _choice(x: Any, name: str, choices) -> str:
+    """A string key of ``choices``: TypeError if not a str, BadModeError if not one of them."""
+    if not isinstance(x, str):
+        raise TypeError("%s must be a str (one of %s), got %s"
+                        % (name, ", ".join(repr(c) for c in choices), type(x).__name__))
+    if x not in choices:
+        raise error_for_status(lib.FF_ERR_BAD_MODE, "argument %s: %r, expected %s"
+                               % (name, x, " or ".join(repr(c) for c in choices)), name)
+    return x
+
+
+def _first_non_finite(named: Sequence[Tuple[str, Any]]) -> Optional[Tuple[str, float]]:
+    """(name or name[i, j], value) of the first NaN/Inf among the (name, value) inputs."""
+    for name, value in named:
+        arr = np.asarray(value, dtype=np.float64)
+        bad = np.argwhere(~np.isfinite(arr))
+        if bad.size:
+            if arr.ndim == 0:
+                return name, float(arr)
+            idx = tuple(int(i) for i in bad[0])
+            return "%s[%s]" % (name, ", ".join(str(i) for i in idx)), float(arr[idx])
+    return None
+
+
+_Culprits = Dict[int, Union[str, Callable[[], Optional[str]]]]
+
+
+def _culprits(**by_status: Union[str, Callable[[], Optional[str]]]) -> _Culprits:
+    """{C status value: argument name (or a function giving it)} from FF_ERR_ suffixes."""
+    return {int(getattr(lib, "FF_ERR_" + key)): arg for key, arg in by_status.items()
+            if hasattr(lib, "FF_ERR_" + key)}
+
+
+def _check(code: int, context: Optional[str], named: Sequence[Tuple[str, Any]] = (),
+           culprits: Optional[_Culprits] = None) -> None:
+    """Raise the exception of a non-OK status, naming the argument at fault.
+
+    FF_ERR_NOT_FINITE names the first non-finite value among ``named`` (the inputs
+    as passed to C), or says that the result overflowed when every input is finite;
+    other statuses name ``culprits[code]`` when given.
+    """
+    if code == lib.FF_OK:
+        return
+    argument: Optional[str] = None
+    if code == lib.FF_ERR_NOT_FINITE:
+        bad = _first_non_finite(named)
+        if bad is not None:
+            argument = bad[0]
+            why = "argument %s = %r is not finite" % bad
+        else:
+            why = "every input is finite: the result overflows"
+    else:
+        found = (culprits or {}).get(int(code))
+        argument = found() if callable(found) else found
+        why = None if argument is None else "argument %s" % argument
+    detail = "; ".join(part for part in (why, context) if part)
+    raise error_for_status(code, detail or None, argument)
+
+
+def _larger(*named: Tuple[str, float]) -> Callable[[], str]:
+    """Culprit of FF_ERR_OUT_OF_RANGE among angles: the one of largest magnitude."""
+    return lambda: max(named, key=lambda nv: abs(nv[1]))[0]
+
+
+def _elementwise(fn: Callable[[float], float], x: npt.ArrayLike, name: str):
     """Apply a scalar function: float for a scalar, ndarray of the same shape otherwise."""
-    arr = np.asarray(x, dtype=np.float64)
+    arr = _reals(x, name)
     if arr.ndim == 0:
         return fn(float(arr))
     flat = np.array([fn(float(v)) for v in arr.ravel()], dtype=np.float64)
@@ -361,10 +487,24 @@ class Orbit:
 
     __slots__ = ("_c",)
 
+    def __new__(cls, *args: Any, **kwargs: Any) -> "Orbit":
+        # Every Orbit holds an FfOrbit, zeroed until ff_orbit_init succeeds: an instance made
+        # without __init__ (Orbit.__new__(Orbit), a subclass that skips it) is refused by the
+        # C side's own check (FF_ERR_NOT_INITIALISED), not an AttributeError.
+        self = super().__new__(cls)
+        self._c = ffi.new("FfOrbit *")
+        return self
+
     def __init__(self, sma_m: Scalar, ecc: Scalar, mu_m3s2: Scalar = MU_EARTH) -> None:
         self._c = ffi.new("FfOrbit *")
         a, e, mu = _scalar(sma_m, "sma_m"), _scalar(ecc, "ecc"), _scalar(mu_m3s2, "mu_m3s2")
-        check_status(lib.ff_orbit_init(self._c, a, e, mu), "a=%r m, e=%r, mu=%r m^3/s^2" % (a, e, mu))
+        _check(lib.ff_orbit_init(self._c, a, e, mu), "a=%r m, e=%r, mu=%r m^3/s^2" % (a, e, mu),
+               (("sma_m", a), ("ecc", e), ("mu_m3s2", mu)),
+               _culprits(SMA_RANGE="sma_m", ECC_RANGE="ecc", MU_RANGE="mu_m3s2"))
+
+    def check(self) -> None:
+        """Raise NotInitialisedError unless this orbit was initialised (C ``ff_orbit_check``)."""
+        _check(lib.ff_orbit_check(self._c), "orbit", culprits=_culprits(NOT_INITIALISED="orbit"))
 
     @property
     def sma_m(self) -> float:
@@ -408,7 +548,8 @@ class Orbit:
 
     @property
     def period(self) -> float:
-        """Orbital period 2 pi / n [s]."""
+        """Orbital period 2 pi / n [s] (NotInitialisedError for an orbit never initialised)."""
+        self.check()
         return 2.0 * math.pi / self.n
 
     def __repr__(self) -> str:
@@ -416,68 +557,75 @@ class Orbit:
 
     # -- anomalies (the C functions take e only; they use this orbit's e) --
     def _ecc_fn(self, cfun, name: str):
+        self.check()  # the C function sees e only, not the orbit
         ecc = float(self._c.ecc)
+        culprits = _culprits(OUT_OF_RANGE=name, ECC_RANGE="orbit.ecc")
 
         def fn(value: float) -> float:
             out = ffi.new("double *")
-            check_status(cfun(ecc, value, out), "%s=%r" % (name, value))
+            _check(cfun(ecc, value, out), "%s=%r" % (name, value), ((name, value),), culprits)
             return float(out[0])
         return fn
 
     def true_to_eccentric(self, theta_rad: npt.ArrayLike):
         """Unwrapped true anomaly [rad] -> unwrapped eccentric anomaly E [rad]."""
-        return _elementwise(self._ecc_fn(lib.ff_true_to_eccentric, "theta"), theta_rad)
+        return _elementwise(self._ecc_fn(lib.ff_true_to_eccentric, "theta_rad"), theta_rad, "theta_rad")
 
     def eccentric_to_true(self, ecc_anom_rad: npt.ArrayLike):
         """Unwrapped eccentric anomaly E [rad] -> unwrapped true anomaly [rad]."""
-        return _elementwise(self._ecc_fn(lib.ff_eccentric_to_true, "E"), ecc_anom_rad)
+        return _elementwise(self._ecc_fn(lib.ff_eccentric_to_true, "ecc_anom_rad"), ecc_anom_rad, "ecc_anom_rad")
 
     def eccentric_to_mean(self, ecc_anom_rad: npt.ArrayLike):
         """Eccentric anomaly E [rad] -> mean anomaly M = E - e sin E [rad]."""
-        return _elementwise(self._ecc_fn(lib.ff_eccentric_to_mean, "E"), ecc_anom_rad)
+        return _elementwise(self._ecc_fn(lib.ff_eccentric_to_mean, "ecc_anom_rad"), ecc_anom_rad, "ecc_anom_rad")
 
     def mean_to_eccentric(self, mean_anom_rad: npt.ArrayLike):
         """Mean anomaly M [rad] -> eccentric anomaly E [rad] (bounded Newton on Kepler's equation).
 
         Raises NoConvergenceError if the Kepler iteration does not converge.
         """
+        self.check()
         ecc = float(self._c.ecc)
+        culprits = _culprits(OUT_OF_RANGE="mean_anom_rad", ECC_RANGE="orbit.ecc",
+                             NO_CONVERGENCE="mean_anom_rad")
 
         def fn(value: float) -> float:
             out = ffi.new("double *")
             iterations = ffi.new("int *")
-            check_status(lib.ff_mean_to_eccentric(ecc, value, out, iterations), "M=%r" % value)
+            _check(lib.ff_mean_to_eccentric(ecc, value, out, iterations), "mean_anom_rad=%r" % value,
+                   (("mean_anom_rad", value),), culprits)
             return float(out[0])
-        return _elementwise(fn, mean_anom_rad)
+        return _elementwise(fn, mean_anom_rad, "mean_anom_rad")
 
     def true_to_mean(self, theta_rad: npt.ArrayLike):
         """Unwrapped true anomaly [rad] -> unwrapped mean anomaly [rad]."""
-        return _elementwise(self._ecc_fn(lib.ff_true_to_mean, "theta"), theta_rad)
+        return _elementwise(self._ecc_fn(lib.ff_true_to_mean, "theta_rad"), theta_rad, "theta_rad")
 
     def mean_to_true(self, mean_anom_rad: npt.ArrayLike):
         """Unwrapped mean anomaly [rad] -> unwrapped true anomaly [rad]."""
-        return _elementwise(self._ecc_fn(lib.ff_mean_to_true, "M"), mean_anom_rad)
+        return _elementwise(self._ecc_fn(lib.ff_mean_to_true, "mean_anom_rad"), mean_anom_rad, "mean_anom_rad")
 
     def _orbit_fn(self, cfun, name: str):
         c = self._c
+        culprits = _culprits(OUT_OF_RANGE=name, NOT_INITIALISED="orbit", NO_CONVERGENCE=name)
 
         def fn(value: float) -> float:
             out = ffi.new("double *")
-            check_status(cfun(c, value, out), "%s=%r" % (name, value))
+            _check(cfun(c, value, out), "%s=%r" % (name, value), ((name, value),), culprits)
             return float(out[0])
         return fn
 
     def time_to_true(self, t_s: npt.ArrayLike):
         """Time since the perigee passage at theta = 0 [s] -> unwrapped true anomaly [rad]."""
-        return _elementwise(self._orbit_fn(lib.ff_time_to_true, "t"), t_s)
+        return _elementwise(self._orbit_fn(lib.ff_time_to_true, "t_s"), t_s, "t_s")
 
     def true_to_time(self, theta_rad: npt.ArrayLike):
         """Unwrapped true anomaly [rad] -> time since the perigee passage at theta = 0 [s]."""
-        return _elementwise(self._orbit_fn(lib.ff_true_to_time, "theta"), theta_rad)
+        return _elementwise(self._orbit_fn(lib.ff_true_to_time, "theta_rad"), theta_rad, "theta_rad")
 
     def true_anomaly_rate(self, theta_rad: npt.ArrayLike):
         """theta_dot = h (1 + e cos theta)^2 / p^2 [rad/s]."""
-        return _elementwise(self._orbit_fn(lib.ff_true_anomaly_rate, "theta"), theta_rad)
+        return _elementwise(self._orbit_fn(lib.ff_true_anomaly_rate, "theta_rad"), theta_rad, "theta_rad")
 
 
 def _orbit_c(orbit: Orbit):
@@ -493,7 +641,9 @@ def _orbit_matrix(cfun, orbit: Orbit, theta_rad: Scalar, theta0_rad: Scalar) -> 
     c = _orbit_c(orbit)
     th, th0 = _scalar(theta_rad, "theta_rad"), _scalar(theta0_rad, "theta0_rad")
     out, buf = _array_out((_N6, _N6))
-    check_status(cfun(c, th, th0, buf), "theta=%r rad, theta0=%r rad" % (th, th0))
+    _check(cfun(c, th, th0, buf), "theta=%r rad, theta0=%r rad" % (th, th0),
+           (("theta_rad", th), ("theta0_rad", th0)),
+           _culprits(OUT_OF_RANGE=_larger(("theta_rad", th), ("theta0_rad", th0)), NOT_INITIALISED="orbit"))
     return out
 
 
@@ -528,7 +678,7 @@ def stm(orbit: Orbit, theta_rad: Scalar, theta0_rad: Scalar) -> np.ndarray:
 def _ecc_matrix(cfun, ecc: Scalar) -> np.ndarray:
     e = _scalar(ecc, "ecc")
     out, buf = _array_out((_N6, _N6))
-    check_status(cfun(e, buf), "e=%r" % e)
+    _check(cfun(e, buf), "e=%r" % e, (("ecc", e),), _culprits(ECC_RANGE="ecc"))
     return out
 
 
@@ -552,10 +702,13 @@ def s_matrix(orbit: Orbit, theta0_rad: Scalar, theta_rad: Scalar,
     """
     c = _orbit_c(orbit)
     th0, th = _scalar(theta0_rad, "theta0_rad"), _scalar(theta_rad, "theta_rad")
-    n_nodes = DEFAULT_NODES if nodes is None else operator.index(nodes)
+    n_nodes = DEFAULT_NODES if nodes is None else _index(nodes, "nodes", lib.FF_ERR_NODES_RANGE)
     out, buf = _array_out((_N6, _N6))
-    check_status(lib.ff_th_s_matrix(c, th0, th, n_nodes, buf),
-                 "theta0=%r rad, theta=%r rad, nodes=%d" % (th0, th, n_nodes))
+    _check(lib.ff_th_s_matrix(c, th0, th, n_nodes, buf),
+           "theta0=%r rad, theta=%r rad, nodes=%d" % (th0, th, n_nodes),
+           (("theta0_rad", th0), ("theta_rad", th)),
+           _culprits(OUT_OF_RANGE=_larger(("theta_rad", th), ("theta0_rad", th0)), NOT_INITIALISED="orbit",
+                     ANGLE_ORDER="theta_rad", SPAN_RANGE="theta_rad", NODES_RANGE="nodes"))
     return out
 
 
@@ -563,9 +716,10 @@ def physical_to_pseudo(orbit: Orbit, theta_rad: Scalar, state_rsw: npt.ArrayLike
     """Physical RSW state [m, m/s] at true anomaly theta -> pseudo state (inverse of eq. 6), (6,)."""
     c = _orbit_c(orbit)
     th = _scalar(theta_rad, "theta_rad")
-    _, xin = _array_in(state_rsw, (_N6,), "state_rsw")
+    x, xin = _array_in(state_rsw, (_N6,), "state_rsw")
     out, buf = _array_out((_N6,))
-    check_status(lib.ff_th_physical_to_pseudo(c, th, xin, buf), "theta=%r rad" % th)
+    _check(lib.ff_th_physical_to_pseudo(c, th, xin, buf), "theta=%r rad" % th, (("theta_rad", th), ("state_rsw", x)),
+           _culprits(OUT_OF_RANGE="theta_rad", NOT_INITIALISED="orbit"))
     return out
 
 
@@ -573,9 +727,10 @@ def pseudo_to_physical(orbit: Orbit, theta_rad: Scalar, pseudo: npt.ArrayLike) -
     """Pseudo state at true anomaly theta -> physical RSW state [m, m/s] (eq. 6), (6,)."""
     c = _orbit_c(orbit)
     th = _scalar(theta_rad, "theta_rad")
-    _, xin = _array_in(pseudo, (_N6,), "pseudo")
+    x, xin = _array_in(pseudo, (_N6,), "pseudo")
     out, buf = _array_out((_N6,))
-    check_status(lib.ff_th_pseudo_to_physical(c, th, xin, buf), "theta=%r rad" % th)
+    _check(lib.ff_th_pseudo_to_physical(c, th, xin, buf), "theta=%r rad" % th, (("theta_rad", th), ("pseudo", x)),
+           _culprits(OUT_OF_RANGE="theta_rad", NOT_INITIALISED="orbit"))
     return out
 
 
@@ -597,21 +752,21 @@ def linsolve(a: npt.ArrayLike, b: npt.ArrayLike) -> Tuple[np.ndarray, float]:
         IllConditionedError (its ``cond_estimate`` is set), ValueError for
         inconsistent shapes.
     """
-    amat = np.ascontiguousarray(a, dtype=np.float64)
+    amat = np.ascontiguousarray(_reals(a, "a"))
     if amat.ndim != 2 or amat.shape[0] != amat.shape[1]:
         raise ValueError("a must be a square matrix, got shape %s" % (amat.shape,))
     n = amat.shape[0]
     abuf = ffi.from_buffer("double[]", amat)
-    _, bbuf = _array_in(b, (n,), "b")
+    bvec, bbuf = _array_in(b, (n,), "b")
     x, xbuf = _array_out((n,))
     cond = ffi.new("double *")
     work = ffi.new("FfLinsolveWork *")
-    status = lib.ff_linsolve(n, abuf, bbuf, xbuf, cond, work)
-    if status != lib.FF_OK:
-        err = error_for_status(status, "n=%d" % n)
-        if isinstance(err, IllConditionedError):
-            err.cond_estimate = float(cond[0])
-        raise err
+    try:
+        _check(lib.ff_linsolve(n, abuf, bbuf, xbuf, cond, work), "n=%d" % n, (("a", amat), ("b", bvec)),
+               _culprits(DIM_RANGE="a", SINGULAR="a", ILL_CONDITIONED="a"))
+    except IllConditionedError as err:
+        err.cond_estimate = float(cond[0])
+        raise
     return x, float(cond[0])
 
 
@@ -635,14 +790,14 @@ def clamp_thrust(u: npt.ArrayLike, u_min: Scalar, u_max: Scalar,
     Raises:
         ThrustLimitsError, NotFiniteError, BadModeError (unknown mode).
     """
-    if mode not in _CLAMP_MODES:
-        raise error_for_status(lib.FF_ERR_BAD_MODE, "mode=%r, expected 'axis' or 'norm'" % (mode,))
-    _, ubuf = _array_in(u, (3,), "u")
+    _choice(mode, "mode", _CLAMP_MODES)
+    uin, ubuf = _array_in(u, (3,), "u")
     lo, hi = _scalar(u_min, "u_min"), _scalar(u_max, "u_max")
     out, obuf = _array_out((3,))
     clamped = ffi.new("int *")
-    check_status(lib.ff_clamp_thrust(getattr(lib, _CLAMP_MODES[mode]), ubuf, lo, hi, obuf, clamped),
-                 "u_min=%r, u_max=%r, mode=%r" % (lo, hi, mode))
+    _check(lib.ff_clamp_thrust(getattr(lib, _CLAMP_MODES[mode]), ubuf, lo, hi, obuf, clamped),
+           "u_min=%r, u_max=%r, mode=%r" % (lo, hi, mode), (("u", uin), ("u_min", lo), ("u_max", hi)),
+           _culprits(THRUST_LIMITS=lambda: "u_min" if (lo < 0.0 or lo > hi) else "u_max"))
     return out, bool(clamped[0])
 
 
@@ -689,13 +844,23 @@ class Plan:
         return "Plan(%r, theta0=%r, thetaf=%r, nodes=%d, cost=%r)" % (
             self.orbit, self.theta0, self.thetaf, self.nodes, self.cost)
 
+    def _cplan(self):
+        cplan = getattr(self, "_c", None)
+        if cplan is None:  # Plan.__new__(Plan) without __init__
+            raise error_for_status(lib.FF_ERR_NOT_INITIALISED, "argument plan: never made by ffcore.plan", "plan")
+        return cplan
+
     def _sample(self, cfun, theta_rad: npt.ArrayLike, width: int) -> np.ndarray:
-        thetas = np.asarray(theta_rad, dtype=np.float64)
+        cplan = self._cplan()
+        thetas = _reals(theta_rad, "theta_rad")
         flat = thetas.ravel()
         out = np.zeros((flat.size, width), dtype=np.float64)
         buf = ffi.from_buffer("double[]", out, require_writable=True)
+        culprits = _culprits(OUT_OF_RANGE="theta_rad", NOT_INITIALISED="plan")
         for i, th in enumerate(flat):
-            check_status(cfun(self._c, float(th), buf + i * width), "theta=%r rad" % float(th))
+            _check(cfun(cplan, float(th), buf + i * width),
+                   "theta=%r rad, plan over [%r, %r] rad" % (float(th), self.theta0, self.thetaf),
+                   (("theta_rad", float(th)),), culprits)
         if thetas.ndim == 0:
             return out[0]
         return out.reshape(thetas.shape + (width,))
@@ -720,9 +885,11 @@ class Plan:
 
     def delta_v_with(self, nodes: int) -> float:
         """Delta-v integral of |T| dt [m/s] with ``nodes`` per revolution of E (multiple of GL_ORDER)."""
-        n_nodes = operator.index(nodes)
+        cplan = self._cplan()
+        n_nodes = _index(nodes, "nodes", lib.FF_ERR_NODES_RANGE)
         out = ffi.new("double *")
-        check_status(lib.ff_eo_delta_v(self._c, n_nodes, out), "nodes=%d" % n_nodes)
+        _check(lib.ff_eo_delta_v(cplan, n_nodes, out), "nodes=%d" % n_nodes,
+               culprits=_culprits(NODES_RANGE="nodes", NOT_INITIALISED="plan"))
         return float(out[0])
 
     @property
@@ -755,13 +922,20 @@ def plan(orbit: Orbit, theta0: Scalar, thetaf: Scalar, initial: npt.ArrayLike,
     """
     c = _orbit_c(orbit)
     th0, thf = _scalar(theta0, "theta0"), _scalar(thetaf, "thetaf")
-    _, x0 = _array_in(initial, (_N6,), "initial")
-    _, xf = _array_in(final, (_N6,), "final")
-    n_nodes = DEFAULT_NODES if nodes is None else operator.index(nodes)
+    xi0, x0 = _array_in(initial, (_N6,), "initial")
+    xif, xf = _array_in(final, (_N6,), "final")
+    n_nodes = DEFAULT_NODES if nodes is None else _index(nodes, "nodes", lib.FF_ERR_NODES_RANGE)
     cplan = ffi.new("FfEoPlan *")
     work = ffi.new("FfEoWork *")
-    check_status(lib.ff_eo_plan(c, th0, thf, x0, xf, n_nodes, cplan, work),
-                 "theta0=%r rad, thetaf=%r rad, nodes=%d" % (th0, thf, n_nodes))
+    try:
+        _check(lib.ff_eo_plan(c, th0, thf, x0, xf, n_nodes, cplan, work),
+               "theta0=%r rad, thetaf=%r rad, nodes=%d" % (th0, thf, n_nodes),
+               (("theta0", th0), ("thetaf", thf), ("initial", xi0), ("final", xif)),
+               _culprits(NOT_INITIALISED="orbit", ANGLE_ORDER="thetaf", SPAN_RANGE="thetaf",
+                         NODES_RANGE="nodes", OUT_OF_RANGE=_larger(("theta0", th0), ("thetaf", thf))))
+    except IllConditionedError as err:
+        err.cond_estimate = float(cplan.cond_estimate)  # ff_eo_plan keeps it (docs/errors.md)
+        raise
     return Plan(orbit, cplan)
 
 
@@ -792,7 +966,8 @@ def lvlh_input_scale(orbit: Orbit, theta_rad: Scalar) -> float:
     c = _orbit_c(orbit)
     th = _scalar(theta_rad, "theta_rad")
     out = ffi.new("double *")
-    check_status(lib.ff_lvlh_input_scale(c, th, out), "theta=%r rad" % th)
+    _check(lib.ff_lvlh_input_scale(c, th, out), "theta=%r rad" % th, (("theta_rad", th),),
+           _culprits(OUT_OF_RANGE="theta_rad", NOT_INITIALISED="orbit"))
     return float(out[0])
 
 
@@ -801,7 +976,8 @@ def lvlh_a_blocks(ecc: Scalar, theta_rad: Scalar) -> Tuple[np.ndarray, np.ndarra
     e, th = _scalar(ecc, "ecc"), _scalar(theta_rad, "theta_rad")
     a_xz, bxz = _array_out((4, 4))
     a_y, by = _array_out((2, 2))
-    check_status(lib.ff_lvlh_a_blocks(e, th, bxz, by), "e=%r, theta=%r rad" % (e, th))
+    _check(lib.ff_lvlh_a_blocks(e, th, bxz, by), "e=%r, theta=%r rad" % (e, th),
+           (("ecc", e), ("theta_rad", th)), _culprits(ECC_RANGE="ecc", OUT_OF_RANGE="theta_rad"))
     return a_xz, a_y
 
 
@@ -809,7 +985,8 @@ def lvlh_a_matrix(ecc: Scalar, theta_rad: Scalar) -> np.ndarray:
     """A(theta) (6, 6) of one spacecraft, LVLH_D, state order [x, x', z, z', y, y'] (eqs. 2-5)."""
     e, th = _scalar(ecc, "ecc"), _scalar(theta_rad, "theta_rad")
     out, buf = _array_out((_N6, _N6))
-    check_status(lib.ff_lvlh_a_matrix(e, th, buf), "e=%r, theta=%r rad" % (e, th))
+    _check(lib.ff_lvlh_a_matrix(e, th, buf), "e=%r, theta=%r rad" % (e, th),
+           (("ecc", e), ("theta_rad", th)), _culprits(ECC_RANGE="ecc", OUT_OF_RANGE="theta_rad"))
     return out
 
 
@@ -818,9 +995,10 @@ def lvlh_stm(orbit: Orbit, theta_rad: Scalar, theta0_rad: Scalar) -> np.ndarray:
     return _orbit_matrix(lib.ff_lvlh_stm, orbit, theta_rad, theta0_rad)
 
 
-def _batched(cfun, x: npt.ArrayLike, width: int, name: str, detail: str) -> np.ndarray:
+def _batched(cfun, x: npt.ArrayLike, width: int, name: str, detail: str,
+             named: Sequence[Tuple[str, Any]] = (), culprits: Optional[_Culprits] = None) -> np.ndarray:
     """Apply a C map of one ``width``-vector to (width,) or (..., width) input."""
-    arr = np.ascontiguousarray(x, dtype=np.float64)
+    arr = np.ascontiguousarray(_reals(x, name))
     if arr.ndim == 0 or arr.shape[-1] != width:
         raise ValueError("%s must have shape (%d,) or (..., %d), got %s" % (name, width, width, arr.shape))
     flat = arr.reshape(-1, width)
@@ -828,7 +1006,7 @@ def _batched(cfun, x: npt.ArrayLike, width: int, name: str, detail: str) -> np.n
     ibuf = ffi.from_buffer("double[]", flat)
     obuf = ffi.from_buffer("double[]", out, require_writable=True)
     for i in range(flat.shape[0]):
-        check_status(cfun(ibuf + i * width, obuf + i * width), detail)
+        _check(cfun(ibuf + i * width, obuf + i * width), detail, tuple(named) + ((name, arr),), culprits)
     return out.reshape(arr.shape)
 
 
@@ -848,7 +1026,8 @@ def lvlh_to_rsw_vector(v_lvlh: npt.ArrayLike) -> np.ndarray:
 def _state_map(cfun, orbit: Orbit, theta_rad: Scalar, x: npt.ArrayLike, name: str) -> np.ndarray:
     c = _orbit_c(orbit)
     th = _scalar(theta_rad, "theta_rad")
-    return _batched(lambda i, o: cfun(c, th, i, o), x, _N6, name, "theta=%r rad" % th)
+    return _batched(lambda i, o: cfun(c, th, i, o), x, _N6, name, "theta=%r rad" % th, (("theta_rad", th),),
+                    _culprits(OUT_OF_RANGE="theta_rad", NOT_INITIALISED="orbit"))
 
 
 def rsw_dt_to_lvlh_dtheta(orbit: Orbit, theta_rad: Scalar, state_rsw_dt: npt.ArrayLike) -> np.ndarray:
@@ -876,13 +1055,17 @@ def lvlh_dtheta_to_dt(orbit: Orbit, theta_rad: Scalar, state_lvlh_dtheta: npt.Ar
 
 def lvlh_xyz_to_paper_order(state_xyz: npt.ArrayLike) -> np.ndarray:
     """[x, y, z, vx, vy, vz] -> the paper's (and the C side's) order [x, x', z, z', y, y']."""
-    s = np.asarray(state_xyz, dtype=np.float64)
+    s = _reals(state_xyz, "state_xyz")
+    if s.ndim == 0 or s.shape[-1] != _N6:
+        raise ValueError("state_xyz must have shape (6,) or (..., 6), got %s" % (s.shape,))
     return s[..., [0, 3, 2, 5, 1, 4]].copy()
 
 
 def lvlh_paper_order_to_xyz(state_paper: npt.ArrayLike) -> np.ndarray:
     """The paper's order [x, x', z, z', y, y'] -> [x, y, z, vx, vy, vz]."""
-    s = np.asarray(state_paper, dtype=np.float64)
+    s = _reals(state_paper, "state_paper")
+    if s.ndim == 0 or s.shape[-1] != _N6:
+        raise ValueError("state_paper must have shape (6,) or (..., 6), got %s" % (s.shape,))
     return s[..., [0, 4, 2, 1, 5, 3]].copy()
 
 
@@ -975,7 +1158,8 @@ def pmp_plan(orbit: Orbit, theta1: Scalar, theta2: Scalar, initial_lvlh_dtheta: 
         initial_lvlh_dtheta: (N, 6) (or (6,) for N = 1) states at theta1, LVLH_D, paper
             order [x, x', z, z', y, y'], m and m/rad (d/dtheta; see :func:`lvlh_dt_to_dtheta`).
         target_lvlh_dtheta: (N, 6) targets at theta2, same frame, order and units.
-        masses: (N,) spacecraft masses [kg] (eq. 9 forces -> accelerations).
+        masses: (N,) spacecraft masses [kg] (eq. 9 forces -> accelerations), or one
+            scalar for all.
         u_min, u_max: per-axis dead band and saturation of eq. (9) [N]; the defaults
             (0, 1e30) do not clamp.
         steps: n, PMP_MIN_STEPS..MAX_STEPS.
@@ -988,42 +1172,72 @@ def pmp_plan(orbit: Orbit, theta1: Scalar, theta2: Scalar, initial_lvlh_dtheta: 
         SpacecraftRangeError, StepsRangeError, BadModeError, NotFiniteError,
         OutOfRangeError, AngleOrderError, SpanRangeError, MassRangeError,
         ThrustLimitsError, SingularMatrixError, IllConditionedError (C statuses);
-        ValueError for inconsistent array shapes.
+        ValueError for inconsistent array shapes; TypeError for values that are not reals
+        (or, for steps, not an integer).
     """
     return _pmp_call(lambda c, problem, work, cplan, outputs: lib.ff_pmp_plan(c, problem, work, cplan, outputs),
                      orbit, theta1, theta2, initial_lvlh_dtheta, target_lvlh_dtheta, masses, u_min, u_max,
                      steps, discretization, keep_trajectory, keep_controls)
 
 
+def _states(x: npt.ArrayLike, name: str, n_sc: Optional[int] = None) -> np.ndarray:
+    """(N, 6) contiguous float64 states (a (6,) array is one spacecraft); ``n_sc`` fixes N."""
+    arr = np.ascontiguousarray(_reals(x, name))
+    if arr.shape == (_N6,) and n_sc in (None, 1):
+        arr = arr.reshape(1, _N6)
+    if n_sc is None:
+        if arr.ndim != 2 or arr.shape[1] != _N6:
+            raise ValueError("%s must have shape (N, 6), got %s" % (name, arr.shape))
+    elif arr.shape != (n_sc, _N6):
+        raise ValueError("%s must have shape %s, got %s" % (name, (n_sc, _N6), arr.shape))
+    return arr
+
+
+def _masses(x: npt.ArrayLike, n_sc: int, name: str = "masses") -> np.ndarray:
+    """(N,) masses [kg] from one scalar or N values."""
+    m = _reals(x, name)
+    if m.ndim == 0:
+        return np.full(n_sc, float(m))
+    if m.shape != (n_sc,):
+        raise ValueError("%s must be a scalar or have shape (%d,) (one per spacecraft), got %s"
+                         % (name, n_sc, m.shape))
+    return np.ascontiguousarray(m)
+
+
+def _mass_culprit(masses: np.ndarray, name: str = "masses") -> Callable[[], str]:
+    def culprit() -> str:
+        low = np.flatnonzero(~(masses >= _MIN_MASS_KG))
+        return "%s[%d]" % (name, int(low[0])) if low.size else name
+    return culprit
+
+
+#: Smallest accepted mass [kg] (FF_PMP_MIN_MASS_KG of ff_pontryagin.h, 1e-6 kg): names the culprit only.
+_MIN_MASS_KG = float(getattr(lib, "FF_PMP_MIN_MASS_KG", 1e-6))
+
+
 def _pmp_call(cfun, orbit, theta1, theta2, initial_lvlh_dtheta, target_lvlh_dtheta, masses, u_min,
-              u_max, steps, discretization, keep_trajectory, keep_controls) -> PmpPlan:
+              u_max, steps, discretization, keep_trajectory, keep_controls,
+              extra_named: Sequence[Tuple[str, Any]] = (),
+              extra_culprits: Optional[_Culprits] = None) -> PmpPlan:
     """Fill an FfPmpProblem and the output buffers, call ``cfun(orbit, problem, work, plan, outputs)``."""
     c = _orbit_c(orbit)
-    if discretization not in _DISCRETIZATIONS:
-        raise error_for_status(lib.FF_ERR_BAD_MODE, "discretization=%r, expected 'exact' or 'euler'"
-                               % (discretization,))
-    n_steps = operator.index(steps)
-    x0 = np.ascontiguousarray(initial_lvlh_dtheta, dtype=np.float64)
-    x0 = x0.reshape(1, _N6) if x0.shape == (_N6,) else x0
-    if x0.ndim != 2 or x0.shape[1] != _N6:
-        raise ValueError("initial_lvlh_dtheta must have shape (N, 6), got %s" % (x0.shape,))
+    _choice(discretization, "discretization", _DISCRETIZATIONS)
+    n_steps = _index(steps, "steps", lib.FF_ERR_STEPS_RANGE)
+    x0 = _states(initial_lvlh_dtheta, "initial_lvlh_dtheta")
     n_sc = x0.shape[0]
-    xf = np.ascontiguousarray(target_lvlh_dtheta, dtype=np.float64)
-    xf = xf.reshape(1, _N6) if xf.shape == (_N6,) and n_sc == 1 else xf
-    if xf.shape != (n_sc, _N6):
-        raise ValueError("target_lvlh_dtheta must have shape %s, got %s" % ((n_sc, _N6), xf.shape))
-    m = np.ascontiguousarray(np.broadcast_to(np.asarray(masses, dtype=np.float64).reshape(-1)
-                                             if np.ndim(masses) else np.asarray(masses, dtype=np.float64),
-                                             (n_sc,)))
+    xf = _states(target_lvlh_dtheta, "target_lvlh_dtheta", n_sc)
+    m = _masses(masses, n_sc)
+    th1, th2 = _scalar(theta1, "theta1"), _scalar(theta2, "theta2")
+    lo, hi = _scalar(u_min, "u_min"), _scalar(u_max, "u_max")
     problem = ffi.new("FfPmpProblem *")
     check_status(lib.ff_pmp_problem_init(problem))
     problem.num_spacecraft = n_sc
     problem.steps = n_steps
     problem.discretization = getattr(lib, _DISCRETIZATIONS[discretization])
-    problem.theta1_rad = _scalar(theta1, "theta1")
-    problem.theta2_rad = _scalar(theta2, "theta2")
-    problem.u_min_n = _scalar(u_min, "u_min")
-    problem.u_max_n = _scalar(u_max, "u_max")
+    problem.theta1_rad = th1
+    problem.theta2_rad = th2
+    problem.u_min_n = lo
+    problem.u_max_n = hi
     # N beyond MAX_SPACECRAFT: leave the arrays alone and let the C side say so.
     if 1 <= n_sc <= MAX_SPACECRAFT:
         for i in range(n_sc * _N6):
@@ -1051,9 +1265,16 @@ def _pmp_call(cfun, orbit, theta1, theta2, initial_lvlh_dtheta, target_lvlh_dthe
         outputs.u_clamped_capacity = uc.size
     cplan = ffi.new("FfPmpPlan *")
     work = ffi.new("FfPmpWork *")
-    check_status(cfun(c, problem, work, cplan, outputs),
-                 "N=%d, n=%d, %s, theta1=%r rad, theta2=%r rad"
-                 % (n_sc, n_steps, discretization, float(problem.theta1_rad), float(problem.theta2_rad)))
+    culprits = _culprits(
+        NOT_INITIALISED="orbit", SPACECRAFT_RANGE="initial_lvlh_dtheta", STEPS_RANGE="steps",
+        BAD_MODE="discretization", OUT_OF_RANGE=_larger(("theta1", th1), ("theta2", th2)),
+        ANGLE_ORDER="theta2", SPAN_RANGE="theta2", MASS_RANGE=_mass_culprit(m),
+        THRUST_LIMITS=lambda: "u_min" if (lo < 0.0 or lo > hi) else "u_max")
+    culprits.update(extra_culprits or {})
+    _check(cfun(c, problem, work, cplan, outputs),
+           "N=%d, n=%d, %s, theta1=%r rad, theta2=%r rad" % (n_sc, n_steps, discretization, th1, th2),
+           (("theta1", th1), ("theta2", th2), ("initial_lvlh_dtheta", x0), ("target_lvlh_dtheta", xf),
+            ("masses", m), ("u_min", lo), ("u_max", hi)) + tuple(extra_named), culprits)
     return PmpPlan(orbit, cplan, traj, u, uc)
 
 
@@ -1085,7 +1306,8 @@ def avoidance_unit_weight(orbit: Orbit) -> float:
     scaling, the start of the ``"auto"`` continuation."""
     _need(has_avoidance(), "ff_pmp_avoidance_unit_weight")
     out = ffi.new("double *")
-    check_status(lib.ff_pmp_avoidance_unit_weight(_orbit_c(orbit), out))
+    _check(lib.ff_pmp_avoidance_unit_weight(_orbit_c(orbit), out), None,
+           culprits=_culprits(NOT_INITIALISED="orbit"))
     return float(out[0])
 
 
@@ -1119,30 +1341,51 @@ class Avoidance:
     auto_start: Optional[float] = None
 
 
-def _fill_avoidance(cavoid, orbit: Orbit, settings: Optional[Avoidance]) -> None:
-    """ff_pmp_avoidance_init into ``cavoid`` (FfPmpAvoidance * cdata), then ``settings`` (None: off)."""
+def _fill_avoidance(cavoid, orbit: Orbit, settings: Optional[Avoidance], prefix: str = "avoidance."
+                    ) -> Tuple[Tuple[Tuple[str, Any], ...], _Culprits]:
+    """ff_pmp_avoidance_init into ``cavoid`` (FfPmpAvoidance * cdata), then ``settings`` (None: off).
+
+    Returns the (name, value) settings as given to C and the argument each avoidance status
+    points at (names ``prefix`` + field), for :func:`_check`.
+    """
     check_status(lib.ff_pmp_avoidance_init(cavoid))
     if settings is None:
-        return
-    cavoid.rho_min_m = _scalar(settings.rho_min, "rho_min")
+        return (), {}
+    if not isinstance(settings, Avoidance):
+        raise TypeError("%s must be an ffcore.Avoidance (or None), got %s"
+                        % (prefix.rstrip(".") or "avoidance", type(settings).__name__))
+    cavoid.rho_min_m = _scalar(settings.rho_min, prefix + "rho_min")
+    weight_name = prefix + "weight"
     if isinstance(settings.weight, str):
-        if settings.weight != "auto":
-            raise error_for_status(lib.FF_ERR_BAD_MODE, "weight=%r, expected a number or 'auto'"
-                                   % (settings.weight,))
+        _choice(settings.weight, weight_name, ("auto",))
         cavoid.mode = lib.FF_PMP_AVOID_AUTO
-        cavoid.delta0 = (avoidance_unit_weight(orbit) if settings.auto_start is None
-                         else _scalar(settings.auto_start, "auto_start"))
+        if settings.auto_start is None:
+            cavoid.delta0 = avoidance_unit_weight(orbit)
+        else:
+            weight_name = prefix + "auto_start"
+            cavoid.delta0 = _scalar(settings.auto_start, weight_name)
     else:
         cavoid.mode = lib.FF_PMP_AVOID_FIXED
-        cavoid.delta0 = _scalar(settings.weight, "weight")
+        cavoid.delta0 = _scalar(settings.weight, weight_name)
     for name in ("relaxation", "tol_rel", "auto_growth", "auto_fraction"):
         value = getattr(settings, name)
         if value is not None:
-            setattr(cavoid, name, _scalar(value, name))
+            setattr(cavoid, name, _scalar(value, prefix + name))
     if settings.adapt_relaxation is not None:
         cavoid.adapt_relaxation = 1 if settings.adapt_relaxation else 0
     if settings.max_iterations is not None:
-        cavoid.max_iterations = operator.index(settings.max_iterations)
+        cavoid.max_iterations = _index(settings.max_iterations, prefix + "max_iterations",
+                                       lib.FF_ERR_ITERATIONS_RANGE)
+    named = ((prefix + "rho_min", float(cavoid.rho_min_m)), (weight_name, float(cavoid.delta0)),
+             (prefix + "relaxation", float(cavoid.relaxation)), (prefix + "tol_rel", float(cavoid.tol_rel)),
+             (prefix + "auto_growth", float(cavoid.auto_growth)),
+             (prefix + "auto_fraction", float(cavoid.auto_fraction)))
+    growth = float(cavoid.auto_growth)
+    culprits = _culprits(
+        RHO_MIN_RANGE=prefix + "rho_min", WEIGHT_RANGE=weight_name, RELAXATION_RANGE=prefix + "relaxation",
+        ITERATIONS_RANGE=prefix + "max_iterations", TOLERANCE_RANGE=prefix + "tol_rel",
+        CONTINUATION_RANGE=lambda: prefix + ("auto_growth" if not growth > 1.0 else "auto_fraction"))
+    return named, culprits
 
 
 class PmpAvoidReport:
@@ -1215,14 +1458,17 @@ class PmpAvoider:
     def __init__(self, orbit: Orbit, rho_min: Scalar, weight, **settings) -> None:
         _need(has_avoidance(), "ff_pmp_plan_avoid")
         self.orbit = orbit
+        _orbit_c(orbit)
         self.settings = Avoidance(rho_min, weight, **settings)
         self._avoid = ffi.new("FfPmpAvoidance *")
-        _fill_avoidance(self._avoid, orbit, self.settings)
+        self._named, self._culprits = _fill_avoidance(self._avoid, orbit, self.settings)
         self._work = ffi.new("FfPmpAvoidWork *")
 
     @classmethod
     def from_settings(cls, orbit: Orbit, settings: Avoidance) -> "PmpAvoider":
         """A planner with the given :class:`Avoidance` settings."""
+        if not isinstance(settings, Avoidance):
+            raise TypeError("avoidance must be an ffcore.Avoidance, got %s" % type(settings).__name__)
         fields = {k: v for k, v in vars(settings).items() if k not in ("rho_min", "weight")}
         return cls(orbit, settings.rho_min, settings.weight, **fields)
 
@@ -1237,22 +1483,26 @@ class PmpAvoider:
         """
         report = ffi.new("FfPmpAvoidReport *")
         avoid, work = self._avoid, self._work
+        named = self._named
         if reference is not None:
-            ref = np.ascontiguousarray(reference, dtype=np.float64)
-            n_sc = np.shape(np.reshape(np.asarray(initial_lvlh_dtheta, dtype=np.float64), (-1, _N6)))[0]
-            shape = (operator.index(steps) + 1, n_sc, 3)
+            ref = np.ascontiguousarray(_reals(reference, "reference"))
+            n_sc = _states(initial_lvlh_dtheta, "initial_lvlh_dtheta").shape[0]
+            shape = (_index(steps, "steps", lib.FF_ERR_STEPS_RANGE) + 1, n_sc, 3)
             if ref.shape != shape:
                 raise ValueError("reference must have shape %s, got %s" % (shape, ref.shape))
             if ref.size > int(lib.FF_PMP_REF_MAX_LEN):
-                raise error_for_status(lib.FF_ERR_STEPS_RANGE, "reference longer than FF_PMP_REF_MAX_LEN")
+                raise error_for_status(lib.FF_ERR_STEPS_RANGE, "argument steps: reference longer than "
+                                       "FF_PMP_REF_MAX_LEN = %d reals" % int(lib.FF_PMP_REF_MAX_LEN), "steps")
             np.frombuffer(ffi.buffer(work.ref_pos_lvlhd_m), dtype=np.float64)[:ref.size] = ref.ravel()
             avoid = ffi.new("FfPmpAvoidance *", avoid[0])
             avoid.mode = lib.FF_PMP_AVOID_REFERENCE
+            named = named + (("reference", ref),)
 
         def call(c, problem, pwork, cplan, outputs):
             return lib.ff_pmp_plan_avoid(c, problem, avoid, pwork, work, cplan, report, outputs)
         p = _pmp_call(call, self.orbit, theta1, theta2, initial_lvlh_dtheta, target_lvlh_dtheta, masses,
-                      u_min, u_max, steps, discretization, keep_trajectory, keep_controls)
+                      u_min, u_max, steps, discretization, keep_trajectory, keep_controls,
+                      extra_named=named, extra_culprits=self._culprits)
         return p, PmpAvoidReport(report)
 
 
@@ -1273,6 +1523,7 @@ def pmp_plan_avoid(orbit: Orbit, theta1: Scalar, theta2: Scalar, initial_lvlh_dt
         RelaxationRangeError, IterationsRangeError, ToleranceRangeError,
         ContinuationRangeError, BadModeError, NotFiniteError for bad settings.
     """
+    _orbit_c(orbit)
     return PmpAvoider.from_settings(orbit, avoidance).plan(
         theta1, theta2, initial_lvlh_dtheta, target_lvlh_dtheta, masses, u_min=u_min, u_max=u_max,
         steps=steps, discretization=discretization, keep_trajectory=keep_trajectory,
@@ -1353,22 +1604,18 @@ class Guidance:
     def __init__(self, orbit: Orbit, config: GuidanceConfig) -> None:
         _need(has_guidance(), "ff_guidance.h implementation")
         c_orbit = _orbit_c(orbit)
-        if config.discretization not in _DISCRETIZATIONS:
-            raise error_for_status(lib.FF_ERR_BAD_MODE, "discretization=%r, expected 'exact' or 'euler'"
-                                   % (config.discretization,))
-        targets = np.ascontiguousarray(config.targets_lvlh_dt, dtype=np.float64)
-        targets = targets.reshape(1, _N6) if targets.shape == (_N6,) else targets
-        if targets.ndim != 2 or targets.shape[1] != _N6:
-            raise ValueError("targets_lvlh_dt must have shape (N, 6), got %s" % (targets.shape,))
+        if not isinstance(config, GuidanceConfig):
+            raise TypeError("config must be an ffcore.GuidanceConfig, got %s" % type(config).__name__)
+        _choice(config.discretization, "discretization", _DISCRETIZATIONS)
+        targets = _states(config.targets_lvlh_dt, "targets_lvlh_dt")
         n_sc = targets.shape[0]
-        masses = np.asarray(config.masses, dtype=np.float64)
-        masses = np.ascontiguousarray(np.broadcast_to(masses.reshape(-1) if masses.ndim else masses, (n_sc,)))
+        masses = _masses(config.masses, n_sc)
         cfg = ffi.new("FfGuidanceConfig *")
         check_status(lib.ff_guidance_config_init(cfg))
         cfg.t1_s = _scalar(config.t1, "t1")
         cfg.t2_s = _scalar(config.t2, "t2")
         cfg.num_spacecraft = n_sc
-        cfg.steps = operator.index(config.steps)
+        cfg.steps = _index(config.steps, "steps", lib.FF_ERR_STEPS_RANGE)
         cfg.discretization = getattr(lib, _DISCRETIZATIONS[config.discretization])
         if 1 <= n_sc <= MAX_SPACECRAFT:  # beyond: leave the arrays alone and let the C side say so
             for i in range(n_sc * _N6):
@@ -1377,19 +1624,38 @@ class Guidance:
                 cfg.mass_kg[i] = float(masses[i])
         cfg.u_min_n = _scalar(config.u_min, "u_min")
         cfg.u_max_n = _scalar(config.u_max, "u_max")
-        if config.avoidance is not None:
-            _fill_avoidance(ffi.addressof(cfg[0], "avoidance"), orbit, config.avoidance)
-        cfg.replan_every_s = _scalar(config.replan_every, "replan_every")
-        cfg.final_replan_every_s = _scalar(config.final_replan_every, "final_replan_every")
-        cfg.final_window_s = _scalar(config.final_window, "final_window")
-        cfg.min_replan_window_s = _scalar(config.min_replan_window, "min_replan_window")
+        avoid_named, avoid_culprits = _fill_avoidance(ffi.addressof(cfg[0], "avoidance"), orbit,
+                                                      config.avoidance)
+        schedule = {}
+        for name in ("replan_every", "final_replan_every", "final_window", "min_replan_window"):
+            schedule[name] = _scalar(getattr(config, name), name)
+            setattr(cfg, name + "_s", schedule[name])
+        t1, t2, lo, hi = float(cfg.t1_s), float(cfg.t2_s), float(cfg.u_min_n), float(cfg.u_max_n)
+
+        def schedule_culprit() -> str:  # the rule of ff_guidance.h's FF_ERR_SCHEDULE_RANGE
+            if not schedule["replan_every"] > 0.0:
+                return "replan_every"
+            if not schedule["final_replan_every"] > 0.0:
+                return "final_replan_every"
+            if not schedule["final_window"] >= 0.0:
+                return "final_window"
+            return "min_replan_window"
+        culprits = _culprits(
+            NOT_INITIALISED="orbit", SPACECRAFT_RANGE="targets_lvlh_dt", STEPS_RANGE="steps",
+            BAD_MODE="discretization", ANGLE_ORDER="t2", SPAN_RANGE="t2",
+            OUT_OF_RANGE=lambda: "t1" if abs(t1) >= abs(t2) else "t2", MASS_RANGE=_mass_culprit(masses),
+            THRUST_LIMITS=lambda: "u_min" if (lo < 0.0 or lo > hi) else "u_max",
+            SCHEDULE_RANGE=schedule_culprit)
+        culprits.update(avoid_culprits)
+        named = ((("t1", t1), ("t2", t2), ("targets_lvlh_dt", targets), ("masses", masses), ("u_min", lo),
+                  ("u_max", hi)) + tuple(schedule.items()) + avoid_named)
         self.orbit = orbit
         self.config = config
         self.num_spacecraft = n_sc
         self._g = ffi.new("FfGuidance *")  # the one ~3.1 MB allocation (see the class docstring)
-        check_status(lib.ff_guidance_init(self._g, c_orbit, cfg),
-                     "guidance configuration: N=%d, steps=%d, t1=%r s, t2=%r s"
-                     % (n_sc, int(cfg.steps), float(cfg.t1_s), float(cfg.t2_s)))
+        _check(lib.ff_guidance_init(self._g, c_orbit, cfg),
+               "guidance configuration: N=%d, steps=%d, t1=%r s, t2=%r s" % (n_sc, int(cfg.steps), t1, t2),
+               named, culprits)
         self._states = np.zeros(MAX_SPACECRAFT * _N6)
         self._states_c = ffi.from_buffer("double[]", self._states)
         self._cmd = np.zeros(int(lib.FF_GUIDANCE_CMD_LEN))
@@ -1400,14 +1666,19 @@ class Guidance:
     nbytes: int = int(ffi.sizeof("FfGuidance")) if has_guidance() else 0
 
     # -- calls ---------------------------------------------------------------------------
-    def _load_states(self, states_lvlh_dt: npt.ArrayLike) -> None:
-        x = np.asarray(states_lvlh_dt, dtype=np.float64)
-        n_sc = self.num_spacecraft
-        if x.shape == (_N6,) and n_sc == 1:
-            x = x.reshape(1, _N6)
-        if x.shape != (n_sc, _N6):
-            raise ValueError("states_lvlh_dt must have shape %s, got %s" % ((n_sc, _N6), x.shape))
-        self._states[:n_sc * _N6] = x.ravel()
+    def _guidance(self):
+        g = getattr(self, "_g", None)
+        if g is None or not hasattr(self, "_cmd_c"):  # Guidance.__new__ without (a successful) __init__
+            raise error_for_status(lib.FF_ERR_NOT_INITIALISED, "argument guidance: Guidance.__init__ did not "
+                                   "complete", "guidance")
+        return g
+
+    def _load_states(self, states_lvlh_dt: npt.ArrayLike) -> np.ndarray:
+        x = _states(states_lvlh_dt, "states_lvlh_dt", self.num_spacecraft)
+        self._states[:self.num_spacecraft * _N6] = x.ravel()
+        return x
+
+    _CULPRITS = _culprits(OUT_OF_RANGE="t_s", NOT_INITIALISED="guidance")
 
     def _command_out(self) -> np.ndarray:
         return self._cmd[:3 * self.num_spacecraft].reshape(self.num_spacecraft, 3).copy()
@@ -1430,10 +1701,11 @@ class Guidance:
             replan's status (e.g. IllConditionedError): the C object then holds no plan and
             retries at the next call; it stays usable.
         """
+        g = self._guidance()
         t = _scalar(t_s, "t_s")
-        self._load_states(states_lvlh_dt)
-        check_status(lib.ff_guidance_step_lvlhd_dt(self._g, t, self._states_c, self._cmd_c, self._replanned),
-                     "guidance step at t=%r s" % t)
+        x = self._load_states(states_lvlh_dt)
+        _check(lib.ff_guidance_step_lvlhd_dt(g, t, self._states_c, self._cmd_c, self._replanned),
+               "guidance step at t=%r s" % t, (("t_s", t), ("states_lvlh_dt", x)), self._CULPRITS)
         return self._command_out(), bool(self._replanned[0])
 
     def replan(self, t_s: Scalar, states_lvlh_dt: npt.ArrayLike) -> None:
@@ -1443,25 +1715,30 @@ class Guidance:
         Raises OutOfRangeError (t outside [t1, t2 - min_replan_window]), NotFiniteError, the
         planner's statuses (the stored plan is then discarded: commands zero until a replan
         succeeds)."""
+        g = self._guidance()
         t = _scalar(t_s, "t_s")
-        self._load_states(states_lvlh_dt)
-        check_status(lib.ff_guidance_replan_lvlhd_dt(self._g, t, self._states_c), "guidance replan at t=%r s" % t)
+        x = self._load_states(states_lvlh_dt)
+        _check(lib.ff_guidance_replan_lvlhd_dt(g, t, self._states_c), "guidance replan at t=%r s" % t,
+               (("t_s", t), ("states_lvlh_dt", x)), self._CULPRITS)
 
     def command(self, t_s: Scalar) -> np.ndarray:
         """(N, 3) clamped command of the stored plan at t (``ff_guidance_command_lvlhd``): the
         control of the plan step containing theta(t), zero from t2 on. No replan.
 
         Raises NotInitialisedError (no plan), OutOfRangeError (t before the plan's start)."""
+        g = self._guidance()
         t = _scalar(t_s, "t_s")
-        check_status(lib.ff_guidance_command_lvlhd(self._g, t, self._cmd_c), "guidance command at t=%r s" % t)
+        _check(lib.ff_guidance_command_lvlhd(g, t, self._cmd_c), "guidance command at t=%r s" % t,
+               (("t_s", t),), self._CULPRITS)
         return self._command_out()
 
     def next_replan_after(self, t_s: Scalar) -> float:
         """First scheduled replan instant strictly after t [s] (t2 when none is left); the
         schedule only (``ff_guidance_next_replan_s``)."""
+        g = self._guidance()
         t = _scalar(t_s, "t_s")
         out = ffi.new("double *")
-        check_status(lib.ff_guidance_next_replan_s(self._g, t, out), "t=%r s" % t)
+        _check(lib.ff_guidance_next_replan_s(g, t, out), "t=%r s" % t, (("t_s", t),), self._CULPRITS)
         return float(out[0])
 
     # -- state of the C object (read-only copies) ----------------------------------------
