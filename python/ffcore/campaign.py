@@ -39,14 +39,14 @@ are deterministic (brahe and the C core), so a replayed run (:func:`replay`, ``f
 campaign --replay K``) reproduces its row bit for bit. Wall-clock figures are kept out of the
 table (they are in summary.json).
 
-How dispersions reach the model. ``closedloop.run`` builds its truth with
-``ffcore.truth.TruthSim`` and its guidance with ``ffcore.core.Guidance``, looked up when it
-runs; a run of a campaign substitutes subclasses of both (:func:`run_one`, under a
-process-wide lock, restored afterwards) that apply the draws above. After the run it checks
-that both subclasses were actually instantiated and raises otherwise, so a dispersion can
-never be silently dropped (tests/python/test_campaign.py spies on the base classes' inputs).
-If ``closedloop.run`` gains ``truth_factory`` / ``guidance_factory`` keyword arguments, they
-are used instead of the substitution.
+How dispersions reach the model. ``closedloop.run`` builds its truth and its C guidance
+through its ``truth_factory`` and ``guidance_factory`` arguments; a run of a campaign
+(:func:`run_one`) passes subclasses of ``ffcore.truth.TruthSim`` and ``ffcore.core.Guidance``
+that apply the draws above (nothing module-level is swapped, so no lock and no restoring).
+After the run it checks that both subclasses were actually instantiated exactly once and
+records the run as an error otherwise, so a dispersion can never be silently dropped
+(tests/python/test_campaign.py spies on the base classes' inputs, and simulates a closedloop
+that ignores its truth factory).
 
 Nothing lost or doubled. Runs are dask tasks keyed by their index (``ffcore-run-<k>``): a
 worker lost mid-run has its tasks rerun by the scheduler. Rows are written as they arrive, in
@@ -67,12 +67,10 @@ import argparse
 import contextlib
 import dataclasses
 import hashlib
-import inspect
 import json
 import math
 import os
 import sys
-import threading
 import time as _time
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -317,9 +315,6 @@ def dispersed_scenario(sc: _scn.Scenario, disp: Dispersions, d: Draw) -> _scn.Sc
 
 
 # =========================================================================== one run
-_PATCH_LOCK = threading.RLock()
-
-
 def _truth_class(base, d: Draw, disp: Dispersions, probe: dict):
     """A TruthSim subclass applying the mass, thrust and navigation dispersions of draw d."""
     from . import frames as _fr
@@ -402,19 +397,6 @@ def _guidance_class(base, d: Draw, disp: Dispersions, probe: dict):
     return JitteredGuidance
 
 
-@contextlib.contextmanager
-def _substituted(truth_cls, guidance_cls):
-    from . import core, truth
-
-    with _PATCH_LOCK:
-        old_t, old_g = truth.TruthSim, core.Guidance
-        truth.TruthSim, core.Guidance = truth_cls, guidance_cls
-        try:
-            yield
-        finally:
-            truth.TruthSim, core.Guidance = old_t, old_g
-
-
 @dataclass(frozen=True)
 class CampaignSpec:
     """Everything a run depends on (picklable; sent to the workers)."""
@@ -454,13 +436,6 @@ COLUMNS = [
 _COLS = [c for c, _ in COLUMNS]
 
 
-def _hooks_supported() -> bool:
-    from . import closedloop
-
-    params = inspect.signature(closedloop.run).parameters
-    return "truth_factory" in params and "guidance_factory" in params
-
-
 def run_one(spec: CampaignSpec, run: int, probe: Optional[dict] = None) -> dict:
     """Run ``run`` of the campaign: returns ``{"rows": [one dict per spacecraft], "timing":
     {...}}``. Never raises for a failing run: its rows carry ``status = "error"`` and the
@@ -484,11 +459,7 @@ def run_one(spec: CampaignSpec, run: int, probe: Optional[dict] = None) -> dict:
         tcls = _truth_class(truth.TruthSim, d, disp, probe)
         gcls = _guidance_class(core.Guidance, d, disp, probe)
         kw = dict(dt=spec.dt, avoidance=spec.avoidance, guidance="c", progress=False)
-        if _hooks_supported():
-            result = closedloop.run(sc, truth_factory=tcls, guidance_factory=gcls, **kw)
-        else:
-            with _substituted(tcls, gcls):
-                result = closedloop.run(sc, **kw)
+        result = closedloop.run(sc, truth_factory=tcls, guidance_factory=gcls, **kw)
         probe["result"], probe["scenario"] = result, sc
         if probe["truth_instances"] != 1 or probe["guidance_instances"] != 1:
             raise RuntimeError("dispersions not applied: closedloop.run built %d truth and %d guidance objects "

@@ -19,6 +19,12 @@ Who decides. Two guidance back ends run the same schedule and the same plans:
   (tests/python/test_closedloop.py: same replan instants, bit-identical commands on gto with
   avoidance off and on). It measures only at its own replan instants.
 
+Injection points. :func:`run` builds its truth and its C guidance object through
+``truth_factory`` and ``guidance_factory`` (defaults ``TruthSim`` and ``core.Guidance``), each
+called exactly once per run; ``ffcore.campaign`` passes subclasses that apply a run's
+dispersions, so nothing module-level is swapped and runs in threads of one process do not
+interfere.
+
 With a navigation error the two back ends draw the noise at different cycles (every cycle vs
 replans only), so their nav-error runs differ statistically, not in the mechanism; without
 one the measurement is the truth and they agree bit for bit.
@@ -189,8 +195,9 @@ class _CGuidance:
     needs_states_every_cycle = True
 
     def __init__(self, orbit: core.Orbit, sc: _scn.Scenario, targets_paper_dt: np.ndarray,
-                 avoidance: bool) -> None:
-        self.guidance = core.Guidance(orbit, guidance_config(sc, avoidance))
+                 avoidance: bool, factory: Optional[Callable] = None) -> None:
+        make = core.Guidance if factory is None else factory
+        self.guidance = make(orbit, guidance_config(sc, avoidance))
         self.last_plan_info: dict = {}
 
     @property
@@ -366,7 +373,9 @@ class _Progress:
 def run(sc: _scn.Scenario, dt: float = DEFAULT_DT, avoidance: Optional[bool] = None,
         guidance: Optional[str] = None, progress: bool = False, window: Optional[Tuple[float, float]] = None,
         truth_overrides: Optional[dict] = None,
-        callback: Optional[Callable[[float], None]] = None) -> ClosedLoopResult:
+        callback: Optional[Callable[[float], None]] = None,
+        truth_factory: Optional[Callable] = None,
+        guidance_factory: Optional[Callable] = None) -> ClosedLoopResult:
     """Run the closed loop of scenario ``sc``.
 
     Args:
@@ -381,6 +390,15 @@ def run(sc: _scn.Scenario, dt: float = DEFAULT_DT, avoidance: Optional[bool] = N
             different, still valid problem).
         truth_overrides: extra :class:`ffcore.truth.TruthOptions` fields (e.g. sigmas).
         callback: called with the time after every truth step.
+        truth_factory: builds the truth, called exactly once with
+            :class:`ffcore.truth.TruthSim`'s arguments ``(orbit, masses, initial_states, t0=,
+            frame="lvlh", options=, seed=, mu=)``; default ``TruthSim``. It must return an object
+            with ``TruthSim``'s interface (a subclass, typically: ``ffcore.campaign`` uses one to
+            apply the true masses, the thruster errors and its navigation noise).
+        guidance_factory: builds the C guidance object (``guidance="c"`` only), called exactly
+            once as ``guidance_factory(orbit, config)`` with a :class:`ffcore.core.Orbit` and the
+            :class:`ffcore.core.GuidanceConfig` of :func:`guidance_config`; default
+            ``core.Guidance`` (``ffcore.campaign`` passes a subclass that jitters the replans).
 
     Returns:
         :class:`ClosedLoopResult`.
@@ -405,17 +423,23 @@ def run(sc: _scn.Scenario, dt: float = DEFAULT_DT, avoidance: Optional[bool] = N
         raise NotImplementedError("the extension was built without ff_guidance.h")
     if guidance not in ("c", "python"):
         raise ValueError("guidance must be 'c' or 'python', got %r" % (guidance,))
+    if guidance_factory is not None and guidance != "c":
+        raise ValueError("guidance_factory builds the C guidance object: only with guidance='c'")
 
     orbit = core.Orbit(sc.orbit.sma, sc.orbit.ecc, sc.mu)
     t1, t2 = sc.window.t1, sc.window.t2
     n_sc = sc.n_spacecraft
     targets_xyz = sc.final_states("lvlh")
     targets_paper = core.lvlh_xyz_to_paper_order(targets_xyz)
-    g = (_CGuidance if guidance == "c" else _PythonGuidance)(orbit, sc, targets_paper, want_avoid)
+    if guidance == "c":
+        g = _CGuidance(orbit, sc, targets_paper, want_avoid, guidance_factory)
+    else:
+        g = _PythonGuidance(orbit, sc, targets_paper, want_avoid)
     opts = sc.truth_options(**(truth_overrides or {}))
     t_wall = _time.perf_counter()
-    sim = TruthSim(sc.orbit, sc.masses, sc.initial_states("lvlh"), t0=t1, frame="lvlh",
-                   options=opts, seed=sc.truth.seed, mu=sc.mu)
+    make_truth = TruthSim if truth_factory is None else truth_factory
+    sim = make_truth(sc.orbit, sc.masses, sc.initial_states("lvlh"), t0=t1, frame="lvlh",
+                     options=opts, seed=sc.truth.seed, mu=sc.mu)
 
     times = [t1]
     states = [sim.relative_states("lvlh")]

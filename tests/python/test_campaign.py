@@ -221,20 +221,43 @@ def test_each_dispersion_reaches_the_model(monkeypatch, cheap):
 
 
 def test_dispersions_not_applied_is_an_error(monkeypatch, cheap):
-    """If closedloop stopped building its truth through ffcore.truth.TruthSim, the campaign's
-    subclass would be bypassed: the run must fail loudly, not run undispersed."""
-    import ffcore.campaign as mod
+    """If closedloop stopped building its truth through the truth_factory it is given, the
+    campaign's subclass would be bypassed: the run must fail loudly, not run undispersed."""
+    real_run = closedloop.run
 
-    real, orig = truth.TruthSim, mod._substituted
+    def ignores_truth_factory(sc, truth_factory=None, **kw):  # as if closedloop used TruthSim directly
+        return real_run(sc, **kw)
 
-    def broken(tcls, gcls):  # as if closedloop had bound TruthSim at import time
-        return orig(real, gcls)
-
-    monkeypatch.setattr(mod, "_substituted", broken)
-    monkeypatch.setattr(mod, "_hooks_supported", lambda: False)
+    monkeypatch.setattr(closedloop, "run", ignores_truth_factory)
     out = cp.run_one(cp.CampaignSpec(cheap, cp.DEFAULT_DISPERSIONS, seed=1, dt=DT, avoidance=False), 0)
     assert out["rows"][0]["status"] == "error"
     assert "dispersions not applied" in out["rows"][0]["error"]
+    assert "built 0 truth and 1 guidance" in out["rows"][0]["error"]
+
+
+def test_campaign_swaps_no_module_classes(monkeypatch, cheap):
+    """The dispersions go in through closedloop.run's factories: during a run, ffcore.truth.TruthSim
+    and ffcore.core.Guidance stay the library's classes (nothing module-level is substituted)."""
+    real_t, real_g, real_run = truth.TruthSim, core.Guidance, closedloop.run
+    seen = {}
+
+    def watching(sc, **kw):
+        seen.update(truth=truth.TruthSim, guidance=core.Guidance, tf=kw.get("truth_factory"),
+                    gf=kw.get("guidance_factory"))
+        return real_run(sc, **kw)
+
+    monkeypatch.setattr(closedloop, "run", watching)
+    out = cp.run_one(cp.CampaignSpec(cheap, cp.DEFAULT_DISPERSIONS, seed=1, dt=DT, avoidance=False), 0)
+    assert out["rows"][0]["status"] == "ok", out["rows"][0]["error"]
+    assert seen["truth"] is real_t and seen["guidance"] is real_g
+    assert issubclass(seen["tf"], real_t) and seen["tf"] is not real_t
+    assert issubclass(seen["gf"], real_g) and seen["gf"] is not real_g
+
+
+def test_guidance_factory_only_with_c_guidance(cheap):
+    """guidance_factory builds the C guidance object; with the Python oracle it is refused."""
+    with pytest.raises(ValueError, match="guidance_factory"):
+        closedloop.run(cheap, dt=DT, guidance="python", guidance_factory=core.Guidance)
 
 
 # ------------------------------------------------------------------- reproducibility, dask
