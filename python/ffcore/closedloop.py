@@ -46,7 +46,7 @@ dt = 10 s a truth step spans one or two plan steps and applies only the first on
 this sampling is what an on-board controller with a 10 s cycle does, and its error (the plan's
 thrust changes slowly, about 1e-9 m/s^2 per step) is corrected at the next replan. A smaller dt
 follows the plan more closely at a proportional cost in truth calls (docs/truth.md: the truth
-costs about 0.08 s per simulated hour per spacecraft at 10 s steps). Measured on gto, no
+costs about 0.04 s per simulated hour per spacecraft at 10 s steps). Measured on gto, no
 avoidance, every perturbation: dt = 10 s gives final errors of 1-2e-5 m and 0.6-1e-6 m/s in
 1.6 s; dt = 60 s gives 1.4-1.6e-5 m and 0.8-1e-6 m/s in 0.35 s (the last replans, 70 s apart
 and 50 s before t2, absorb the sampling error; tests/python/test_closedloop.py).
@@ -450,6 +450,8 @@ def run(sc: _scn.Scenario, dt: float = DEFAULT_DT, avoidance: Optional[bool] = N
     t = t1
     eps = 1e-6
     u_max_acc = sc.thrust.u_max / sc.masses
+    u_lim = u_max_acc[:, None]
+    u_tol = 1e-12 * np.abs(u_lim)
     clamped_time = np.zeros(n_sc)
     noisy = opts.position_sigma > 0.0 or opts.velocity_sigma > 0.0
     try:
@@ -470,7 +472,10 @@ def run(sc: _scn.Scenario, dt: float = DEFAULT_DT, avoidance: Optional[bool] = N
             h = t_next - t
             sim.propagate(h, cmd, "lvlh")
             cmds.append(cmd)
-            at_limit = (cmd == 0.0) | np.isclose(np.abs(cmd), u_max_acc[:, None], rtol=1e-12, atol=0.0)
+            # np.isclose(|cmd|, u_max/m, rtol=1e-12, atol=0) for finite commands (the truth refuses
+            # others), written out: the same comparison |a - b| <= rtol |b| at a tenth of the cost
+            acmd = np.abs(cmd)
+            at_limit = (cmd == 0.0) | (np.abs(acmd - u_lim) <= u_tol)
             clamped_time += h * at_limit.sum(axis=1) / 3.0
             t = t_next
             times.append(t)

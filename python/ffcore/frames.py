@@ -89,6 +89,31 @@ T_LVLH_FROM_RSW = np.array([[0.0, 1.0, 0.0], [0.0, 0.0, -1.0], [-1.0, 0.0, 0.0]]
 #: The constant matrix T of the paper (section 2.1): ``v_RSW = T @ v_LVLH`` (T = T_LVLH_FROM_RSW^T).
 T_PAPER = T_LVLH_FROM_RSW.T.copy()
 
+# Small-vector helpers of the per-step conversions. numpy.cross spends ~45 us per call on axis
+# bookkeeping for a single 3-vector; these do the SAME floating-point operations (a1 b2 - a2 b1,
+# a2 b0 - a0 b2, a0 b1 - a1 b0; sqrt(x . x) as numpy.linalg.norm), so results are bit-identical
+# (tests/python/test_frames.py compares them with numpy.cross / numpy.linalg.norm).
+
+
+def _cross3(a, b) -> np.ndarray:
+    """numpy.cross(a, b) of two 3-vectors (bit-identical)."""
+    a0, a1, a2 = a.tolist() if isinstance(a, np.ndarray) else a
+    b0, b1, b2 = b.tolist() if isinstance(b, np.ndarray) else b
+    return np.array([a1 * b2 - a2 * b1, a2 * b0 - a0 * b2, a0 * b1 - a1 * b0])
+
+
+def _cross3_rows(w, x) -> np.ndarray:
+    """numpy.cross(w, x) of a 3-vector w and x of shape (3,) or (..., 3) (bit-identical)."""
+    w0, w1, w2 = w.tolist()
+    x0, x1, x2 = x[..., 0], x[..., 1], x[..., 2]
+    return np.stack([w1 * x2 - w2 * x1, w2 * x0 - w0 * x2, w0 * x1 - w1 * x0], axis=-1)
+
+
+def _norm3(v: np.ndarray) -> float:
+    """numpy.linalg.norm of a 1-D float vector (sqrt(v . v), the same operations)."""
+    return float(np.sqrt(v.dot(v)))
+
+
 # --------------------------------------------------------------------------------------------
 # Keplerian elements <-> ECI state of the chief
 # --------------------------------------------------------------------------------------------
@@ -122,15 +147,15 @@ def eci_to_kepler(state_eci, mu_m3s2) -> dict:
     remaining angle measured from the line of nodes / x axis."""
     s = np.asarray(state_eci, dtype=float).reshape(6)
     r, v = s[:3], s[3:]
-    rn, vn = np.linalg.norm(r), np.linalg.norm(v)
-    h = np.cross(r, v)
-    hn = np.linalg.norm(h)
-    evec = np.cross(v, h) / mu_m3s2 - r / rn
-    e = np.linalg.norm(evec)
+    rn, vn = _norm3(r), _norm3(v)
+    h = _cross3(r, v)
+    hn = _norm3(h)
+    evec = _cross3(v, h) / mu_m3s2 - r / rn
+    e = _norm3(evec)
     sma = 1.0 / (2.0 / rn - vn * vn / mu_m3s2)
     inc = np.arccos(np.clip(h[2] / hn, -1.0, 1.0))
     nvec = np.array([-h[1], h[0], 0.0])
-    nn = np.linalg.norm(nvec)
+    nn = _norm3(nvec)
     two_pi = 2.0 * np.pi
     if nn > 1e-12 * hn:
         raan = np.arctan2(nvec[1], nvec[0]) % two_pi
@@ -141,11 +166,11 @@ def eci_to_kepler(state_eci, mu_m3s2) -> dict:
     what = h / hn
     if e > 1e-14:
         ehat = evec / e
-        argp = np.arctan2(np.dot(np.cross(nhat, ehat), what), np.dot(nhat, ehat)) % two_pi
-        theta = np.arctan2(np.dot(np.cross(ehat, r), what), np.dot(ehat, r)) % two_pi
+        argp = np.arctan2(np.dot(_cross3(nhat, ehat), what), np.dot(nhat, ehat)) % two_pi
+        theta = np.arctan2(np.dot(_cross3(ehat, r), what), np.dot(ehat, r)) % two_pi
     else:
         argp = 0.0
-        theta = np.arctan2(np.dot(np.cross(nhat, r), what), np.dot(nhat, r)) % two_pi
+        theta = np.arctan2(np.dot(_cross3(nhat, r), what), np.dot(nhat, r)) % two_pi
     return {"sma": sma, "ecc": e, "inc": inc, "raan": raan, "argp": argp, "theta": theta}
 
 
@@ -159,10 +184,10 @@ def rsw_basis_eci(chief_eci) -> np.ndarray:
     ECI components: ``v_ECI = C @ v_RSW``.  ``chief_eci`` = [r (m), v (m/s)] ECI."""
     s = np.asarray(chief_eci, dtype=float).reshape(6)
     r, v = s[:3], s[3:]
-    rh = r / np.linalg.norm(r)
-    h = np.cross(r, v)
-    wh = h / np.linalg.norm(h)
-    sh = np.cross(wh, rh)
+    rh = r / _norm3(r)
+    h = _cross3(r, v)
+    wh = h / _norm3(h)
+    sh = _cross3(wh, rh)
     return np.column_stack([rh, sh, wh])
 
 
@@ -171,12 +196,12 @@ def rsw_angular_velocity_eci(chief_eci) -> np.ndarray:
     (r x v)/r^2 (two-body; see the module note on the neglected (r/h) a_h term)."""
     s = np.asarray(chief_eci, dtype=float).reshape(6)
     r, v = s[:3], s[3:]
-    return np.cross(r, v) / np.dot(r, r)
+    return _cross3(r, v) / np.dot(r, r)
 
 
 def theta_dot(chief_eci) -> float:
     """theta_dot = h / r^2 [rad/s] of the chief from its ECI state."""
-    return float(np.linalg.norm(rsw_angular_velocity_eci(chief_eci)))
+    return _norm3(rsw_angular_velocity_eci(chief_eci))
 
 
 def theta_dot_keplerian(sma_m, ecc, theta_rad, mu_m3s2):
@@ -197,7 +222,7 @@ def eci_to_rsw(chief_eci, deputy_eci) -> np.ndarray:
     C = rsw_basis_eci(c)
     w = rsw_angular_velocity_eci(c)
     dr = d[..., :3] - c[:3]
-    dv = d[..., 3:] - c[3:] - np.cross(w, dr)
+    dv = d[..., 3:] - c[3:] - _cross3_rows(w, dr)
     return np.concatenate([dr @ C, dv @ C], axis=-1)
 
 
@@ -209,7 +234,7 @@ def rsw_to_eci(chief_eci, rel_rsw) -> np.ndarray:
     C = rsw_basis_eci(c)
     w = rsw_angular_velocity_eci(c)
     dr = x[..., :3] @ C.T
-    dv = x[..., 3:] @ C.T + np.cross(w, dr)
+    dv = x[..., 3:] @ C.T + _cross3_rows(w, dr)
     return np.concatenate([c[:3] + dr, c[3:] + dv], axis=-1)
 
 

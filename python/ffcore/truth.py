@@ -35,6 +35,7 @@ IERS file, present here, and needs no network).
 """
 from __future__ import annotations
 
+import math
 import time as _time
 from dataclasses import dataclass, field
 from typing import Optional, Sequence
@@ -182,8 +183,37 @@ class _Thrust:
         self.h = 1.0  # chunk length [s]
         self.basis = np.eye(3)
         self.coef = np.zeros(1)  # phi polynomial in s = tau / h, highest power first
+        self._chunk = None  # the above as Python floats, built by set_chunk
+
+    def set_chunk(self, a_rsw, on, t_start, h, basis, coef) -> None:
+        """Set the command and the chunk's frame motion (called once per chunk, before brahe
+        evaluates the forces many times)."""
+        self.a_rsw, self.on, self.t_start, self.h, self.basis, self.coef = a_rsw, on, t_start, h, basis, coef
+        b = basis.tolist()
+        self._chunk = (float(t_start), float(h), [float(c) for c in coef], a_rsw.tolist(),
+                       [b[0][0], b[1][0], b[2][0]], [b[0][1], b[1][1], b[2][1]], [b[0][2], b[1][2], b[2][2]])
 
     def __call__(self, t, state, params):
+        # brahe calls this at every force evaluation (~50 per 10 s step): Python floats and
+        # math.cos/sin instead of numpy scalars; the floating-point operations and their order
+        # are those of the array form (a0 c - a1 s) r0 + (a0 s + a1 c) s0 + a2 w0, so the
+        # acceleration is bit-identical (tests/python/test_truth.py checks it).
+        if not self.on:
+            return np.zeros(6)
+        t_start, h, coef, a, r0, s0, w0 = self._chunk
+        sv = (t - t_start) / h
+        phi = 0.0
+        for c in coef:
+            phi = phi * sv + c
+        c, s = math.cos(phi), math.sin(phi)
+        p = a[0] * c - a[1] * s
+        q = a[0] * s + a[1] * c
+        a2 = a[2]
+        return np.array([0.0, 0.0, 0.0, p * r0[0] + q * s0[0] + a2 * w0[0], p * r0[1] + q * s0[1] + a2 * w0[1],
+                         p * r0[2] + q * s0[2] + a2 * w0[2]])
+
+    def reference_call(self, t, state, params):
+        """The acceleration in array form (the specification :meth:`__call__` must equal)."""
         out = np.zeros(6)
         if self.on:
             sv = (t - self.t_start) / self.h
@@ -207,13 +237,27 @@ def _phi_polynomial(chief_eci, h, mu):
     el = _fr.eci_to_kepler(chief_eci, mu)
     e = el["ecc"]
     n = np.sqrt(mu / el["sma"] ** 3)
-    k = np.arange(_PHI_DEGREE + 1)
-    s = 0.5 * (1.0 - np.cos(np.pi * (k + 0.5) / (_PHI_DEGREE + 1)))  # Chebyshev nodes in [0, 1]
-    s = np.concatenate([[0.0], s, [1.0]])
+    s = _PHI_NODES
     M0 = float(_ref.true_to_mean(e, el["theta"]))
     th = _ref.mean_to_true(e, M0 + n * h * s)
     phi = th - th[0]
-    return np.polyfit(s, phi, _PHI_DEGREE)
+    # np.polyfit(s, phi, _PHI_DEGREE) with its fixed design matrix built once (_PHI_LHS,
+    # _PHI_SCALE): the same lstsq call on the same matrices, so the same coefficients
+    c = np.linalg.lstsq(_PHI_LHS, phi, _PHI_RCOND)[0]
+    return (c.T / _PHI_SCALE).T
+
+
+def _phi_design():
+    k = np.arange(_PHI_DEGREE + 1)
+    s = 0.5 * (1.0 - np.cos(np.pi * (k + 0.5) / (_PHI_DEGREE + 1)))  # Chebyshev nodes in [0, 1]
+    s = np.concatenate([[0.0], s, [1.0]])
+    lhs = np.vander(s, _PHI_DEGREE + 1)  # as np.polyfit builds it
+    scale = np.sqrt((lhs * lhs).sum(axis=0))
+    lhs /= scale
+    return s, lhs, scale, len(s) * np.finfo(float).eps
+
+
+_PHI_NODES, _PHI_LHS, _PHI_SCALE, _PHI_RCOND = _phi_design()
 
 
 class TruthSim:
@@ -289,6 +333,8 @@ class TruthSim:
         self.micrometeoroid_log: list = []
         self.delta_v_thrust = np.zeros(self.n)  # integral of |commanded accel| dt [m/s]
         self._chief_cache = None
+        self._changes = 0  # counts state changes (propagation chunks, hits): relative_states' cache key
+        self._rel_cache = None
 
     # ---------------------------------------------------------------- set-up helpers
     @staticmethod
@@ -366,8 +412,12 @@ class TruthSim:
         """(N, 6) TRUE relative states [m, m/s] in ``frame`` ("rsw" | "lvlh"; default the
         simulator's), velocities d/dt in the chief's rotating frame."""
         frame = self._check_frame(frame or self.frame)
-        rel = _fr.eci_to_rsw(self.chief_eci(), self.deputies_eci())
-        return rel if frame == "rsw" else _fr.rsw_to_lvlh(rel)
+        # the closed loop asks twice per cycle (measurement, then history): the RSW state is
+        # kept until the next propagation or micrometeoroid hit changes a state
+        if self._rel_cache is None or self._rel_cache[0] != self._changes:
+            self._rel_cache = (self._changes, _fr.eci_to_rsw(self.chief_eci(), self.deputies_eci()))
+        rel = self._rel_cache[1]
+        return rel.copy() if frame == "rsw" else _fr.rsw_to_lvlh(rel)
 
     def measured_relative_states(self, frame: Optional[str] = None) -> np.ndarray:
         """Relative states as the guidance sees them: :meth:`relative_states` plus a fresh
@@ -425,10 +475,7 @@ class TruthSim:
                 h = t_next - self._time
                 coef = _phi_polynomial(chief, h, brahe_gm_earth())
                 for i, th in enumerate(self._thrust):
-                    th.a_rsw = a_rsw[i].copy()
-                    th.on = on[i]
-                    th.t_start = self._time - self._prop_t0[i + 1]
-                    th.h, th.basis, th.coef = h, C, coef
+                    th.set_chunk(a_rsw[i].copy(), on[i], self._time - self._prop_t0[i + 1], h, C, coef)
             else:
                 for th in self._thrust:
                     th.on = False
@@ -437,6 +484,7 @@ class TruthSim:
             for p in self._props:
                 p.propagate_to(target)
             self._time = t_next
+            self._changes += 1
 
     def _apply_hit(self, i):
         o = self.options
@@ -449,6 +497,7 @@ class TruthSim:
         s = np.asarray(self._props[i].current_state(), dtype=float)[:6].copy()
         s[3:] += dv
         self._props[i] = self._make_prop(s, self._params[i], self._thrust[i])
+        self._changes += 1
         self._prop_t0[i + 1] = self._time
         self.micrometeoroid_log.append(MicrometeoroidHit(self._time, i, p, tuple(dv)))
         self._next_hit[i] = self._time + rng.exponential(1.0 / o.micrometeoroid_rate)

@@ -178,3 +178,18 @@ def test_printed_rotation_is_wrong(passive):
     v_printed = Rd @ rel[3:] + R @ rel[3:]
     v_true = (F.rsw_to_eci(s, F.lvlh_to_rsw(rel)) - s)[3:]
     assert np.linalg.norm(v_printed - v_true) > 1e-3  # R_dot x term ~ td * |x| ~ 1e-2 m/s
+
+
+def test_fast_cross_and_norm_are_numpys_bit_for_bit():
+    """The per-step helpers (_cross3, _cross3_rows, _norm3) replace numpy.cross / numpy.linalg.norm
+    for speed; expected values: numpy itself, EXACTLY (same floating-point operations), on random
+    vectors spanning 1e-6..1e8 (GTO separations to ECI radii and velocities)."""
+    rng = np.random.default_rng(5)
+    for _ in range(500):
+        a = rng.normal(size=3) * 10.0 ** rng.uniform(-6, 8, 3)
+        b = rng.normal(size=3) * 10.0 ** rng.uniform(-6, 8, 3)
+        x = rng.normal(size=(4, 3)) * 10.0 ** rng.uniform(-6, 8, (4, 1))
+        assert np.array_equal(F._cross3(a, b), np.cross(a, b))
+        assert np.array_equal(F._cross3_rows(a, x), np.cross(a, x))
+        assert np.array_equal(F._cross3_rows(a, x[0]), np.cross(a, x[0]))
+        assert F._norm3(a) == np.linalg.norm(a)

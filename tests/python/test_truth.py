@@ -271,3 +271,50 @@ def test_gto_scenario_all_perturbations_smoke():
         lin = th_linear(g.window.t1, g.window.t1 + 3600.0, g.initial_states("rsw")[k])
         assert np.linalg.norm(x[k, :3] - lin[:3]) < 0.5
     assert abs(sim.true_anomaly - sim.true_anomaly_nominal) < 2e-5
+
+
+def test_thrust_callback_and_phi_fit_bit_identical_to_array_form():
+    """The thrust control input brahe calls at every force evaluation is written with Python
+    floats for speed; expected value: its array form (_Thrust.reference_call, the original
+    code), EXACTLY, at random times of chunks with random commands and GTO frames. The phi fit
+    (cached design matrix) must equal numpy.polyfit on the same nodes exactly."""
+    rng = np.random.default_rng(8)
+    th = T._Thrust()
+    for k in range(200):
+        t = T1 + rng.uniform(0.0, T2 - T1)
+        chief = F.kepler_to_eci(GTO["sma"], GTO["ecc"], np.radians(7.0), 0.0, np.radians(-90.0),
+                                float(REF.time_to_true(GTO["sma"], GTO["ecc"], MU, t)), MU)
+        h = float(rng.choice([1e-3, 7.0, 10.0, 120.0]))
+        coef = T._phi_polynomial(chief, h, MU)
+        assert np.array_equal(coef, np.polyfit(T._PHI_NODES, _phi_nodes(chief, h), T._PHI_DEGREE))
+        a = rng.normal(size=3) * 10.0 ** rng.uniform(-9, -4)
+        th.set_chunk(a, True, rng.uniform(0, 1e4), h, F.rsw_basis_eci(chief), coef)
+        for tau in rng.uniform(0.0, h, 5):
+            tt = th.t_start + tau
+            assert np.array_equal(th(tt, None, None), th.reference_call(tt, None, None))
+    th.on = False
+    assert np.array_equal(th(1.0, None, None), np.zeros(6)) and np.array_equal(th.reference_call(1.0, None, None), np.zeros(6))
+
+
+def _phi_nodes(chief, h):
+    el = F.eci_to_kepler(chief, MU)
+    n = np.sqrt(MU / el["sma"] ** 3)
+    M0 = float(REF.true_to_mean(el["ecc"], el["theta"]))
+    th = REF.mean_to_true(el["ecc"], M0 + n * h * T._PHI_NODES)
+    return th - th[0]
+
+
+def test_relative_states_cache_follows_the_state():
+    """relative_states is cached between state changes; expected: a fresh eci_to_rsw of the
+    propagators' states after every propagation and micrometeoroid hit, and returned arrays
+    the caller may modify without affecting later calls."""
+    opts = T.TruthOptions(micrometeoroids=True, micrometeoroid_rate=1.0 / 60.0)
+    sim = T.TruthSim(GTO, [150.0], X0[None, :], t0=T1, options=opts, seed=2)
+    for _ in range(6):
+        a = sim.relative_states("rsw")
+        a[:] = 0.0  # caller's copy
+        fresh = F.eci_to_rsw(sim.chief_eci(), sim.deputies_eci())
+        assert np.array_equal(sim.relative_states("rsw"), fresh)
+        assert np.array_equal(sim.relative_states("lvlh"), F.rsw_to_lvlh(fresh))
+        sim.propagate(50.0, [[1e-5, 0.0, 0.0]])
+    assert len(sim.micrometeoroid_log) > 0
