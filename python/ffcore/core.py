@@ -408,10 +408,12 @@ def _first_non_finite(named: Sequence[Tuple[str, Any]]) -> Optional[Tuple[str, f
     """(name or name[i, j], value) of the first NaN/Inf among the (name, value) inputs."""
     for name, value in named:
         arr = np.asarray(value, dtype=np.float64)
+        if arr.ndim == 0:
+            if not math.isfinite(float(arr)):
+                return name, float(arr)
+            continue
         bad = np.argwhere(~np.isfinite(arr))
         if bad.size:
-            if arr.ndim == 0:
-                return name, float(arr)
             idx = tuple(int(i) for i in bad[0])
             return "%s[%s]" % (name, ", ".join(str(i) for i in idx)), float(arr[idx])
     return None
