@@ -35,6 +35,7 @@ FfStatus ff_guidance_config_init(FfGuidanceConfig *config)
         config->final_replan_every_s = FF_R(70.0);
         config->final_window_s = FF_R(1800.0);
         config->min_replan_window_s = FF_R(10.0);
+        config->warm_start = 1;
     }
     return status;
 }
@@ -79,7 +80,8 @@ static FfStatus ff_gd_check_config(const FfGuidanceConfig *c)
         status = FF_ERR_SPACECRAFT_RANGE;
     } else if ((c->steps < FF_GUIDANCE_MIN_STEPS) || (c->steps > FF_MAX_STEPS)) {
         status = FF_ERR_STEPS_RANGE;
-    } else if ((c->discretization != FF_PMP_EXACT) && (c->discretization != FF_PMP_EULER)) {
+    } else if (((c->discretization != FF_PMP_EXACT) && (c->discretization != FF_PMP_EULER)) ||
+               ((c->warm_start != 0) && (c->warm_start != 1))) {
         status = FF_ERR_BAD_MODE;
     } else if ((ff_is_finite(c->t1_s) == 0) || (ff_is_finite(c->t2_s) == 0) ||
                (ff_all_finite(c->target_lvlhd_dt, n_sc * FF_STATE_DIM) == 0) ||
@@ -123,6 +125,8 @@ static void ff_gd_zero_state(FfGuidance *g)
     g->replans = 0;
     g->failed_replans = 0;
     g->last_replan_status = FF_OK;
+    g->warm_replans = 0;
+    g->last_replan_warm = 0;
     g->plan_t_s = FF_R(0.0);
     g->plan_theta_rad = FF_R(0.0);
     g->next_replan_s = FF_R(0.0);
@@ -316,13 +320,31 @@ FfStatus ff_guidance_replan_lvlhd_dt(FfGuidance *guidance, ff_real t_s,
                                              &pb->initial_lvlhd_dth[i * FF_STATE_DIM]);
         }
         if (status == FF_OK) {
+            FfPmpAvoidance avoid = guidance->config.avoidance;
+            avoid.warm_start = 0;
+            if ((guidance->config.warm_start == 1) &&
+                ((avoid.mode == FF_PMP_AVOID_FIXED) || (avoid.mode == FF_PMP_AVOID_AUTO)) &&
+                (guidance->have_plan != 0) &&
+                (guidance->report.mode == avoid.mode) && (theta >= guidance->plan.theta1_rad) &&
+                (n <= guidance->plan.steps)) {
+                if (ff_pmp_resample_reference(&guidance->avoid_work, n_sc, guidance->plan.theta1_rad,
+                                              guidance->plan.steps, theta, n,
+                                              guidance->theta2_rad) == FF_OK) {
+                    avoid.warm_start = 1;
+                } else {
+                    /* cannot happen for a stored plan (same N, later start, fewer steps): cold */
+                }
+            } else {
+                /* cold start: first replan, a failed one, or an earlier start */
+            }
+            guidance->last_replan_warm = avoid.warm_start;
             out.traj_lvlhd_dth = NULL;
             out.traj_capacity = 0;
             out.u_lvlhd_mps2 = NULL;
             out.u_capacity = 0;
             out.u_clamped_lvlhd_mps2 = guidance->u_clamped_lvlhd_mps2;
             out.u_clamped_capacity = FF_PMP_CONTROL_MAX_LEN;
-            status = ff_pmp_plan_avoid(&guidance->orbit, pb, &guidance->config.avoidance,
+            status = ff_pmp_plan_avoid(&guidance->orbit, pb, &avoid,
                                        &guidance->work, &guidance->avoid_work, &guidance->plan,
                                        &guidance->report, &out);
         } else {
@@ -332,6 +354,7 @@ FfStatus ff_guidance_replan_lvlhd_dt(FfGuidance *guidance, ff_real t_s,
         if (status == FF_OK) {
             guidance->have_plan = 1;
             guidance->replans++;
+            guidance->warm_replans += guidance->last_replan_warm;
             guidance->plan_t_s = t_s;
             guidance->plan_theta_rad = theta;
         } else {

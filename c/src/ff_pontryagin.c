@@ -610,6 +610,7 @@ typedef struct {
     int ck;
     ff_real pen_sum;    /* sum over interior nodes of sum_pairs (rho - rho_min)^2 [m^2] (plan or ref) */
     int next_active;    /* a pair of the updated ref is closer than rho_min at an interior node */
+    int stats_active;   /* a pair of the swept positions (plan or ref) is inside rho_min at an interior node */
     ff_real s[FF_MAX_SPACECRAFT * FF_STATE_DIM];  /* S recurrence state X part (internal) */
     ff_real w[FF_MAX_SPACECRAFT * FF_STATE_DIM];  /* V recurrence state Lambda part (internal) */
     ff_real dp_prev[FF_MAX_SPACECRAFT * FF_STATE_DIM]; /* euler: D(ref(k-1)) of the plan */
@@ -701,6 +702,7 @@ static void ff_pmp_avoid_stats(const ff_real *pos, int k, int steps, FfPmpAvoidC
             if ((r2 < rho_min2) && (k > 0) && (k < steps)) {
                 ff_real e = av->rho_min - FF_SQRT(r2);
                 av->pen_sum += e * e;
+                av->stats_active = 1;
             } else {
                 /* outside the penalty */
             }
@@ -862,6 +864,7 @@ static FfStatus ff_pmp_pass_controls(FfPmpStepper *st, const FfPmpProblem *pb, f
         av->ck = -1;
         av->pen_sum = FF_R(0.0);
         av->next_active = 0;
+        av->stats_active = 0;
         for (i = 0; i < (FF_MAX_SPACECRAFT * FF_STATE_DIM); ++i) {
             av->s[i] = FF_R(0.0);
             av->w[i] = FF_R(0.0);
@@ -1174,6 +1177,7 @@ FfStatus ff_pmp_avoidance_init(FfPmpAvoidance *avoid)
         avoid->delta0 = FF_R(0.0);
         avoid->relaxation = FF_R(0.5);
         avoid->adapt_relaxation = 1;
+        avoid->warm_start = 0;
         avoid->max_iterations = FF_PMP_AVOID_MAX_ITER;
         avoid->tol_rel = FF_R(1.0e-3);
         avoid->auto_growth = FF_R(4.0);
@@ -1246,7 +1250,10 @@ static FfStatus ff_pmp_check_avoid(const FfPmpAvoidance *av, const FfPmpAvoidWor
                ((av->auto_growth <= FF_R(1.0)) || (av->auto_fraction <= FF_R(0.0)) ||
                 (av->auto_fraction > FF_R(1.0)))) {
         status = FF_ERR_CONTINUATION_RANGE;
-    } else if ((m == FF_PMP_AVOID_REFERENCE) &&
+    } else if ((av->warm_start != 0) && (av->warm_start != 1)) {
+        status = FF_ERR_BAD_MODE;
+    } else if (((m == FF_PMP_AVOID_REFERENCE) ||
+                ((av->warm_start == 1) && ((m == FF_PMP_AVOID_FIXED) || (m == FF_PMP_AVOID_AUTO)))) &&
                (ff_all_finite(aw->ref_pos_lvlhd_m,
                                   (pb->steps + 1) * pb->num_spacecraft * 3) == 0)) {
         status = FF_ERR_NOT_FINITE;
@@ -1450,6 +1457,8 @@ FfStatus ff_pmp_plan_avoid(const FfOrbit *orbit, const FfPmpProblem *problem,
     ff_real cond_y = FF_R(0.0);
     ff_real delta0 = FF_R(0.0);
     int n_sc = 0;
+    int warm = 0;
+    int iterate = 0;
     int i;
     int j;
 
@@ -1515,6 +1524,12 @@ FfStatus ff_pmp_plan_avoid(const FfOrbit *orbit, const FfPmpProblem *problem,
         av.update = 0;
         av.next_sv = 0;
         av.stats_ref = 0;
+        if (((avoid->mode == FF_PMP_AVOID_FIXED) || (avoid->mode == FF_PMP_AVOID_AUTO)) &&
+            (avoid->warm_start == 1)) {
+            warm = 1; /* r_1 = the caller's reference */
+        } else {
+            /* r_1 = the free plan (or no iteration) */
+        }
         report->mode = avoid->mode;
         if (avoid->mode != FF_PMP_AVOID_OFF) {
             report->endpoint_violation =
@@ -1552,9 +1567,10 @@ FfStatus ff_pmp_plan_avoid(const FfOrbit *orbit, const FfPmpProblem *problem,
             av.stats_ref = 0;
             av.forcing = 1;
         } else {
-            /* the avoidance-free plan first (OFF: the only one) */
-            av.update = (avoid->mode == FF_PMP_AVOID_OFF) ? 0 : 2;
-            av.next_sv = (avoid->mode == FF_PMP_AVOID_OFF) ? 0 : 1;
+            /* the avoidance-free plan first (OFF: the only one); it becomes r_1 unless the
+             * caller's reference is the warm start */
+            av.update = ((avoid->mode == FF_PMP_AVOID_OFF) || (warm != 0)) ? 0 : 2;
+            av.next_sv = ((avoid->mode == FF_PMP_AVOID_OFF) || (warm != 0)) ? 0 : 1;
         }
         if (status == FF_OK) {
             status = ff_pmp_solve_all(n_sc, q_xz, q_y, rhs0,
@@ -1576,9 +1592,27 @@ FfStatus ff_pmp_plan_avoid(const FfOrbit *orbit, const FfPmpProblem *problem,
             } else {
                 /* closest of the given reference kept */
             }
+            const int free_active = (warm != 0) ? av.stats_active : av.next_active;
             report->converged = 1;
             if (((avoid->mode == FF_PMP_AVOID_FIXED) || (avoid->mode == FF_PMP_AVOID_AUTO)) &&
-                (av.next_active != 0) && (delta0 > FF_R(0.0))) {
+                (free_active != 0) && (delta0 > FF_R(0.0))) {
+                iterate = 1;
+                if (warm != 0) {
+                    /* S(n-1) of the caller's reference r_1 (no plan swept) */
+                    av.update = 0;
+                    av.next_sv = 1;
+                    av.stats_ref = 1;
+                    ff_pmp_stepper_init(&st, orbit, problem->discretization, problem->theta1_rad,
+                                        problem->theta2_rad, problem->steps);
+                    status = ff_pmp_pass_controls(&st, problem, gamma4, &sw, plan, outputs, &av, 0);
+                    av.stats_ref = 0;
+                } else {
+                    /* r_1 = the free plan, its S(n-1) accumulated by the free sweep */
+                }
+            } else {
+                /* nothing to iterate */
+            }
+            if ((status == FF_OK) && (iterate != 0)) {
                 status = ff_pmp_avoid_iterate(&st, orbit, problem, avoid, q_xz, q_y, rhs0, gamma4,
                                               work, &sw, &av, plan, report, outputs, lam0,
                                               &cond_xz, &cond_y, &delta0);
@@ -1662,6 +1696,64 @@ FfStatus ff_pmp_plan_avoid(const FfOrbit *orbit, const FfPmpProblem *problem,
         }
     } else {
         /* success */
+    }
+    return status;
+}
+
+FfStatus ff_pmp_resample_reference(FfPmpAvoidWork *work, int num_spacecraft, ff_real theta_old_rad,
+                                   int steps_old, ff_real theta_new_rad, int steps_new,
+                                   ff_real theta2_rad)
+{
+    FfStatus status = FF_OK;
+    if (work == NULL) {
+        status = FF_ERR_NULL_POINTER;
+    } else if ((ff_is_finite(theta_old_rad) == 0) || (ff_is_finite(theta_new_rad) == 0) ||
+               (ff_is_finite(theta2_rad) == 0)) {
+        status = FF_ERR_NOT_FINITE;
+    } else if ((num_spacecraft < 1) || (num_spacecraft > FF_MAX_SPACECRAFT)) {
+        status = FF_ERR_SPACECRAFT_RANGE;
+    } else if ((steps_old < FF_PMP_MIN_STEPS) || (steps_old > FF_MAX_STEPS) ||
+               (steps_new < FF_PMP_MIN_STEPS) || (steps_new > steps_old)) {
+        status = FF_ERR_STEPS_RANGE;
+    } else if ((theta_new_rad < theta_old_rad) || (theta2_rad <= theta_new_rad)) {
+        status = FF_ERR_ANGLE_ORDER;
+    } else if (ff_all_finite(work->ref_pos_lvlhd_m, (steps_old + 1) * num_spacecraft * 3) == 0) {
+        status = FF_ERR_NOT_FINITE;
+    } else {
+        ff_real *ref = work->ref_pos_lvlhd_m;
+        const int len = num_spacecraft * 3;
+        const ff_real span_old = theta2_rad - theta_old_rad;
+        const ff_real span_new = theta2_rad - theta_new_rad;
+        const ff_real last_step = (ff_real)steps_old - FF_R(1.0); /* index of the last old step */
+        int k;
+        int i;
+        for (k = 0; (k <= FF_MAX_STEPS) && (k <= steps_new); ++k) {
+            /* old-grid coordinate of new node k (ff_pmp_theta's node formula on both grids) */
+            const ff_real th = theta_new_rad + (span_new * ((ff_real)k / (ff_real)steps_new));
+            const ff_real s = ((th - theta_old_rad) / span_old) * (ff_real)steps_old;
+            const ff_real jr = FF_FLOOR(s);
+            ff_real w;
+            int j;
+            if (k == steps_new) {
+                j = steps_old - 1; /* theta2: old node steps_old itself (w = 1) */
+                w = FF_R(1.0);
+            } else {
+                if (jr >= last_step) {
+                    j = steps_old - 1; /* last old step (rounding near theta2) */
+                } else if (jr < (ff_real)k) {
+                    j = k; /* rounding below node k; s >= k exactly (see the header) */
+                } else {
+                    j = (int)jr;
+                }
+                w = s - (ff_real)j;
+                w = (w < FF_R(0.0)) ? FF_R(0.0) : ((w > FF_R(1.0)) ? FF_R(1.0) : w);
+            }
+            for (i = 0; (i < (FF_MAX_SPACECRAFT * 3)) && (i < len); ++i) {
+                const ff_real a = ref[(j * len) + i];
+                const ff_real b = ref[((j + 1) * len) + i];
+                ref[(k * len) + i] = (w >= FF_R(1.0)) ? b : (a + (w * (b - a)));
+            }
+        }
     }
     return status;
 }

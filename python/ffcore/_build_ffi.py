@@ -336,6 +336,7 @@ typedef struct {
     ff_real delta0;
     ff_real relaxation;
     int adapt_relaxation;
+    int warm_start;
     int max_iterations;
     ff_real tol_rel;
     ff_real auto_growth;
@@ -385,6 +386,7 @@ typedef struct {
     ff_real final_replan_every_s;
     ff_real final_window_s;
     ff_real min_replan_window_s;
+    int warm_start;
     ...;
 } FfGuidanceConfig;
 typedef struct {
@@ -397,6 +399,8 @@ typedef struct {
     int replans;
     int failed_replans;
     FfStatus last_replan_status;
+    int warm_replans;
+    int last_replan_warm;
     ff_real plan_t_s;
     ff_real plan_theta_rad;
     ff_real next_replan_s;
@@ -426,6 +430,9 @@ FfStatus ff_pmp_plan_avoid(const FfOrbit *orbit, const FfPmpProblem *problem,
                            const FfPmpAvoidance *avoid, FfPmpWork *work,
                            FfPmpAvoidWork *avoid_work, FfPmpPlan *plan, FfPmpAvoidReport *report,
                            FfPmpOutputs *outputs);
+FfStatus ff_pmp_resample_reference(FfPmpAvoidWork *work, int num_spacecraft, ff_real theta_old_rad,
+                                   int steps_old, ff_real theta_new_rad, int steps_new,
+                                   ff_real theta2_rad);
 """
 CDEF_GUIDANCE_FUNCTIONS = r"""
 FfStatus ff_guidance_config_init(FfGuidanceConfig *config);

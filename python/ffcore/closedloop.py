@@ -155,8 +155,14 @@ class _PythonGuidance:
             self.plan = core.pmp_plan(self.orbit, *args, steps=n, discretization=g.discretization,
                                       keep_trajectory=False)
         else:
+            # ff_guidance's warm start: the previous plan's reference moved onto this grid
+            prev = self.plan
+            warm = prev is not None and theta >= prev.theta1 and n <= prev.steps
+            if warm:
+                self.avoider.resample(self.sc.n_spacecraft, prev.theta1, prev.steps, theta, n,
+                                      self.theta2)
             self.plan, report = self.avoider.plan(*args, steps=n, discretization=g.discretization,
-                                                  keep_trajectory=False)
+                                                  keep_trajectory=False, warm_start=warm)
         self.replans += 1
         later = self.instants[self.instants > t]
         self.next_replan = float(later[0]) if later.size else self.t2

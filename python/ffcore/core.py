@@ -1476,16 +1476,25 @@ class PmpAvoider:
 
     def plan(self, theta1, theta2, initial_lvlh_dtheta, target_lvlh_dtheta, masses, u_min=0.0,
              u_max=1e30, steps=PMP_DEFAULT_STEPS, discretization="exact", keep_trajectory=True,
-             keep_controls=True, reference: Optional[npt.ArrayLike] = None
+             keep_controls=True, reference: Optional[npt.ArrayLike] = None, warm_start: bool = False
              ) -> Tuple[PmpPlan, PmpAvoidReport]:
         """As :func:`pmp_plan`, with the penalty of eq. (10); returns (plan, report).
 
         ``reference``: optional (n+1, N, 3) positions (x, y, z) LVLH_D [m] at the nodes: one plan
-        with D(k) evaluated on it (mode ``"reference"``, no iteration; for tests and warm starts).
+        with D(k) evaluated on it (mode ``"reference"``, no iteration; for tests).
+        ``warm_start``: start the damped iteration (weight a number or ``"auto"``) from
+        ``reference`` instead of the avoidance-free plan (C ``warm_start = 1``), or, without
+        ``reference``, from the work's current contents: the last plan's reference, possibly
+        moved onto this grid by :meth:`resample`.
         """
         report = ffi.new("FfPmpAvoidReport *")
         avoid, work = self._avoid, self._work
         named = self._named
+        if not isinstance(warm_start, bool):
+            raise TypeError("warm_start must be a bool, got %s" % type(warm_start).__name__)
+        if warm_start:
+            avoid = ffi.new("FfPmpAvoidance *", avoid[0])
+            avoid.warm_start = 1
         if reference is not None:
             ref = np.ascontiguousarray(_reals(reference, "reference"))
             n_sc = _states(initial_lvlh_dtheta, "initial_lvlh_dtheta").shape[0]
@@ -1497,7 +1506,8 @@ class PmpAvoider:
                                        "FF_PMP_REF_MAX_LEN = %d reals" % int(lib.FF_PMP_REF_MAX_LEN), "steps")
             np.frombuffer(ffi.buffer(work.ref_pos_lvlhd_m), dtype=np.float64)[:ref.size] = ref.ravel()
             avoid = ffi.new("FfPmpAvoidance *", avoid[0])
-            avoid.mode = lib.FF_PMP_AVOID_REFERENCE
+            if not warm_start:
+                avoid.mode = lib.FF_PMP_AVOID_REFERENCE
             named = named + (("reference", ref),)
 
         def call(c, problem, pwork, cplan, outputs):
@@ -1506,6 +1516,28 @@ class PmpAvoider:
                       u_min, u_max, steps, discretization, keep_trajectory, keep_controls,
                       extra_named=named, extra_culprits=self._culprits)
         return p, PmpAvoidReport(report)
+
+
+    def reference(self, steps: int, num_spacecraft: int) -> np.ndarray:
+        """Copy of the work's reference, (steps+1, N, 3) positions (x, y, z) LVLH_D [m]: after a
+        plan, its last relaxed reference (meaningless after an error)."""
+        size = (operator.index(steps) + 1) * operator.index(num_spacecraft) * 3
+        if size <= 0 or size > int(lib.FF_PMP_REF_MAX_LEN):
+            raise error_for_status(lib.FF_ERR_STEPS_RANGE, "argument steps: (steps+1) N 3 = %d outside "
+                                   "1..FF_PMP_REF_MAX_LEN" % size, "steps")
+        buf = np.frombuffer(ffi.buffer(self._work.ref_pos_lvlhd_m), dtype=np.float64)[:size]
+        return buf.copy().reshape(operator.index(steps) + 1, operator.index(num_spacecraft), 3)
+
+    def resample(self, num_spacecraft: int, theta_old: Scalar, steps_old: int, theta_new: Scalar,
+                 steps_new: int, theta2: Scalar) -> None:
+        """Move the work's reference from the grid (theta_old, steps_old) onto (theta_new,
+        steps_new) with the same end theta2, in place (C ``ff_pmp_resample_reference``: linear in
+        theta; theta_old <= theta_new < theta2, steps_new <= steps_old), for a warm start."""
+        check_status(lib.ff_pmp_resample_reference(
+            self._work, operator.index(num_spacecraft), _scalar(theta_old, "theta_old"),
+            operator.index(steps_old), _scalar(theta_new, "theta_new"), operator.index(steps_new),
+            _scalar(theta2, "theta2")), "resample N=%r, %r steps from %r to %r steps from %r, theta2 %r"
+            % (num_spacecraft, steps_old, theta_old, steps_new, theta_new, theta2))
 
 
 def pmp_plan_avoid(orbit: Orbit, theta1: Scalar, theta2: Scalar, initial_lvlh_dtheta: npt.ArrayLike,
@@ -1558,6 +1590,8 @@ class GuidanceConfig:
         avoidance: :class:`Avoidance` settings of every replan, or None (off).
         replan_every, final_replan_every, final_window: the schedule [s].
         min_replan_window: no replan with less than this left before t2 [s].
+        warm_start: start each replan's avoidance iteration from the previous replan's
+            reference, resampled onto the new nodes (C ``FfGuidanceConfig::warm_start``).
     """
 
     t1: float
@@ -1573,6 +1607,7 @@ class GuidanceConfig:
     final_replan_every: float = 70.0
     final_window: float = 1800.0
     min_replan_window: float = 10.0
+    warm_start: bool = True
 
 
 class Guidance:
@@ -1586,7 +1621,7 @@ class Guidance:
     in LVLH_D [m/s^2], zero from t2 on. Times are seconds since perigee.
 
     Memory: the C object holds the stored plan's controls and the avoidance reference inline,
-    ``nbytes`` = sizeof(FfGuidance) = 3 148 520 bytes at the default FF_MAX_STEPS = 8192 /
+    ``nbytes`` = sizeof(FfGuidance) = 3 148 544 bytes at the default FF_MAX_STEPS = 8192 /
     FF_MAX_SPACECRAFT = 8. It is allocated ONCE, here (``ffi.new``, zero-filled, owned by this
     Python object and freed with it); keep one instance per closed-loop run and call
     :meth:`step` every cycle, never re-create it per cycle. Not re-entrant: do not share an
@@ -1632,6 +1667,9 @@ class Guidance:
         for name in ("replan_every", "final_replan_every", "final_window", "min_replan_window"):
             schedule[name] = _scalar(getattr(config, name), name)
             setattr(cfg, name + "_s", schedule[name])
+        if not isinstance(config.warm_start, bool):
+            raise TypeError("warm_start must be a bool, got %s" % type(config.warm_start).__name__)
+        cfg.warm_start = 1 if config.warm_start else 0
         t1, t2, lo, hi = float(cfg.t1_s), float(cfg.t2_s), float(cfg.u_min_n), float(cfg.u_max_n)
 
         def schedule_culprit() -> str:  # the rule of ff_guidance.h's FF_ERR_SCHEDULE_RANGE
@@ -1789,6 +1827,16 @@ class Guidance:
     def failed_replans(self) -> int:
         """Replan attempts that returned an error."""
         return int(self._g.failed_replans)
+
+    @property
+    def warm_replans(self) -> int:
+        """Successful replans whose avoidance iteration was warm-started."""
+        return int(self._g.warm_replans)
+
+    @property
+    def last_replan_warm(self) -> bool:
+        """Whether the last replan attempt was warm-started."""
+        return bool(self._g.last_replan_warm)
 
     @property
     def last_replan_status(self) -> int:

@@ -165,6 +165,100 @@ static void test_closed_loop_linear(void)
     for (i = 0; i < FF_GUIDANCE_CMD_LEN; ++i) FF_CHECK(cmd[i] == 0.0);
 }
 
+/**
+ * Warm-started avoidance (FfGuidanceConfig::warm_start): the crossing pair of test_pontryagin
+ * (SC2 the mirror image of SC1; free plans 168 m apart, rho_min 400 m, delta0 30 Gamma^-8) flown
+ * in the linear model with the exact propagation above and no perturbation, once with warm
+ * starts and once cold. Expected, from the definitions (no external value): with perfect
+ * execution each replan's problem is the stored plan's own tail on a slightly different grid, so
+ * a correct resampling puts the warm start next to the fixed point: the warm replans take at
+ * most one iteration each on average, the whole run less than half the cold one's, and both keep the pair
+ * apart (>= 0.85 rho_min at every 2 s sample) and meet the targets (< 0.1 m).
+ */
+static void test_warm_start(void)
+{
+    static const double a1[6] = {3000, -0.04, -800, -0.04, 300, -0.04};
+    static const double b1[6] = {-250, 0.0, 60, 0.0, 0, 0.0};
+    FfOrbit o;
+    FfGuidanceConfig c;
+    double cmd[FF_GUIDANCE_CMD_LEN], est_dt[FF_MAX_SPACECRAFT * 6] = {0}, x_dth[12], t, th, th_next;
+    double unit = 0.0;
+    int run, i, j, step, n_steps, its[2] = {0, 0}, worst_warm = 0, warm_its = 0, conv[2] = {0, 0};
+    double closest[2] = {1e300, 1e300}, miss[2] = {0.0, 0.0};
+    const double dt = 2.0;
+    for (run = 0; run < 2; ++run) {
+        gto_config(&o, &c);
+        c.num_spacecraft = 2;
+        for (j = 0; j < 6; ++j) {
+            c.target_lvlhd_dt[j] = b1[j];
+            c.target_lvlhd_dt[6 + j] = -b1[j];
+        }
+        c.u_min_n = 0.0;
+        c.u_max_n = 1e30;
+        (void)ff_pmp_avoidance_unit_weight(&o, &unit);
+        c.avoidance.mode = FF_PMP_AVOID_FIXED;
+        c.avoidance.rho_min_m = 400.0;
+        c.avoidance.delta0 = 30.0 * unit;
+        c.warm_start = (run == 0) ? 1 : 0;
+        FF_CHECK_STATUS(ff_guidance_init(&g, &o, &c), FF_OK);
+        (void)ff_time_to_true(&o, c.t1_s, &th);
+        {
+            double m[6];
+            for (i = 0; i < 6; ++i) m[i] = -a1[i];
+            (void)ff_lvlh_state_dt_to_dth(&o, th, a1, &x_dth[0]);
+            (void)ff_lvlh_state_dt_to_dth(&o, th, m, &x_dth[6]);
+        }
+        n_steps = (int)floor((c.t2_s - c.t1_s) / dt + 0.5);
+        for (step = 0; step <= n_steps; ++step) {
+            int replanned = 0;
+            double d2 = 0.0;
+            t = c.t1_s + dt * step;
+            (void)ff_time_to_true(&o, t, &th);
+            for (i = 0; i < 2; ++i) (void)ff_lvlh_state_dth_to_dt(&o, th, &x_dth[6 * i], &est_dt[6 * i]);
+            for (j = 0; j < 6; j += 2) d2 += pow(x_dth[j] - x_dth[6 + j], 2);
+            closest[run] = fmin(closest[run], sqrt(d2));
+            FF_CHECK_STATUS(ff_guidance_step_lvlhd_dt(&g, t, est_dt, cmd, &replanned), FF_OK);
+            if (replanned) {
+                its[run] += g.report.iterations;
+                conv[run] += g.report.converged;
+                if ((run == 0) && (g.replans > 1)) {
+                    warm_its += g.report.iterations;
+                    worst_warm = (g.report.iterations > worst_warm) ? g.report.iterations : worst_warm;
+                }
+            }
+            if (step == n_steps) break;
+            (void)ff_time_to_true(&o, t + dt, &th_next);
+            for (i = 0; i < 2; ++i) propagate_exact(&o, th, th_next, &cmd[3 * i], &x_dth[6 * i]);
+        }
+        for (i = 0; i < 2; ++i) {
+            double got[6], dp = 0.0;
+            (void)ff_lvlh_state_dth_to_dt(&o, g.theta2_rad, &x_dth[6 * i], got);
+            for (j = 0; j < 6; j += 2) dp += pow(got[j] - c.target_lvlhd_dt[6 * i + j], 2);
+            miss[run] = fmax(miss[run], sqrt(dp));
+        }
+        printf("guidance avoidance (%s): %d replans (%d warm), %d converged, %d iterations in all; "
+               "closest %.2f m (rho_min 400 m); final miss %.2e m\n",
+               (run == 0) ? "warm start" : "cold", g.replans, g.warm_replans, conv[run], its[run],
+               closest[run], miss[run]);
+        FF_CHECK(g.replans == 58 && g.failed_replans == 0);
+        FF_CHECK(g.warm_replans == ((run == 0) ? 57 : 0));
+        FF_CHECK(closest[run] >= 0.85 * 400.0);
+        FF_CHECK(miss[run] < 0.1);
+    }
+    printf("warm start: the 57 warm replans took %d iterations (worst %d); %d in all against %d "
+           "cold\n", warm_its, worst_warm, its[0], its[1]);
+    FF_CHECK(conv[0] == 58);
+    /* at most one iteration per warm replan on average: measured 37 with the linear resampling;
+       a nearest-node resampling (first-order error in theta, tried while writing this test)
+       took 142, no resampling does not compile */
+    FF_CHECK(warm_its <= 57);
+    FF_CHECK(2 * its[0] < its[1]);
+    /* the switch is validated */
+    gto_config(&o, &c);
+    c.warm_start = 2;
+    FF_CHECK_STATUS(ff_guidance_init(&g, &o, &c), FF_ERR_BAD_MODE);
+}
+
 static void test_schedule_and_command(void)
 {
     FfOrbit o;
@@ -292,5 +386,6 @@ int main(void)
     test_schedule_and_command();
     test_bad_input();
     test_closed_loop_linear();
+    test_warm_start();
     FF_TEST_END();
 }

@@ -1119,6 +1119,113 @@ static void test_avoid_dense_oracle(void)
     }
 }
 
+/**
+ * Warm start (FfPmpAvoidance::warm_start): the crossing pair solved cold, then again from its own
+ * final relaxed reference. Expected, from the definition of the iteration (no external value):
+ * the warm start begins at the fixed point within tol_rel rho_min, so it converges in at most
+ * 2 iterations to a plan whose closest approach equals the cold plan's within that tolerance; and
+ * warm starting from a non-finite reference is refused. A warm start whose free plan has no
+ * conflict returns the free plan (0 iterations) as a cold one does.
+ */
+static void test_avoid_warm_start(void)
+{
+    FfOrbit o;
+    FfPmpProblem pb;
+    FfPmpPlan cold, warm;
+    FfPmpAvoidance av;
+    FfPmpAvoidReport rc, rw;
+    crossing_pair(&o, &pb, &av);
+    FF_CHECK_STATUS(ff_pmp_plan_avoid(&o, &pb, &av, &work, &avoid_work, &cold, &rc, NULL), FF_OK);
+    FF_CHECK(rc.converged == 1 && rc.iterations > 4);
+    av.warm_start = 1;
+    FF_CHECK_STATUS(ff_pmp_plan_avoid(&o, &pb, &av, &work, &avoid_work, &warm, &rw, NULL), FF_OK);
+    printf("warm start: cold %d iterations (closest %.3f m), warm from its reference %d "
+           "(closest %.3f m, residual %.2e m); unprotected %.3f / %.3f m\n", rc.iterations,
+           rc.closest_m, rw.iterations, rw.closest_m, rw.residual_m, rc.unprotected_closest_m,
+           rw.unprotected_closest_m);
+    FF_CHECK(rw.converged == 1 && rw.iterations >= 1 && rw.iterations <= 2);
+    FF_CHECK(fabs(rw.closest_m - rc.closest_m) <= 2.0 * av.tol_rel * av.rho_min_m);
+    FF_CHECK(rw.unprotected_closest_m == rc.unprotected_closest_m); /* same free plan */
+    FF_CHECK(warm.miss_pos_m <= 1e-6 && warm.valid_marker == FF_PMP_PLAN_VALID_MARKER);
+    /* a bad warm start (a zero reference: every pair coincident, D at its bound everywhere)
+       costs iterations (here the whole budget, reported unconverged) but the plan is still one
+       of the iteration's: it meets its targets and keeps the distance */
+    memset(avoid_work.ref_pos_lvlhd_m, 0, sizeof avoid_work.ref_pos_lvlhd_m);
+    FF_CHECK_STATUS(ff_pmp_plan_avoid(&o, &pb, &av, &work, &avoid_work, &warm, &rw, NULL), FF_OK);
+    printf("warm start from a zero reference: %d iterations, converged %d, closest %.3f m\n",
+           rw.iterations, rw.converged, rw.closest_m);
+    FF_CHECK(rw.closest_m >= 0.85 * av.rho_min_m && warm.miss_pos_m <= 1e-6);
+    /* no conflict in the free plan: the free plan, whatever the reference */
+    av.rho_min_m = 100.0;
+    FF_CHECK_STATUS(ff_pmp_plan_avoid(&o, &pb, &av, &work, &avoid_work, &warm, &rw, NULL), FF_OK);
+    FF_CHECK_STATUS(ff_pmp_plan(&o, &pb, &work, &cold, NULL), FF_OK);
+    FF_CHECK(rw.iterations == 0 && rw.converged == 1);
+    FF_CHECK(memcmp(cold.lambda0, warm.lambda0, sizeof cold.lambda0) == 0);
+}
+
+/**
+ * ff_pmp_resample_reference: positions affine in theta are reproduced to round-off (linear
+ * interpolation is exact for them: expected values from the formula itself), a quadratic one to
+ * the interpolation bound h^2/8 max|f''| (h the old step); the last node is copied; errors leave
+ * the reference unchanged.
+ */
+static void test_resample_reference(void)
+{
+    const int n_old = 1000, n_new = 737, N = 3;
+    const double th_o = 1.0, th2 = 3.5, th_n = 1.8;
+    int k, i, c;
+    double worst_lin = 0.0, worst_quad = 0.0, h = (th2 - th_o) / n_old;
+    for (c = 0; c < 2; ++c) {
+        for (k = 0; k <= n_old; ++k) {
+            double th = th_o + (th2 - th_o) * ((double)k / n_old);
+            for (i = 0; i < 3 * N; ++i)
+                avoid_work.ref_pos_lvlhd_m[k * 3 * N + i] =
+                    (c == 0) ? (100.0 * i - 250.0 * th) : (40.0 * (i + 1) * th * th);
+        }
+        FF_CHECK_STATUS(ff_pmp_resample_reference(&avoid_work, N, th_o, n_old, th_n, n_new, th2), FF_OK);
+        for (k = 0; k <= n_new; ++k) {
+            double th = th_n + (th2 - th_n) * ((double)k / n_new);
+            for (i = 0; i < 3 * N; ++i) {
+                double want = (c == 0) ? (100.0 * i - 250.0 * th) : (40.0 * (i + 1) * th * th);
+                double e = fabs(avoid_work.ref_pos_lvlhd_m[k * 3 * N + i] - want);
+                if (c == 0) worst_lin = fmax(worst_lin, e); else worst_quad = fmax(worst_quad, e);
+            }
+        }
+    }
+    printf("resample reference (1000 -> 737 steps): affine error %.2e m, quadratic %.2e m "
+           "(bound h^2/8 max|f''| = %.2e m)\n", worst_lin, worst_quad, h * h / 8.0 * 80.0 * 9.0);
+    FF_CHECK(worst_lin <= 1e-12 * 1000.0);
+    FF_CHECK(worst_quad <= h * h / 8.0 * 80.0 * 9.0 * (1.0 + 1e-9) + 1e-12);
+    /* the same grid is the identity (to round-off) */
+    for (i = 0; i < 3 * N * (n_old + 1); ++i) avoid_work.ref_pos_lvlhd_m[i] = sin(0.01 * i);
+    FF_CHECK_STATUS(ff_pmp_resample_reference(&avoid_work, N, th_o, n_old, th_o, n_old, th2), FF_OK);
+    worst_lin = 0.0;
+    for (i = 0; i < 3 * N * (n_old + 1); ++i)
+        worst_lin = fmax(worst_lin, fabs(avoid_work.ref_pos_lvlhd_m[i] - sin(0.01 * i)));
+    FF_CHECK(worst_lin <= 1e-13);
+    /* errors: the reference is untouched */
+    avoid_work.ref_pos_lvlhd_m[0] = 7.0;
+#define RS_FAIL(call, want)                                          \
+    do {                                                             \
+        FF_CHECK_STATUS(call, want);                                 \
+        FF_CHECK(avoid_work.ref_pos_lvlhd_m[0] == 7.0);              \
+    } while (0)
+    RS_FAIL(ff_pmp_resample_reference(NULL, N, th_o, n_old, th_n, n_new, th2), FF_ERR_NULL_POINTER);
+    RS_FAIL(ff_pmp_resample_reference(&avoid_work, N, (double)NAN, n_old, th_n, n_new, th2), FF_ERR_NOT_FINITE);
+    RS_FAIL(ff_pmp_resample_reference(&avoid_work, N, th_o, n_old, th_n, n_new, (double)INFINITY), FF_ERR_NOT_FINITE);
+    RS_FAIL(ff_pmp_resample_reference(&avoid_work, 0, th_o, n_old, th_n, n_new, th2), FF_ERR_SPACECRAFT_RANGE);
+    RS_FAIL(ff_pmp_resample_reference(&avoid_work, FF_MAX_SPACECRAFT + 1, th_o, n_old, th_n, n_new, th2), FF_ERR_SPACECRAFT_RANGE);
+    RS_FAIL(ff_pmp_resample_reference(&avoid_work, N, th_o, n_old, th_n, n_old + 1, th2), FF_ERR_STEPS_RANGE);
+    RS_FAIL(ff_pmp_resample_reference(&avoid_work, N, th_o, FF_MAX_STEPS + 1, th_n, n_new, th2), FF_ERR_STEPS_RANGE);
+    RS_FAIL(ff_pmp_resample_reference(&avoid_work, N, th_o, n_old, th_n, FF_PMP_MIN_STEPS - 1, th2), FF_ERR_STEPS_RANGE);
+    RS_FAIL(ff_pmp_resample_reference(&avoid_work, N, th_o, n_old, th_o - 0.1, n_new, th2), FF_ERR_ANGLE_ORDER);
+    RS_FAIL(ff_pmp_resample_reference(&avoid_work, N, th_o, n_old, th2, n_new, th2), FF_ERR_ANGLE_ORDER);
+    avoid_work.ref_pos_lvlhd_m[3 * N * (n_old + 1) - 1] = (double)NAN;
+    RS_FAIL(ff_pmp_resample_reference(&avoid_work, N, th_o, n_old, th_n, n_new, th2), FF_ERR_NOT_FINITE);
+    avoid_work.ref_pos_lvlhd_m[3 * N * (n_old + 1) - 1] = 0.0;
+#undef RS_FAIL
+}
+
 static void test_avoid_bad_input(void)
 {
     FfOrbit o;
@@ -1176,6 +1283,12 @@ static void test_avoid_bad_input(void)
     avoid_work.ref_pos_lvlhd_m[5] = 0.0;
     avoid_work.ref_pos_lvlhd_m[((pb.steps + 1) * pb.num_spacecraft * 3) - 1] = (double)NAN;
     AV_FAIL(av.mode = FF_PMP_AVOID_REFERENCE, FF_ERR_NOT_FINITE);
+    /* warm start: 0 or 1 only; the warm reference must be finite (FIXED and AUTO) */
+    AV_FAIL(av.warm_start = 2, FF_ERR_BAD_MODE);
+    AV_FAIL(av.warm_start = -1, FF_ERR_BAD_MODE);
+    AV_FAIL(av.warm_start = 1, FF_ERR_NOT_FINITE);
+    AV_FAIL((av.mode = FF_PMP_AVOID_AUTO, av.warm_start = 1), FF_ERR_NOT_FINITE);
+    avoid_work.ref_pos_lvlhd_m[((pb.steps + 1) * pb.num_spacecraft * 3) - 1] = 0.0;
     /* problem errors come first, as in ff_pmp_plan */
     pb.num_spacecraft = 0;
     AV_FAIL((void)0, FF_ERR_SPACECRAFT_RANGE);
@@ -1196,6 +1309,8 @@ int main(void)
     test_avoid_coincident();
     test_avoid_auto();
     test_avoid_dense_oracle();
+    test_avoid_warm_start();
+    test_resample_reference();
     test_avoid_bad_input();
     FF_TEST_END();
 }

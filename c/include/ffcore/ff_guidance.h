@@ -34,9 +34,18 @@
  * ::FF_GUIDANCE_MIN_STEPS and at most steps: the true-anomaly step stays that of
  * the full-window plan, so late replans are cheap.
  *
- * Bounded work: a replan is one ff_pmp_plan_avoid() (at most 2 +
- * avoidance.max_iterations sweeps of n steps); a command is one Kepler solve
- * (bounded Newton) and a table look-up.
+ * Warm start (config.warm_start = 1, the default): after a successful replan with a
+ * penalty (::FF_PMP_AVOID_FIXED or ::FF_PMP_AVOID_AUTO), the avoidance reference of
+ * that plan (positions at its nodes, in avoid_work) is kept; the next replan, if it
+ * starts at or after the stored plan's start with no more steps, resamples it onto its
+ * own nodes (linear in theta, in place, one pass) and passes it to ff_pmp_plan_avoid()
+ * with avoidance.warm_start = 1, so the damped iteration starts next to its fixed point
+ * instead of at the avoidance-free plan. Otherwise (first replan, a failed one, an
+ * earlier start) the replan starts cold. `warm_replans` counts the warm ones.
+ *
+ * Bounded work: a replan is one ff_pmp_plan_avoid() (at most 3 +
+ * avoidance.max_iterations sweeps of n steps, plus the O(n N) resampling); a command is
+ * one Kepler solve (bounded Newton) and a table look-up.
  *
  * Memory: everything lives in the caller-owned ::FfGuidance, sized by
  * FF_MAX_STEPS and FF_MAX_SPACECRAFT: the stored clamped controls
@@ -79,6 +88,11 @@ typedef struct {
     ff_real final_replan_every_s;       /**< fine replan period in the final window [s], > 0 (paper: 70) */
     ff_real final_window_s;             /**< length of the final window before t2 [s], >= 0 (paper: 1800) */
     ff_real min_replan_window_s;        /**< no replan with less than this left before t2 [s], > 0 (default 10) */
+    int warm_start;                     /**< 1 (default): with a penalty, start each replan's avoidance
+                                             iteration from the previous replan's reference, resampled
+                                             onto the new nodes (see the file comment); 0: from the
+                                             replan's avoidance-free plan. Other values: ::FF_ERR_BAD_MODE.
+                                             (avoidance.warm_start is set per replan by the guidance.) */
 } FfGuidanceConfig;
 
 /**
@@ -100,6 +114,8 @@ typedef struct {
                                              until a replan succeeds); see
                                              ff_guidance_replan_lvlhd_dt */
     FfStatus last_replan_status;        /**< status of the last replan attempt (::FF_OK before any) */
+    int warm_replans;                   /**< successful replans whose avoidance iteration was warm-started */
+    int last_replan_warm;               /**< 1 if the last replan attempt was warm-started */
     ff_real plan_t_s;                   /**< time of the stored plan's start [s] */
     ff_real plan_theta_rad;             /**< theta at the stored plan's start [rad] */
     ff_real next_replan_s;              /**< next scheduled replan instant [s] (t2 when none is left) */
@@ -117,7 +133,7 @@ typedef struct {
  * @brief Defaults: window 0..0 (to be set), N = 1, steps FF_PMP_DEFAULT_STEPS,
  *        ::FF_PMP_EXACT, zero targets, masses 1 kg, u_min 0 N, u_max 1e30 N,
  *        avoidance as ff_pmp_avoidance_init() (off), the paper's schedule 400 s /
- *        70 s / 1800 s, min_replan_window_s 10 s.
+ *        70 s / 1800 s, min_replan_window_s 10 s, warm start on.
  * @return ::FF_OK or ::FF_ERR_NULL_POINTER.
  */
 FfStatus ff_guidance_config_init(FfGuidanceConfig *config);
@@ -132,7 +148,7 @@ FfStatus ff_guidance_config_init(FfGuidanceConfig *config);
  * @return ::FF_OK; ::FF_ERR_NULL_POINTER; ::FF_ERR_NOT_INITIALISED (orbit);
  *         ::FF_ERR_NOT_FINITE (any real field); ::FF_ERR_SPACECRAFT_RANGE;
  *         ::FF_ERR_STEPS_RANGE (steps outside [FF_GUIDANCE_MIN_STEPS, FF_MAX_STEPS]);
- *         ::FF_ERR_BAD_MODE (discretization or avoidance mode);
+ *         ::FF_ERR_BAD_MODE (discretization or avoidance mode, warm_start not 0 or 1);
  *         ::FF_ERR_ANGLE_ORDER (t2 <= t1); ::FF_ERR_SPAN_RANGE; ::FF_ERR_OUT_OF_RANGE
  *         (|theta| too large); ::FF_ERR_MASS_RANGE (a mass < FF_PMP_MIN_MASS_KG); ::FF_ERR_THRUST_LIMITS;
  *         ::FF_ERR_SCHEDULE_RANGE (a period <= 0, final_window_s < 0 or

@@ -190,7 +190,9 @@ typedef enum {
  * trajectory: it is evaluated on a reference trajectory r_m (positions at the nodes), the
  * plan X_m is solved with that D, and the reference is relaxed,
  *     r_m+1 = r_m + omega_m (X_m - r_m),
- * until max_k,i |X_m(k) - r_m(k)| <= tol_rel rho_min. r_1 is the avoidance-free plan.
+ * until max_k,i |X_m(k) - r_m(k)| <= tol_rel rho_min. r_1 is the avoidance-free plan, or
+ * with warm_start the caller's reference (a good guess, such as the previous replan's
+ * reference, saves most of the iterations: docs/pontryagin.md).
  * With adapt_relaxation, omega is halved (down to relaxation / 1024) after any iteration
  * whose residual did not decrease. omega = 1 without adaptation is the paper's plain
  * update, which falls into a two-plan oscillation for useful weights (errata).
@@ -203,6 +205,13 @@ typedef struct {
                                    is ff_pmp_avoidance_unit_weight() (delta0 Gamma^8 = 1). */
     ff_real relaxation;       /**< omega_1 of the damped update, in (0, 1]; default 0.5 */
     int adapt_relaxation;     /**< 1: halve omega when the residual does not decrease (default); 0: fixed omega */
+    int warm_start;           /**< ::FF_PMP_AVOID_FIXED / ::FF_PMP_AVOID_AUTO: 0 (default): r_1 is the
+                                   avoidance-free plan; 1: r_1 is the caller's reference in
+                                   ::FfPmpAvoidWork::ref_pos_lvlhd_m (positions at this problem's
+                                   nodes, e.g. the previous replan's, resampled), which must be finite.
+                                   The free plan is still computed (unprotected_closest_m; with no pair
+                                   inside rho_min it is returned as without warm start). Other values:
+                                   ::FF_ERR_BAD_MODE */
     int max_iterations;       /**< plans solved after the avoidance-free one, over all continuation
                                    steps, 1..::FF_PMP_AVOID_MAX_ITER; default FF_PMP_AVOID_MAX_ITER */
     ff_real tol_rel;          /**< convergence when the residual <= tol_rel rho_min; > 0, default 1e-3 */
@@ -313,7 +322,7 @@ FfStatus ff_pmp_plan(const FfOrbit *orbit, const FfPmpProblem *problem, FfPmpWor
 /**
  * @brief Fill avoidance settings with defaults: ::FF_PMP_AVOID_OFF, rho_min 50 m,
  *        delta0 0, relaxation 0.5 adaptive, FF_PMP_AVOID_MAX_ITER iterations, tol_rel 1e-3, auto
- *        growth 4 and fraction 0.9.
+ *        growth 4 and fraction 0.9, no warm start.
  * @return ::FF_OK or ::FF_ERR_NULL_POINTER.
  */
 FfStatus ff_pmp_avoidance_init(FfPmpAvoidance *avoid);
@@ -359,8 +368,9 @@ FfStatus ff_pmp_avoidance_unit_weight(const FfOrbit *orbit, ff_real *delta0);
  * them); delta0 > 0 and the continuation settings only in ::FF_PMP_AVOID_AUTO.
  * @return the statuses of ff_pmp_plan(), and
  *         ::FF_ERR_NULL_POINTER avoid or report NULL, or avoid_work NULL with a penalty;
- *         ::FF_ERR_BAD_MODE unknown avoidance mode;
- *         ::FF_ERR_NOT_FINITE NaN/Inf in a setting or in the given reference;
+ *         ::FF_ERR_BAD_MODE unknown avoidance mode, or warm_start not 0 or 1;
+ *         ::FF_ERR_NOT_FINITE NaN/Inf in a setting or in the given reference (mode
+ *         ::FF_PMP_AVOID_REFERENCE, or warm_start = 1 in ::FF_PMP_AVOID_FIXED / ::FF_PMP_AVOID_AUTO);
  *         ::FF_ERR_RHO_MIN_RANGE rho_min <= 0;
  *         ::FF_ERR_WEIGHT_RANGE delta0 < 0, or delta0 <= 0 in ::FF_PMP_AVOID_AUTO;
  *         ::FF_ERR_RELAXATION_RANGE relaxation outside (0, 1];
@@ -372,6 +382,32 @@ FfStatus ff_pmp_plan_avoid(const FfOrbit *orbit, const FfPmpProblem *problem,
                            const FfPmpAvoidance *avoid, FfPmpWork *work,
                            FfPmpAvoidWork *avoid_work, FfPmpPlan *plan, FfPmpAvoidReport *report,
                            FfPmpOutputs *outputs);
+
+/**
+ * @brief Resample an avoidance reference onto a later grid with the same end, in place (the
+ *        warm start of a replan: ::FfPmpAvoidance::warm_start).
+ *
+ * The positions (x, y, z) LVLH_D [m] at the nodes theta_k = theta_old + (theta2 - theta_old)
+ * k / steps_old, k = 0..steps_old (the grid of ff_pmp_plan_avoid()), become positions at the
+ * nodes of [theta_new, theta2] with steps_new steps, by linear interpolation in theta (the last
+ * node copied). One forward pass: with theta_new >= theta_old and steps_new <= steps_old, new
+ * node k lies at or after old node k, so only unwritten nodes are read.
+ * @param[in,out] work reference, (steps_old + 1) N 3 reals in, (steps_new + 1) N 3 out
+ * @param[in] num_spacecraft N
+ * @param[in] theta_old_rad start of the old grid [rad]
+ * @param[in] steps_old     steps of the old grid
+ * @param[in] theta_new_rad start of the new grid [rad], theta_old_rad <= theta_new_rad < theta2_rad
+ * @param[in] steps_new     steps of the new grid, FF_PMP_MIN_STEPS..steps_old
+ * @param[in] theta2_rad    common end [rad]
+ * @return ::FF_OK; ::FF_ERR_NULL_POINTER; ::FF_ERR_NOT_FINITE (an angle, or the old reference);
+ *         ::FF_ERR_SPACECRAFT_RANGE; ::FF_ERR_STEPS_RANGE (steps_old outside
+ *         [FF_PMP_MIN_STEPS, FF_MAX_STEPS], steps_new outside [FF_PMP_MIN_STEPS, steps_old]);
+ *         ::FF_ERR_ANGLE_ORDER (theta_new_rad < theta_old_rad or theta2_rad <= theta_new_rad).
+ *         On error the reference is left unchanged.
+ */
+FfStatus ff_pmp_resample_reference(FfPmpAvoidWork *work, int num_spacecraft, ff_real theta_old_rad,
+                                   int steps_old, ff_real theta_new_rad, int steps_new,
+                                   ff_real theta2_rad);
 
 #ifdef __cplusplus
 }
