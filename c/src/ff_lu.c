@@ -225,14 +225,16 @@ static ff_real ff_lu_inverse_norm1_estimate(int n, const ff_real *lu, const int 
     }
 
     if ((stop != 2) && (ff_is_finite(est) != 0)) {
-        /* alternating-sign vector v_i = (-1)^i (1 + i/(n-1)), ||v||_1 = 3n/2 */
-        alt = FF_R(1.0);
+        /* alternating-sign vector v_i = (-1)^i (1 + i/(n-1)), ||v||_1 = 3n/2, scaled to unit
+         * 1-norm before A^-1 is applied (dlacn2 scales after: ||A^-1 v||_1 can overflow while
+         * the estimate 2 ||A^-1 v||_1 / (3n) does not, e.g. A = 1e-308 I, whose kappa_1 is 1) */
+        alt = FF_R(2.0) / (FF_R(3.0) * (ff_real)n);
         for (i = 0; (i < FF_MAX_SOLVE_DIM) && (i < n); i++) {
             xv[i] = alt * (FF_R(1.0) + ((ff_real)i / ((ff_real)n - FF_R(1.0))));
             alt = -alt;
         }
         ff_lu_apply_inverse(n, lu, perm, xv, yv);
-        est_new = (FF_R(2.0) * ff_lu_norm1(n, yv)) / (FF_R(3.0) * (ff_real)n);
+        est_new = ff_lu_norm1(n, yv);
         if ((est_new > est) || (ff_is_finite(est_new) == 0)) {
             est = est_new;
         } else {
