@@ -331,6 +331,13 @@ FfStatus ff_guidance_replan_lvlhd_dt(FfGuidance *guidance, ff_real t_s,
                                               guidance->plan.steps, theta, n,
                                               guidance->theta2_rad) == FF_OK) {
                     avoid.warm_start = 1;
+                    if ((avoid.mode == FF_PMP_AVOID_AUTO) &&
+                        (guidance->report.delta0_used > avoid.delta0)) {
+                        /* the continuation resumes at the weight the last replan ended with */
+                        avoid.delta0 = guidance->report.delta0_used;
+                    } else {
+                        /* fixed weight, or the start weight was enough */
+                    }
                 } else {
                     /* cannot happen for a stored plan (same N, later start, fewer steps): cold */
                 }

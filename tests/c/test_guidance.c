@@ -183,10 +183,12 @@ static void test_warm_start(void)
     FfGuidanceConfig c;
     double cmd[FF_GUIDANCE_CMD_LEN], est_dt[FF_MAX_SPACECRAFT * 6] = {0}, x_dth[12], t, th, th_next;
     double unit = 0.0;
-    int run, i, j, step, n_steps, its[2] = {0, 0}, worst_warm = 0, warm_its = 0, conv[2] = {0, 0};
-    double closest[2] = {1e300, 1e300}, miss[2] = {0.0, 0.0};
+    int run, i, j, step, n_steps, its[3] = {0, 0, 0}, worst_warm = 0, warm_its = 0;
+    int conv[3] = {0, 0, 0}, auto_later_steps = 0, auto_first_reached = 0;
+    double closest[3] = {1e300, 1e300, 1e300}, miss[3] = {0.0, 0.0, 0.0}, auto_first_w = 0.0;
+    double auto_min_w = 1e300;
     const double dt = 2.0;
-    for (run = 0; run < 2; ++run) {
+    for (run = 0; run < 3; ++run) { /* warm fixed, cold fixed, warm auto */
         gto_config(&o, &c);
         c.num_spacecraft = 2;
         for (j = 0; j < 6; ++j) {
@@ -196,10 +198,10 @@ static void test_warm_start(void)
         c.u_min_n = 0.0;
         c.u_max_n = 1e30;
         (void)ff_pmp_avoidance_unit_weight(&o, &unit);
-        c.avoidance.mode = FF_PMP_AVOID_FIXED;
+        c.avoidance.mode = (run == 2) ? FF_PMP_AVOID_AUTO : FF_PMP_AVOID_FIXED;
         c.avoidance.rho_min_m = 400.0;
-        c.avoidance.delta0 = 30.0 * unit;
-        c.warm_start = (run == 0) ? 1 : 0;
+        c.avoidance.delta0 = (run == 2) ? unit : 30.0 * unit;
+        c.warm_start = (run == 1) ? 0 : 1;
         FF_CHECK_STATUS(ff_guidance_init(&g, &o, &c), FF_OK);
         (void)ff_time_to_true(&o, c.t1_s, &th);
         {
@@ -221,6 +223,13 @@ static void test_warm_start(void)
             if (replanned) {
                 its[run] += g.report.iterations;
                 conv[run] += g.report.converged;
+                if ((run == 2) && (g.replans == 1)) {
+                    auto_first_w = g.report.delta0_used;
+                    auto_first_reached = g.report.auto_reached;
+                } else if (run == 2) {
+                    auto_later_steps += g.report.auto_steps;
+                    auto_min_w = fmin(auto_min_w, g.report.delta0_used);
+                }
                 if ((run == 0) && (g.replans > 1)) {
                     warm_its += g.report.iterations;
                     worst_warm = (g.report.iterations > worst_warm) ? g.report.iterations : worst_warm;
@@ -238,16 +247,23 @@ static void test_warm_start(void)
         }
         printf("guidance avoidance (%s): %d replans (%d warm), %d converged, %d iterations in all; "
                "closest %.2f m (rho_min 400 m); final miss %.2e m\n",
-               (run == 0) ? "warm start" : "cold", g.replans, g.warm_replans, conv[run], its[run],
+               (run == 0) ? "warm start" : ((run == 1) ? "cold" : "auto, warm start"), g.replans, g.warm_replans, conv[run], its[run],
                closest[run], miss[run]);
         FF_CHECK(g.replans == 58 && g.failed_replans == 0);
-        FF_CHECK(g.warm_replans == ((run == 0) ? 57 : 0));
+        FF_CHECK(g.warm_replans == ((run == 1) ? 0 : 57));
         FF_CHECK(closest[run] >= 0.85 * 400.0);
         FF_CHECK(miss[run] < 0.1);
     }
     printf("warm start: the 57 warm replans took %d iterations (worst %d); %d in all against %d "
            "cold\n", warm_its, worst_warm, its[0], its[1]);
     FF_CHECK(conv[0] == 58);
+    /* auto: a warm replan resumes the continuation at the weight the last one ended with, so
+       once the first replan reached auto_fraction rho_min the weight never drops below it */
+    printf("auto with warm start: first replan %s at %.3e /s^4; the 57 others tried %d weights, "
+           "lowest %.3e\n", auto_first_reached ? "reached" : "did not reach", auto_first_w,
+           auto_later_steps, auto_min_w);
+    FF_CHECK(auto_first_reached == 1);
+    FF_CHECK(auto_min_w >= auto_first_w);
     /* at most one iteration per warm replan on average: measured 37 with the linear resampling;
        a nearest-node resampling (first-order error in theta, tried while writing this test)
        took 142, no resampling does not compile */

@@ -40,7 +40,9 @@
  * starts at or after the stored plan's start with no more steps, resamples it onto its
  * own nodes (linear in theta, in place, one pass) and passes it to ff_pmp_plan_avoid()
  * with avoidance.warm_start = 1, so the damped iteration starts next to its fixed point
- * instead of at the avoidance-free plan. Otherwise (first replan, a failed one, an
+ * instead of at the avoidance-free plan. In ::FF_PMP_AVOID_AUTO the continuation also
+ * resumes at the weight the stored plan ended with (delta0_used) when that is above the
+ * configured start, so the weight of later replans never drops below it. Otherwise (first replan, a failed one, an
  * earlier start) the replan starts cold. `warm_replans` counts the warm ones.
  *
  * Bounded work: a replan is one ff_pmp_plan_avoid() (at most 3 +
