@@ -15,6 +15,63 @@
 #include "ffcore/ffcore.h"
 
 /* ------------------------------------------------------------------------ */
+/* ff_lvlh_stm: principal-angle reduction landing just outside [-pi, pi)     */
+/* ------------------------------------------------------------------------ */
+
+/** max |a - b| / max(1, max |a|) over a 6x6 matrix */
+static double mat_rel_diff(const ff_real *a, const ff_real *b)
+{
+    double d = 0.0;
+    double m = 1.0;
+    int i;
+    for (i = 0; i < FF_MAT6_LEN; ++i) {
+        d = fmax(d, fabs((double)a[i] - (double)b[i]));
+        m = fmax(m, fabs((double)a[i]));
+    }
+    return d / m;
+}
+
+/**
+ * The STM is a smooth function of theta, so at a theta where the kernel's principal-angle
+ * split has to correct itself, the STM must agree with its values one double either side.
+ * Without the correction the mean anomaly would be off by 2 pi (a whole period of elapsed
+ * time), which changes the secular entries by 2 pi / (elapsed mean anomaly) of their size:
+ * 8e-2 at 25 pi, 5e-6 at 4e5 pi, against a tolerance of 1e-8.
+ * The two angles were found by a search over odd multiples of pi (Python, the same double
+ * arithmetic: k = floor((theta + pi) / 2 pi), p = theta - 2 pi k):
+ *  - 78.53981633974483 (25 pi rounded): p = pi - 3.6e-15 > 0 but sin(theta) = -4.9e-16 < 0,
+ *    so atan2 puts E at -pi: the "theta > 0, E < -pi/2" correction;
+ *  - -1256633.9198432637: p = -pi - 1.1e-10 < -pi: the second reduction step.
+ */
+static void test_lvlh_stm_reduction(void)
+{
+    const double thetas[2] = {78.53981633974483, -1256633.9198432637};
+    const double eccs[2] = {0.0, 0.3};
+    FfOrbit o;
+    ff_real s0[FF_MAT6_LEN];
+    ff_real sm[FF_MAT6_LEN];
+    ff_real sp[FF_MAT6_LEN];
+    int i;
+    int j;
+    for (j = 0; j < 2; ++j) {
+        FF_CHECK_STATUS(ff_orbit_init(&o, 7.0e6, eccs[j], 3.986004418e14), FF_OK);
+        for (i = 0; i < 2; ++i) {
+            const double th = thetas[i];
+            const double th0 = th - 1.0; /* one radian earlier: an ordinary interval */
+            FF_CHECK_STATUS(ff_lvlh_stm(&o, th, th0, s0), FF_OK);
+            FF_CHECK_STATUS(ff_lvlh_stm(&o, nextafter(th, -(double)INFINITY), th0, sm), FF_OK);
+            FF_CHECK_STATUS(ff_lvlh_stm(&o, nextafter(th, (double)INFINITY), th0, sp), FF_OK);
+            FF_CHECK(mat_rel_diff(s0, sm) <= 1e-8);
+            FF_CHECK(mat_rel_diff(s0, sp) <= 1e-8);
+            /* and from the start of the interval: the same angle as theta0 */
+            FF_CHECK_STATUS(ff_lvlh_stm(&o, th + 1.0, th, s0), FF_OK);
+            FF_CHECK_STATUS(ff_lvlh_stm(&o, th + 1.0, nextafter(th, (double)INFINITY), sp), FF_OK);
+            FF_CHECK(mat_rel_diff(s0, sp) <= 1e-8);
+        }
+    }
+}
+
+/* ------------------------------------------------------------------------ */
 /* ff_linsolve: exits of the Hager-Higham estimator, overflow of ||A^-1||    */
 /* ------------------------------------------------------------------------ */
 
@@ -82,8 +139,120 @@ static void test_lu_estimator(void)
     }
 }
 
+/* ------------------------------------------------------------------------ */
+/* ff_pmp_plan_avoid: the avoidance modes' early exits                       */
+/* ------------------------------------------------------------------------ */
+
+static FfPmpWork pwork;
+static FfPmpAvoidWork awork;
+
+/**
+ * The crossing pair of test_pontryagin.c (Cho et al. 2009 GTO window, a = 2.66241e7 m,
+ * e = 0.7304, t = 14416.94 .. 28816.94 s; SC2 the mirror image of SC1 through the chief):
+ * their avoidance-free plans pass 168 m apart (test_pontryagin.c, test_avoid_*).
+ */
+static void crossing_pair(FfOrbit *o, FfPmpProblem *pb, FfPmpAvoidance *av, int steps)
+{
+    const ff_real a1[6] = {3000, -0.04, -800, -0.04, 300, -0.04};
+    const ff_real b1[6] = {-250, 0.0, 60, 0.0, 0, 0.0};
+    ff_real a2[6];
+    ff_real b2[6];
+    int i;
+    for (i = 0; i < 6; ++i) {
+        a2[i] = -a1[i];
+        b2[i] = -b1[i];
+    }
+    FF_CHECK_STATUS(ff_orbit_init(o, 2.66241e7, 0.7304, 3.986e14), FF_OK);
+    FF_CHECK_STATUS(ff_pmp_problem_init(pb), FF_OK);
+    FF_CHECK_STATUS(ff_time_to_true(o, 14416.94, &pb->theta1_rad), FF_OK);
+    FF_CHECK_STATUS(ff_time_to_true(o, 28816.94, &pb->theta2_rad), FF_OK);
+    pb->num_spacecraft = 2;
+    pb->steps = steps;
+    FF_CHECK_STATUS(ff_lvlh_state_dt_to_dth(o, pb->theta1_rad, a1, &pb->initial_lvlhd_dth[0]), FF_OK);
+    FF_CHECK_STATUS(ff_lvlh_state_dt_to_dth(o, pb->theta2_rad, b1, &pb->target_lvlhd_dth[0]), FF_OK);
+    FF_CHECK_STATUS(ff_lvlh_state_dt_to_dth(o, pb->theta1_rad, a2, &pb->initial_lvlhd_dth[6]), FF_OK);
+    FF_CHECK_STATUS(ff_lvlh_state_dt_to_dth(o, pb->theta2_rad, b2, &pb->target_lvlhd_dth[6]), FF_OK);
+    FF_CHECK_STATUS(ff_pmp_avoidance_init(av), FF_OK);
+    av->rho_min_m = 400.0;
+}
+
+static int same_plan(const FfPmpPlan *p, const FfPmpPlan *q)
+{
+    return ((memcmp(p->lambda0, q->lambda0, sizeof p->lambda0) == 0) &&
+            (p->cost_energy == q->cost_energy) && (p->miss_pos_m == q->miss_pos_m))
+               ? 1
+               : 0;
+}
+
+static void test_avoid_early_exits(void)
+{
+    FfOrbit o;
+    FfPmpProblem pb;
+    FfPmpAvoidance av;
+    FfPmpAvoidReport rep;
+    FfPmpPlan free_plan;
+    FfPmpPlan plan;
+    ff_real unit = 0.0;
+
+    crossing_pair(&o, &pb, &av, 400);
+    FF_CHECK_STATUS(ff_pmp_plan(&o, &pb, &pwork, &free_plan, NULL), FF_OK);
+    FF_CHECK_STATUS(ff_pmp_avoidance_unit_weight(&o, &unit), FF_OK);
+
+    /* FIXED with delta0 = 0 (allowed: delta0 >= 0, ff_pontryagin.h) and a pair inside
+       rho_min: the penalty delta0 (rho - rho_min)^2 is identically 0, so the plan is the
+       avoidance-free one, with no damped iteration */
+    av.mode = FF_PMP_AVOID_FIXED;
+    av.delta0 = 0.0;
+    FF_CHECK_STATUS(ff_pmp_plan_avoid(&o, &pb, &av, &pwork, &awork, &plan, &rep, NULL), FF_OK);
+    FF_CHECK(same_plan(&plan, &free_plan) != 0);
+    FF_CHECK(rep.iterations == 0 && rep.converged == 1);
+    FF_CHECK(rep.unprotected_closest_m < av.rho_min_m); /* the pair was inside rho_min */
+
+    /* AUTO with every pair apart (rho_min = 100 m below the 168 m closest approach): the free
+       plan is the answer (ff_pontryagin.h), one weight, and the goal auto_fraction rho_min is
+       met */
+    av.mode = FF_PMP_AVOID_AUTO;
+    av.delta0 = unit;
+    av.rho_min_m = 100.0;
+    FF_CHECK_STATUS(ff_pmp_plan_avoid(&o, &pb, &av, &pwork, &awork, &plan, &rep, NULL), FF_OK);
+    FF_CHECK(same_plan(&plan, &free_plan) != 0);
+    FF_CHECK(rep.iterations == 0 && rep.auto_steps == 1 && rep.auto_reached == 1);
+    FF_CHECK(rep.closest_m >= av.auto_fraction * av.rho_min_m);
+
+    /* AUTO whose continuation cannot reach the goal in FF_PMP_AUTO_MAX_STEPS weights:
+       auto_growth = 1.0001 raises delta0 by 0.23 % over 24 weights, far from the ~1e3-fold
+       rise the pair needs (test_pontryagin.c test_avoid_auto); ff_pontryagin.h: the
+       continuation stops after FF_PMP_AUTO_MAX_STEPS weights with auto_reached = 0, and the
+       weight of the returned plan is delta0 auto_growth^(steps - 1). */
+    av.rho_min_m = 400.0;
+    av.auto_growth = 1.0001;
+    FF_CHECK_STATUS(ff_pmp_plan_avoid(&o, &pb, &av, &pwork, &awork, &plan, &rep, NULL), FF_OK);
+    (void)printf("AUTO, growth 1.0001: %d weights, reached %d, %d iterations, closest %.2f m, "
+                 "delta0_used / start %.6f\n", rep.auto_steps, rep.auto_reached, rep.iterations,
+                 (double)rep.closest_m, (double)(rep.delta0_used / unit));
+    FF_CHECK(rep.auto_steps == FF_PMP_AUTO_MAX_STEPS);
+    FF_CHECK(rep.auto_reached == 0);
+    FF_CHECK_REL(rep.delta0_used, unit * pow(1.0001, (double)(FF_PMP_AUTO_MAX_STEPS - 1)), 1e-12);
+    FF_CHECK(plan.valid_marker == FF_PMP_PLAN_VALID_MARKER);
+
+    /* FIXED with an absurd weight, delta0 = 1e9 unit weights (test_pontryagin.c uses 30): the
+       penalty's forcing term dwarfs the manoeuvre and the first damped plan misses its target
+       velocity by more than FF_PMP_MISS_REL S + FF_PMP_MISS_ABS_M; ff_pontryagin.h (finding 7
+       of docs/errors.md): such a plan is refused with FF_ERR_ILL_CONDITIONED, plan zeroed.
+       (1e8 .. 8e8 unit weights still return FF_OK here, unconverged after 64 iterations.) */
+    FF_CHECK_STATUS(ff_pmp_avoidance_init(&av), FF_OK);
+    av.mode = FF_PMP_AVOID_FIXED;
+    av.rho_min_m = 400.0;
+    av.delta0 = 1e9 * unit;
+    FF_CHECK_STATUS(ff_pmp_plan_avoid(&o, &pb, &av, &pwork, &awork, &plan, &rep, NULL),
+                    FF_ERR_ILL_CONDITIONED);
+    FF_CHECK(plan.valid_marker == 0u && plan.cost_energy == 0.0);
+}
+
 int main(void)
 {
+    test_lvlh_stm_reduction();
     test_lu_estimator();
+    test_avoid_early_exits();
     FF_TEST_END();
 }
