@@ -7,6 +7,7 @@ closed loop runs the C guidance object (ff_guidance.h) by default; the Python sc
 oracle it is compared with.
 """
 
+import dataclasses
 import math
 
 import numpy as np
@@ -102,6 +103,43 @@ def test_gto_with_navigation_error(gto):
     assert np.all(r.final_velocity_error < 1e-2)
     assert r.delta_v == pytest.approx([0.61, 0.64, 0.61], rel=0.05)
     assert r.replans == 58
+
+
+def test_gto_navigation_error_with_avoidance(gto):
+    """The navigation-error case of test_gto_with_navigation_error with avoidance on (the
+    scenario's rho_min 100 m, delta0 2.155e-11): the same bounds from the same mechanism on the
+    final errors, and the avoidance requirement of the closed loop (closest approach >= 0.85
+    rho_min, docs/pontryagin.md): the noise moves each replan's fixed point a little, the warm
+    start absorbs it (measured: 95.5 m, every replan converged)."""
+    if not closedloop.has_c_avoidance():
+        pytest.skip("C core without ff_pmp_plan_avoid")
+    r = closedloop.run(gto, truth_overrides=dict(position_sigma=NAV_POS_SIGMA_M,
+                                                 velocity_sigma=NAV_VEL_SIGMA_MPS))
+    print("\ngto closed loop with avoidance, nav error %g m / %g m/s: pos err %s m, vel err %s m/s, "
+          "closest %.2f m %s, unconverged %d" % (NAV_POS_SIGMA_M, NAV_VEL_SIGMA_MPS, r.final_position_error,
+                                                r.final_velocity_error, r.min_distance, r.min_distance_pair,
+                                                r.unconverged_avoidance_replans))
+    assert r.avoidance and r.replans == 58
+    assert np.all(r.final_position_error < 5 * math.sqrt(3) * NAV_POS_SIGMA_M)
+    assert np.all(r.final_velocity_error < 1e-2)
+    assert r.min_distance >= 0.85 * gto.avoidance.rho_min
+    assert r.unconverged_avoidance_replans == 0
+
+
+@pytest.mark.parametrize("weight", [4.33e-12, 1.3e-11, 2.17e-11])
+def test_gto_avoidance_over_a_weight_range(gto, weight):
+    """Warm-started replans (FfGuidanceConfig.warm_start, the default) keep every replan's damped
+    iteration converged over a factor-5 range of delta0 around the scenario's 2.155e-11 (cold,
+    the same loop left 1-2 replans unconverged at 4.33e-12, 1.3e-11 and 2.17e-11; the table of
+    docs/scenario.md). The closest approach grows with the weight and stays >= 0.85 rho_min
+    (measured 87.9, 93.8, 95.5 m)."""
+    if not closedloop.has_c_avoidance():
+        pytest.skip("C core without ff_pmp_plan_avoid")
+    sc = dataclasses.replace(gto, avoidance=dataclasses.replace(gto.avoidance, weight=weight))
+    r = closedloop.run(sc)
+    assert r.replans == 58
+    assert r.unconverged_avoidance_replans == 0
+    assert r.min_distance >= 0.85 * gto.avoidance.rho_min
 
 
 def test_gto_coarse_truth_step_still_converges(gto):
