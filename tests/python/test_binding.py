@@ -836,3 +836,60 @@ def test_guidance_bad_configuration(change, cls):
         ffcore.Guidance(orb, ffcore.GuidanceConfig(**dict(base, **change)))
     with pytest.raises(ValueError):
         ffcore.Guidance(orb, ffcore.GuidanceConfig(**dict(base, targets_lvlh_dt=np.zeros(5))))
+
+
+def _gto_full_window_problem():
+    sc, orb, x0, xf = _gto_dt_problem()
+    a = core.lvlh_dt_to_dtheta(orb, sc.theta1, x0)
+    b = core.lvlh_dt_to_dtheta(orb, sc.theta2, xf)
+    return sc, orb, a, b
+
+
+def test_pmp_matches_dense_oracle_at_default_steps():
+    """The gto problem (N = 3) at the default n = 2000, exact: the C planner against the dense
+    (6N)^3 numpy recurrences (tests/python/_pmp_dense.py, no shared code) to <= 1e-9 relative,
+    as test_pmp_matches_dense_oracle does at n = 60 (measured: controls 2.1e-12, trajectory
+    6.8e-13, Lambda(0) 8.9e-13, cost 3.4e-14; the dense oracle takes ~5 s here)."""
+    sc, orb, a, b = _gto_full_window_problem()
+    c = core.pmp_plan(orb, sc.theta1, sc.theta2, a, b, sc.masses, steps=2000)
+    d = _pmp_dense.plan(sc.orbit.sma, sc.orbit.ecc, sc.mu, sc.theta1, sc.theta2, a, b, 2000, "exact")
+    assert _rel(c.controls, d["controls"]) <= 1e-9
+    assert _rel(c.trajectory, d["trajectory"]) <= 1e-9
+    assert _rel(c.lambda0, d["lambda0"]) <= 1e-9
+    assert c.cost == pytest.approx(d["cost"], rel=1e-9)
+
+
+def test_exact_plan_flown_by_dop853_meets_target():
+    """Issue 3: an exact plan, propagated by a high-accuracy ODE solver with its
+    piecewise-constant controls, meets its target to <= 1e-6 m and 1e-9 m/s. The solver is
+    scipy's DOP853 (rtol 1e-13, atol 1e-9 m), step by step over the plan's 2000 steps, on the
+    LVLH_D model written separately in numpy (_pmp_dense.a_matrix / input_scale, eqs. 2-5 with
+    the errata); the C test does the same with a fixed-step RK4. Measured: 1.8e-9 m, 1.2e-13 m/s."""
+    from scipy.integrate import solve_ivp
+    sc, orb, a, b = _gto_full_window_problem()
+    p = core.pmp_plan(orb, sc.theta1, sc.theta2, a, b, sc.masses, steps=2000)
+    ecc, n_mm = sc.orbit.ecc, math.sqrt(sc.mu / sc.orbit.sma ** 3)
+    th = p.thetas
+    x = np.array(a, dtype=float)  # (N, 6) paper order, d/dtheta
+    n_sc = x.shape[0]
+    for k in range(p.steps):
+        u = p.controls[k]  # (N, 3) (u_x, u_y, u_z) [m/s^2], LVLH_D
+
+        def rhs(t, y, u=u):
+            s = y.reshape(n_sc, 6)
+            ds = s @ _pmp_dense.a_matrix(t, ecc).T
+            g = _pmp_dense.input_scale(t, ecc, n_mm)
+            ds[:, 1] += g * u[:, 0]  # x'' += g u_x
+            ds[:, 5] += g * u[:, 1]  # y'' += g u_y
+            ds[:, 3] += g * u[:, 2]  # z'' += g u_z
+            return ds.ravel()
+        sol = solve_ivp(rhs, (th[k], th[k + 1]), x.ravel(), method="DOP853", rtol=1e-13, atol=1e-9)
+        x = sol.y[:, -1].reshape(n_sc, 6)
+    got = core.lvlh_dtheta_to_dt(orb, sc.theta2, x)
+    want = core.lvlh_dtheta_to_dt(orb, sc.theta2, b)
+    pos, vel = [0, 2, 4], [1, 3, 5]
+    miss_p = np.max(np.linalg.norm(got[:, pos] - want[:, pos], axis=1))
+    miss_v = np.max(np.linalg.norm(got[:, vel] - want[:, vel], axis=1))
+    print("\nexact gto plan flown by DOP853: miss %.2e m, %.2e m/s" % (miss_p, miss_v))
+    assert miss_p <= 1e-6
+    assert miss_v <= 1e-9
