@@ -12,10 +12,20 @@ Subcommands:
   file) against the truth simulation, with a progress bar on stderr; a summary
   or one JSON object (``--json``); ``--plots DIR`` writes the paper's Figs. 2-4
   and the final-error history.
+* ``campaign``: Monte Carlo campaigns (:mod:`ffcore.campaign`); here the
+  ``--out``/``--plots`` folders are checked and the nominal scenario is given to
+  the C guidance object before any run starts.
 
-Exit status: 0 success; 1 a validation check failed; 2 a bad argument, with
-one line on stderr naming the argument (also for errors the C core reports,
-such as e >= 1 or thetaf <= theta0) and nothing on stdout.
+Exit status: 0 success; 1 a validation check failed (or, for ``campaign``, runs
+were lost or a replay differs); 2 a bad argument, with one line on stderr naming
+the argument (also for errors the C core reports, such as e >= 1, thetaf <=
+theta0 or a scenario the C guidance refuses, with the status name), nothing on
+stdout and no output file: figures are drawn into a private staging folder and
+copied into ``--plots`` only when the command succeeds, and a ``--plots`` or
+``--out`` folder that cannot be created or written is refused before any work.
+An unwritable standard output (``--json > /dev/full``, a closed pipe) is also
+exit 2 with one line on stderr. docs/errors.md ("Through Python and the CLI")
+lists the cases; tests/python/test_errors_cli.py checks them.
 """
 
 from __future__ import annotations
@@ -24,7 +34,10 @@ import argparse
 import json
 import math
 import os
+import re
+import shutil
 import sys
+import tempfile
 from dataclasses import dataclass, field
 from typing import Callable, Dict, List, Optional, Sequence
 
@@ -35,11 +48,106 @@ DEFAULT_SAMPLES = 5
 
 
 class UsageError(Exception):
-    """A bad command-line argument: exit status 2 with a one-line message naming it."""
+    """A bad command-line argument: exit status 2 with a one-line message naming it
+    (``argument`` None: a problem of no single argument, e.g. standard output)."""
 
-    def __init__(self, argument: str, message: str) -> None:
-        super().__init__("argument %s: %s" % (argument, message))
+    def __init__(self, argument: Optional[str], message: str) -> None:
+        super().__init__(message if argument is None else "argument %s: %s" % (argument, message))
         self.argument = argument
+
+
+# ---------------------------------------------------------------------------
+# Output: nothing half-written
+# ---------------------------------------------------------------------------
+def check_writable_dir(option: str, path: str) -> None:
+    """UsageError unless folder ``path`` exists or can be created, and can be written: checked
+    with a probe folder made and removed in it (or in its nearest existing ancestor), so the
+    folder's contents are unchanged."""
+    full = os.path.abspath(path)
+    if os.path.exists(full) and not os.path.isdir(full):
+        raise UsageError(option, "not a directory: %r" % path)
+    ancestor = full
+    while not os.path.exists(ancestor):
+        ancestor = os.path.dirname(ancestor)
+    if not os.path.isdir(ancestor):
+        raise UsageError(option, "cannot create %r: %r is not a directory" % (path, ancestor))
+    try:
+        os.rmdir(tempfile.mkdtemp(prefix=".ffcore-probe-", dir=ancestor))
+    except OSError as err:
+        raise UsageError(option, "cannot write into %r: %s" % (ancestor, err.strerror or err)) from None
+
+
+class StagedDir:
+    """Files meant for folder ``path`` (option ``option``), written first into a private
+    staging folder (``.dir``) and copied into ``path`` by :meth:`publish` only when the command
+    has succeeded; :meth:`discard` drops them. ``path`` is checked at construction
+    (:func:`check_writable_dir`), so a bad folder is refused before any work."""
+
+    def __init__(self, option: str, path: str) -> None:
+        check_writable_dir(option, path)
+        self.option, self.path = option, path
+        self.dir = tempfile.mkdtemp(prefix="ffcore-staging-")
+
+    def final_path(self, staged: str) -> str:
+        return os.path.join(self.path, os.path.relpath(staged, self.dir))
+
+    def publish(self, staged_files: Sequence[str]) -> List[str]:
+        """Copy ``staged_files`` into ``path`` (created if missing); their final paths. Each file
+        is copied under a hidden temporary name, then all are renamed: a failure removes every
+        temporary copy and every folder created here (``path`` as it was) and is a UsageError."""
+        to_make, d = [], os.path.abspath(self.path)
+        while not os.path.exists(d):
+            to_make.append(d)
+            d = os.path.dirname(d)
+        made: List[str] = []
+        parts: List[tuple] = []
+        try:
+            for d in reversed(to_make):
+                os.mkdir(d)
+                made.append(d)
+            for src in staged_files:
+                dst = self.final_path(src)
+                tmp = os.path.join(os.path.dirname(dst), ".%s.ffcore-part" % os.path.basename(dst))
+                parts.append((tmp, dst))
+                shutil.copyfile(src, tmp)
+            for tmp, dst in parts:
+                os.replace(tmp, dst)
+        except OSError as err:
+            for tmp, _ in parts:
+                if os.path.exists(tmp):
+                    os.unlink(tmp)
+            for d in reversed(made):
+                shutil.rmtree(d, ignore_errors=True)
+            raise UsageError(self.option, "cannot write %r: %s" % (err.filename or self.path,
+                                                                   err.strerror or err)) from None
+        finally:
+            self.discard()
+        return [dst for _, dst in parts]
+
+    def discard(self) -> None:
+        shutil.rmtree(self.dir, ignore_errors=True)
+
+
+def _silence_stdout() -> None:
+    """Point file descriptor 1 at /dev/null so that the interpreter's final flush of a broken
+    standard output does not print a second error (Python docs, "Note on SIGPIPE")."""
+    try:
+        devnull = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(devnull, sys.stdout.fileno())
+        os.close(devnull)
+    except (OSError, ValueError, AttributeError):  # no real file descriptor (captured output)
+        pass
+
+
+def emit(text: str) -> None:
+    """Print ``text`` and a newline on standard output and flush it; an unwritable standard
+    output (full disk, closed pipe) is a UsageError (exit status 2, one line on stderr)."""
+    try:
+        sys.stdout.write(text + "\n")
+        sys.stdout.flush()
+    except OSError as err:
+        _silence_stdout()
+        raise UsageError(None, "cannot write standard output: %s" % (err.strerror or err)) from None
 
 
 class _Parser(argparse.ArgumentParser):
@@ -168,7 +276,7 @@ def build_parser() -> argparse.ArgumentParser:
     p_gc.set_defaults(handler=_cmd_gc)
 
     from ffcore.campaign import add_campaign_parser  # Monte Carlo campaigns on Dask (issue 6)
-    add_campaign_parser(sub)
+    add_campaign_parser(sub).set_defaults(handler=_cmd_campaign)
     return parser
 
 
@@ -191,8 +299,11 @@ def _usage_from_core(err, stage_args: Sequence, mapping: Dict[type, str]) -> Usa
         if isinstance(err, cls):
             name = arg
             break
+    note = ""
     if isinstance(err, core.NotFiniteError):
         name = _first_non_finite(stage_args) or name
+        if _first_non_finite(stage_args) is None:
+            note = "; every input is finite: the result overflows"
     if name is None:
         name = "/".join(arg for arg, _ in stage_args)
     values = dict(stage_args)
@@ -201,7 +312,7 @@ def _usage_from_core(err, stage_args: Sequence, mapping: Dict[type, str]) -> Usa
                                                   if isinstance(value, list) else repr(value))
     if isinstance(err, core.AngleOrderError) and "--theta0" in values:
         shown = ", got --thetaf %r <= --theta0 %r" % (values.get("--thetaf"), values["--theta0"])
-    return UsageError(name, "%s [%s]%s" % (err.message, err.status_name or "code %d" % err.code, shown))
+    return UsageError(name, "%s%s [%s]%s" % (err.message, note, err.status_name or "code %d" % err.code, shown))
 
 
 def make_plan(args: argparse.Namespace):
@@ -280,10 +391,7 @@ def _format_plan(result: dict) -> str:
 def _cmd_plan(args: argparse.Namespace) -> int:
     orbit, plan = make_plan(args)
     result = plan_result(orbit, plan, args.samples)
-    if args.json:
-        print(json.dumps(result, allow_nan=False))
-    else:
-        print(_format_plan(result))
+    emit(json.dumps(result, allow_nan=False) if args.json else _format_plan(result))
     return 0
 
 
@@ -646,17 +754,26 @@ def _format_table(results: Sequence[CaseResult]) -> str:
 
 
 def _cmd_validate(args: argparse.Namespace) -> int:
-    if args.plots is not None and os.path.exists(args.plots) and not os.path.isdir(args.plots):
-        raise UsageError("--plots", "not a directory: %r" % args.plots)
-    if args.plots is not None:
-        try:
-            os.makedirs(args.plots, exist_ok=True)
-        except OSError as err:
-            raise UsageError("--plots", "cannot create %r: %s" % (args.plots, err.strerror)) from None
-    results = run_cases(args.plots)
+    staged = StagedDir("--plots", args.plots) if args.plots is not None else None
+    try:
+        results = run_cases(None if staged is None else staged.dir)
+        if staged is not None:
+            if any(r.error for r in results):  # a case raised: its figures may be partial, write none
+                for r in results:
+                    r.plots = []
+                sys.stderr.write("ffcore validate: no figures written to %r: a case raised (see its ERROR)\n"
+                                 % args.plots)
+            else:
+                published = dict(zip([p for r in results for p in r.plots],
+                                     staged.publish([p for r in results for p in r.plots])))
+                for r in results:
+                    r.plots = [published[p] for p in r.plots]
+    finally:
+        if staged is not None:
+            staged.discard()
     passed = all(r.passed for r in results)
     if args.json:
-        print(json.dumps({
+        emit(json.dumps({
             "passed": passed,
             "pending": [{"case": r.name, "quantity": c.quantity, "reason": c.pending}
                         for r in results for c in r.pending],
@@ -665,7 +782,7 @@ def _cmd_validate(args: argparse.Namespace) -> int:
                        "checks": [c.as_dict() for c in r.checks], "plots": r.plots} for r in results],
         }, allow_nan=False))
     else:
-        print(_format_table(results))
+        emit(_format_table(results))
     return 0 if passed else 1
 
 
@@ -682,6 +799,39 @@ _SCENARIO_FIELD_OF_ERROR = {
     "OutOfRangeError": "window",
     "BadModeError": "guidance.discretization",
 }
+#: GuidanceConfig argument (FfcoreError.argument) -> scenario field
+_SCENARIO_FIELD_OF_ARGUMENT = {
+    "t1": "window.t1", "t2": "window.t2", "targets_lvlh_dt": "spacecraft", "masses": "spacecraft[].mass",
+    "steps": "guidance.steps", "discretization": "guidance.discretization", "u_min": "thrust.u_min",
+    "u_max": "thrust.u_max", "replan_every": "guidance.replan_every",
+    "final_replan_every": "guidance.final_replan_every", "final_window": "guidance.final_window",
+    "min_replan_window": "window", "avoidance.rho_min": "avoidance.rho_min",
+    "avoidance.weight": "avoidance.weight", "avoidance.auto_start": "avoidance.weight",
+}
+
+
+def scenario_field(err) -> str:
+    """The scenario field a C error of the guidance of a scenario points at (e.g. a
+    MassRangeError naming ``masses[1]`` -> ``spacecraft[1].mass``)."""
+    arg = getattr(err, "argument", None) or ""
+    m = re.match(r"^(masses|targets_lvlh_dt)\[(\d+)", arg)
+    if m:
+        return "spacecraft[%s].%s" % (m.group(2), "mass" if m.group(1) == "masses" else "final")
+    return _SCENARIO_FIELD_OF_ARGUMENT.get(arg) or _SCENARIO_FIELD_OF_ERROR.get(type(err).__name__, "(scenario)")
+
+
+def _scenario_refused(err, option: str = "--scenario") -> UsageError:
+    return UsageError(option, "%s: %s [%s]" % (scenario_field(err), err, err.status_name or "code %d" % err.code))
+
+
+def preflight(sc, avoidance: bool) -> None:
+    """Give scenario ``sc`` to the C guidance object (ff_guidance_init, no planning): an
+    FfcoreError here is a scenario the C core refuses, found before any run or output."""
+    from ffcore import closedloop, core
+
+    if not closedloop.has_c_guidance():
+        return
+    core.Guidance(core.Orbit(sc.orbit.sma, sc.orbit.ecc, sc.mu), closedloop.guidance_config(sc, avoidance))
 
 
 def gc_result(result) -> dict:
@@ -715,32 +865,55 @@ def _cmd_gc(args: argparse.Namespace) -> int:
         sc = scenario.load(args.scenario)
     except scenario.ScenarioError as err:
         raise UsageError("--scenario", str(err)) from None
-    if args.plots is not None and os.path.exists(args.plots) and not os.path.isdir(args.plots):
-        raise UsageError("--plots", "not a directory: %r" % args.plots)
+    staged = StagedDir("--plots", args.plots) if args.plots is not None else None
     avoidance = False if args.no_avoidance else None
-    try:
-        result = closedloop.run(sc, dt=closedloop.DEFAULT_DT if args.dt is None else args.dt,
-                                avoidance=avoidance, progress=not args.no_progress)
-    except core.FfcoreError as err:
-        # problems the scenario loader leaves to the C core (FF_MAX_SPACECRAFT, FF_MAX_STEPS, ...)
-        where = _SCENARIO_FIELD_OF_ERROR.get(type(err).__name__, "(scenario)")
-        raise UsageError("--scenario", "%s: %s [%s]" % (where, err, err.status_name or "code %d" % err.code)) from None
     plots_written: List[str] = []
-    if args.plots is not None:
+    try:
         try:
-            os.makedirs(args.plots, exist_ok=True)
-        except OSError as err:
-            raise UsageError("--plots", "cannot create %r: %s" % (args.plots, err.strerror)) from None
-        plots_written = write_gc_plots(args.plots, sc, result)
+            # problems the scenario loader leaves to the C core (FF_MAX_SPACECRAFT, FF_MAX_STEPS, a
+            # mass below FF_PMP_MIN_MASS_KG, ...): refused before the progress bar starts
+            preflight(sc, sc.avoidance is not None and avoidance is not False)
+            result = closedloop.run(sc, dt=closedloop.DEFAULT_DT if args.dt is None else args.dt,
+                                    avoidance=avoidance, progress=not args.no_progress)
+        except core.FfcoreError as err:
+            raise _scenario_refused(err) from None
+        if staged is not None:
+            plots_written = staged.publish(write_gc_plots(staged.dir, sc, result))
+    finally:
+        if staged is not None:
+            staged.discard()
     if args.json:
         out = gc_result(result)
         out["plots"] = plots_written
-        print(json.dumps(out, allow_nan=False))
+        emit(json.dumps(out, allow_nan=False))
     else:
-        print(_format_gc(sc, result))
-        for path in plots_written:
-            print("wrote %s" % path)
+        emit("\n".join([_format_gc(sc, result)] + ["wrote %s" % path for path in plots_written]))
     return 0
+
+
+# ---------------------------------------------------------------------------
+# campaign: checks before ffcore.campaign runs anything
+# ---------------------------------------------------------------------------
+def _cmd_campaign(args: argparse.Namespace) -> int:
+    """``ffcore campaign``: the output folders are checked and the nominal scenario is given to
+    the C guidance object first (exit 2, nothing written, no cluster started), then
+    :func:`ffcore.campaign.run_campaign_cli` runs (its own exit statuses)."""
+    from ffcore import campaign, core, scenario
+
+    if args.replay is None:
+        check_writable_dir("--out", args.out)
+    if args.plots is not None:
+        check_writable_dir("--plots", args.plots)
+    try:
+        sc, _ = campaign.load_campaign(args.scenario, args.dispersions)
+    except scenario.ScenarioError:
+        sc = None  # reported by the campaign handler, with the field
+    if sc is not None:
+        try:
+            preflight(sc, sc.avoidance is not None and not args.no_avoidance)
+        except core.FfcoreError as err:
+            raise _scenario_refused(err) from None
+    return int(campaign.run_campaign_cli(args))
 
 
 # ---------------------------------------------------------------------------
@@ -751,8 +924,18 @@ def main(argv: Optional[Sequence[str]] = None) -> int:
     try:
         return int(args.handler(args))
     except UsageError as err:
-        sys.stderr.write("ffcore %s: error: %s\n" % (args.command, " ".join(str(err).split())))
-        return 2
+        message = str(err)
+    except OSError as err:  # a file or folder the command could not read or write
+        where = err.filename if err.filename is not None else "(file)"
+        message = "cannot access %r: %s" % (where, err.strerror or err)
+    except Exception as err:  # noqa: BLE001 - only the C core's statuses are turned into exit 2
+        from ffcore.core import FfcoreError
+
+        if not isinstance(err, FfcoreError):
+            raise
+        message = "%s [%s]" % (err, err.status_name or "code %d" % err.code)
+    sys.stderr.write("ffcore %s: error: %s\n" % (args.command, " ".join(message.split())))
+    return 2
 
 
 if __name__ == "__main__":
