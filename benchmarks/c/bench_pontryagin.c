@@ -4,8 +4,8 @@
  *        the spacecraft count N (1..8) on the GTO case of Dumitriu et al.,
  *        exact and euler, and the time of the dense (6N)x(6N) recurrences for
  *        comparison; with collision avoidance (ff_pmp_plan_avoid): iterations and
- *        time, and the worst-case replan of the gto-like case (N = 3, n = 2000,
- *        avoidance on, every one of the FF_PMP_AVOID_MAX_ITER iterations used). Prints one line per figure (median of repeats); never
+ *        time, and the gto scenario's avoidance replan (N = 3, n = 2000): cold, warm from its
+ *        converged reference, and the worst case (warm start, all FF_PMP_AVOID_MAX_ITER iterations). Prints one line per figure (median of repeats); never
  *        fails on speed. Target: N = 3, n = 2000 in <= 1 ms.
  *
  * Usage: bench_pontryagin [--quick]
@@ -186,6 +186,75 @@ static double time_avoid(double rho_min, double weight_units, double tol_rel, in
     return t[reps / 2];
 }
 
+/**
+ * The built-in gto scenario (python/ffcore/scenario.py, docs/scenario.md): its three
+ * spacecraft at t1 and targets at t2, LVLH_D d/dt in paper order [x, x', z, z', y, y'] (m, m/s),
+ * as printed by core.lvlh_xyz_to_paper_order(scenario.gto().initial_states("lvlh")); masses
+ * 150 kg, rho_min 100 m, delta0 2.155e-11 1/s^4. Its free plans bring SC1-SC2 to 51 m.
+ */
+static void setup_gto(FfOrbit *o, FfPmpProblem *pb, FfPmpAvoidance *av)
+{
+    static const double a_dt[3][6] = {
+        {-2788.3129796938997, 0.03660092460559433, -661.1056062863224, 0.007085310616461005,
+         -723.4199684345914, 0.002216183042718936},
+        {2996.28, -0.041224, -866.78, -0.040108, 296.12, -0.040155},
+        {17.49539960173777, -0.018301021486995445, 518.5509718524515, 0.08688380335829834,
+         -2711.112152339467, 0.031450193002961035}};
+    static const double b_dt[3][6] = {
+        {0.0, 0.0, 0.0, 0.0, 0.0, 0.0},
+        {-242.1, 0.01199846770182634, 62.35, 0.007468198521793775, 0.0, 0.0},
+        {67.05331607404018, -0.03113023241983426, -240.8397502562126, -0.01937637050983727, 0.0, 0.0}};
+    int i;
+    setup(o, pb, 3, 2000, FF_PMP_EXACT);
+    for (i = 0; i < 3; ++i) {
+        (void)ff_lvlh_state_dt_to_dth(o, pb->theta1_rad, a_dt[i], &pb->initial_lvlhd_dth[6 * i]);
+        (void)ff_lvlh_state_dt_to_dth(o, pb->theta2_rad, b_dt[i], &pb->target_lvlhd_dth[6 * i]);
+        pb->mass_kg[i] = 150.0;
+    }
+    (void)ff_pmp_avoidance_init(av);
+    av->mode = FF_PMP_AVOID_FIXED;
+    av->rho_min_m = 100.0;
+    av->delta0 = 2.155e-11;
+}
+
+/** Median and minimum time [s] of ff_pmp_plan_avoid on the gto problem; warm: from the
+ *  reference the previous call left (the first call runs cold to make one). */
+static void time_gto(int warm, double tol_rel, int reps, double *t_med, double *t_min,
+                     FfPmpAvoidReport *rep)
+{
+    FfOrbit o;
+    FfPmpProblem pb;
+    FfPmpPlan plan;
+    FfPmpAvoidance av;
+    double t[64];
+    int r;
+    setup_gto(&o, &pb, &av);
+    reps = (reps > 64) ? 64 : reps;
+    (void)ff_pmp_plan_avoid(&o, &pb, &av, &work, &avoid_work, &plan, rep, NULL); /* cold: makes r */
+    av.warm_start = warm;
+    av.tol_rel = (tol_rel > 0.0) ? tol_rel : 1e-300;
+    for (r = 0; r < reps; ++r) {
+        double t0;
+        if (warm == 0) {
+            /* nothing to restore: a cold call ignores the reference */
+        } else {
+            av.tol_rel = 1e-3; /* restore the converged reference before each timed warm call */
+            av.warm_start = 0;
+            (void)ff_pmp_plan_avoid(&o, &pb, &av, &work, &avoid_work, &plan, rep, NULL);
+            av.warm_start = 1;
+            av.tol_rel = (tol_rel > 0.0) ? tol_rel : 1e-300;
+        }
+        t0 = now_s();
+        if (ff_pmp_plan_avoid(&o, &pb, &av, &work, &avoid_work, &plan, rep, NULL) != FF_OK) {
+            printf("gto avoid plan failed\n");
+        }
+        t[r] = now_s() - t0;
+    }
+    qsort(t, (size_t)reps, sizeof(double), cmp_double);
+    *t_med = t[reps / 2];
+    *t_min = t[0];
+}
+
 int main(int argc, char **argv)
 {
     static const int ns[] = {250, 500, 1000, 2000, 4000, 8000};
@@ -219,18 +288,24 @@ int main(int argc, char **argv)
     {
         FfPmpAvoidReport rep;
         double t_off = time_avoid(1.0, 0.0, 1e-3, reps, &rep);
-        double rho_min = 2.0 * rep.unprotected_closest_m; /* the free plan is inside rho_min / 2 */
-        double t_av, t_worst;
         printf("avoidance off (ff_pmp_plan_avoid, N = 3, n = 2000): %.3f ms, closest approach %.1f m\n",
                1e3 * t_off, rep.unprotected_closest_m);
-        t_av = time_avoid(rho_min, 30.0, 1e-3, quick ? 3 : 11, &rep);
-        printf("avoidance on (rho_min %.1f m, delta0 = 30 Gamma^-8): %.3f ms, %d iterations (%.3f ms each), "
-               "converged %d, closest %.1f m -> %.1f m (node %d of 2000; end nodes are fixed)\n",
-               rho_min, 1e3 * t_av, rep.iterations, 1e3 * t_av / (rep.iterations + 1), rep.converged,
-               rep.unprotected_closest_m, rep.closest_m, rep.closest_step);
-        t_worst = time_avoid(rho_min, 30.0, 0.0, quick ? 3 : 7, &rep);
-        printf("worst-case replan (gto-like, N = 3, n = 2000, avoidance on, all %d iterations): %.3f ms\n",
-               rep.iterations, 1e3 * t_worst);
+    }
+    {
+        FfPmpAvoidReport rep;
+        double med, mn;
+        int r2 = quick ? 3 : 11;
+        time_gto(0, 1e-3, r2, &med, &mn, &rep);
+        printf("gto replan at t1, cold (N = 3, n = 2000, rho_min 100 m, delta0 2.155e-11): median %.3f ms, "
+               "min %.3f ms, %d iterations, converged %d, closest %.2f m (free plan %.2f m)\n",
+               1e3 * med, 1e3 * mn, rep.iterations, rep.converged, rep.closest_m, rep.unprotected_closest_m);
+        time_gto(1, 1e-3, r2, &med, &mn, &rep);
+        printf("gto replan at t1, warm from its converged reference: median %.3f ms, min %.3f ms, "
+               "%d iterations, converged %d, closest %.2f m\n", 1e3 * med, 1e3 * mn, rep.iterations,
+               rep.converged, rep.closest_m);
+        time_gto(1, 0.0, quick ? 3 : 5, &med, &mn, &rep);
+        printf("worst-case gto replan (warm start, all %d iterations: 3 + %d sweeps): median %.3f ms, min %.3f ms\n",
+               rep.iterations, rep.iterations, 1e3 * med, 1e3 * mn);
     }
     t_target = time_plan(3, 2000, FF_PMP_EXACT, 0, reps);
     printf("target N = 3, n = 2000, exact: %.3f ms (target <= 1 ms: %s)\n", 1e3 * t_target,
