@@ -849,3 +849,25 @@ def test_uninitialised_orbit_properties():
     with pytest.raises(ffcore.NotInitialisedError):
         BAD_ORBIT.true_to_eccentric(1.0)  # ff_true_to_eccentric takes e only: checked in Python
     assert ORB.period > 0.0
+
+
+# ---------------------------------------------------------------------------
+# docs/errors.md "Through Python and the CLI" is true to the code
+# ---------------------------------------------------------------------------
+def test_docs_exception_table_matches_the_binding():
+    """The status -> exception table of docs/errors.md is core's mapping, every class once."""
+    text = ERRORS_MD.read_text()
+    section = text[text.index("## Through Python and the CLI"):text.index("## The table")]
+    pairs = re.findall(r"^\| `(FF_ERR_[A-Z_]+)` \| `(\w+)` \|$", section, flags=re.M)
+    assert pairs == [(cls.status_name, cls.__name__) for cls in core._ERROR_CLASSES]
+    for status, name in pairs:
+        assert getattr(ffcore, name) is CLASS_OF[status]
+
+
+def test_docs_row_counts_match_this_file():
+    text = ERRORS_MD.read_text()
+    m = re.search(r"Python API: (\d+) of the (\d+) rows", text)
+    assert m is not None
+    assert (int(m.group(1)), int(m.group(2))) == (len(MAPPED), len(ROWS))
+    m = re.search(r"The other (\d+) cannot be expressed", text)
+    assert m is not None and int(m.group(1)) == len(ROWS) - len(MAPPED)
