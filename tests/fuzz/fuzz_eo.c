@@ -21,6 +21,15 @@
 static FfEoPlan plan;
 static FfEoWork work;
 
+/*
+ * Documented open finding (docs/errors.md, finding 6; tests/fuzz/open_findings.txt): the
+ * accuracy of ff_eo_state on arcs shorter than 1e-3 rad and at e > 1 - 1e-6. A boundary
+ * failure inside that domain is flagged "FUZZ KNOWN OPEN" (the invariant itself is unchanged),
+ * so that `scripts/fuzz.sh --expect-open` can tell it from a failure anywhere else.
+ */
+#define FZ_EO_OPEN_SPAN_RAD 1e-3
+#define FZ_EO_OPEN_ECC (1.0 - 1e-6)
+
 static void check_state(const char *what, const ff_real *got, const ff_real *want, double tol_r,
                         double tol_v)
 {
@@ -28,6 +37,11 @@ static void check_state(const char *what, const ff_real *got, const ff_real *wan
     for (i = 0; i < FF_STATE_DIM; i++) {
         const double tol = (i < 3) ? tol_r : tol_v;
         if (fabs((double)got[i] - (double)want[i]) > tol) {
+            const double span = (double)(plan.thetaf_rad - plan.theta0_rad);
+            if ((span < FZ_EO_OPEN_SPAN_RAD) || ((double)plan.orbit.ecc > FZ_EO_OPEN_ECC)) {
+                (void)fprintf(stderr, "FUZZ KNOWN OPEN: docs/errors.md finding 6 (span %.3g rad < %g or e %.17g > 1 - 1e-6)\n",
+                              span, FZ_EO_OPEN_SPAN_RAD, (double)plan.orbit.ecc);
+            }
             FZ_FAIL("%s: component %d = %.17g, want %.17g (tol %.3g, cond %.3g, span %.17g, e %.17g)",
                     what, i, (double)got[i], (double)want[i], tol, (double)plan.cond_estimate,
                     (double)(plan.thetaf_rad - plan.theta0_rad), (double)plan.orbit.ecc);
