@@ -2,7 +2,8 @@
 # Run every ffcore test: set-up (idempotent), the C suite under gcc and clang with
 # warnings as errors (ctest, including the installed-package consumer test), the C suite
 # on two emulated Linux targets (one big-endian) and the Cortex-M firmware comparison
-# (docs/targets.md), then the Python suite (pytest). Extra arguments go to pytest (e.g. --runslow).
+# (docs/targets.md), a short run of every fuzz harness (tests/fuzz/README.md), then the Python
+# suite (pytest). Extra arguments go to pytest (e.g. --runslow).
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$here"
@@ -20,6 +21,11 @@ done
 
 echo "== C tests under AddressSanitizer + UndefinedBehaviorSanitizer (clang) =="
 bash scripts/sanitize.sh asan
+
+echo "== Fuzzing: a short run of every libFuzzer harness (tests/fuzz, 45 s each) =="
+# Fails when the fuzzer runtime is missing (no silent skip) and on any failure except the
+# documented open findings of tests/fuzz/open_findings.txt (--expect-open).
+bash scripts/fuzz.sh --expect-open 45
 
 echo "== Cross targets: aarch64 and big-endian powerpc under qemu-user, Cortex-M4F/M7 firmware =="
 bash scripts/cross_test.sh aarch64-linux-gnu powerpc-linux-gnu cortex-m4f cortex-m7
