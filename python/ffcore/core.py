@@ -419,13 +419,16 @@ def _first_non_finite(named: Sequence[Tuple[str, Any]]) -> Optional[Tuple[str, f
     return None
 
 
-_Culprits = Dict[int, Union[str, Callable[[], Optional[str]]]]
+_Culprits = Dict[str, Union[str, Callable[[], Optional[str]]]]
+#: C status value -> its name without "FF_ERR_" (the keys of a culprits dict)
+_SUFFIX_OF_CODE: Dict[int, str] = {code: cls.status_name[len("FF_ERR_"):]
+                                   for code, cls in _CLASS_BY_CODE.items() if cls.status_name}
 
 
 def _culprits(**by_status: Union[str, Callable[[], Optional[str]]]) -> _Culprits:
-    """{C status value: argument name (or a function giving it)} from FF_ERR_ suffixes."""
-    return {int(getattr(lib, "FF_ERR_" + key)): arg for key, arg in by_status.items()
-            if hasattr(lib, "FF_ERR_" + key)}
+    """{FF_ERR_ suffix (e.g. "ECC_RANGE"): argument name, or a function giving it}; looked up
+    by :func:`_check` only when a call fails (cheap to build on every call)."""
+    return by_status
 
 
 def _check(code: int, context: Optional[str], named: Sequence[Tuple[str, Any]] = (),
@@ -447,7 +450,7 @@ def _check(code: int, context: Optional[str], named: Sequence[Tuple[str, Any]] =
         else:
             why = "every input is finite: the result overflows"
     else:
-        found = (culprits or {}).get(int(code))
+        found = (culprits or {}).get(_SUFFIX_OF_CODE.get(int(code), ""))
         argument = found() if callable(found) else found
         why = None if argument is None else "argument %s" % argument
     detail = "; ".join(part for part in (why, context) if part)
