@@ -8,7 +8,9 @@ share of each run's time spent in the C guidance (planner + command look-up,
 
 Each configuration runs a fresh campaign into a temporary folder (default dispersions of the
 scenario); the runs/s figure is measured from the submission of the first run to the last
-result (cluster start-up excluded, reported separately). Prints the figures; nothing is kept.
+result (cluster start-up excluded, reported separately). "CPU s per run" is the worker
+process's CPU time per run (``time.process_time``), which depends much less than the wall
+figures on what else the machine runs. Prints the figures; nothing is kept.
 Figures depend on the machine and on its load (docs/campaign.md gives the measured ones).
 """
 from __future__ import annotations
@@ -31,7 +33,8 @@ def one(spec, runs, workers):
         total = time.perf_counter() - t0
     t = s["timing"]
     return {"workers": workers, "runs": runs, "wall_s": t["wall_s"], "total_s": total,
-            "runs_per_s": t["runs_per_s"], "run_s": t["run_wall_s_mean"], "truth_s": t["truth_s"],
+            "runs_per_s": t["runs_per_s"], "run_s": t["run_wall_s_mean"], "cpu_s": t.get("run_cpu_s_mean"),
+            "truth_s": t["truth_s"],
             "guidance_s": t["guidance_s"], "run_total_s": t["run_wall_s_total"], "rss": t["worker_rss_mb"],
             "errors": s["runs_error"]}
 
@@ -50,12 +53,12 @@ def main(argv=None):
           % (sc.name, a.dt, "on" if sc.avoidance is not None else "off", os.cpu_count(),
              " ".join("%.2f" % x for x in os.getloadavg())))
     res = [one(spec, a.runs1, 1), one(spec, a.runs2, 2)]
-    print("%8s %6s %10s %10s %12s %12s %16s" % ("workers", "runs", "wall [s]", "runs/s", "s per run",
-                                                "start-up [s]", "RSS/worker [MB]"))
+    print("%8s %6s %10s %10s %12s %14s %12s %16s" % ("workers", "runs", "wall [s]", "runs/s", "s per run",
+                                                     "CPU s per run", "start-up [s]", "RSS/worker [MB]"))
     for r in res:
-        print("%8d %6d %10.2f %10.3f %12.2f %12.2f %16s" % (
-            r["workers"], r["runs"], r["wall_s"], r["runs_per_s"], r["run_s"], r["total_s"] - r["wall_s"],
-            ", ".join("%.0f" % m for m in r["rss"])))
+        print("%8d %6d %10.2f %10.3f %12.2f %14.2f %12.2f %16s" % (
+            r["workers"], r["runs"], r["wall_s"], r["runs_per_s"], r["run_s"], r["cpu_s"],
+            r["total_s"] - r["wall_s"], ", ".join("%.0f" % m for m in r["rss"])))
     print("speed-up 2 workers / 1 worker: %.2f x" % (res[1]["runs_per_s"] / res[0]["runs_per_s"]))
     tot = sum(r["run_total_s"] for r in res)
     tr = sum(r["truth_s"] for r in res)

@@ -450,7 +450,7 @@ def run_one(spec: CampaignSpec, run: int, probe: Optional[dict] = None) -> dict:
         "run": int(run), "campaign_seed": int(spec.seed), "truth_seed": int(d.truth_seed),
         "status": "ok", "error": "",
     }
-    t_wall = _time.perf_counter()
+    t_wall, t_cpu = _time.perf_counter(), _time.process_time()
     result, err = None, None
     try:
         if run in spec.inject_failures:
@@ -470,7 +470,7 @@ def run_one(spec: CampaignSpec, run: int, probe: Optional[dict] = None) -> dict:
             raise
         err = "%s: %s" % (type(exc).__name__, " ".join(str(exc).split()))
         result = None
-    wall = _time.perf_counter() - t_wall
+    wall, cpu = _time.perf_counter() - t_wall, _time.process_time() - t_cpu
     rows = []
     jit = max((abs(x) for x in probe["jitter"]), default=0.0)
     for i, s in enumerate(sc0.spacecraft):
@@ -498,7 +498,7 @@ def run_one(spec: CampaignSpec, run: int, probe: Optional[dict] = None) -> dict:
                        delta_v=nan, clamped_fraction=nan, min_distance=nan, min_distance_pair="",
                        min_distance_time=nan, replans=0, micrometeoroid_hits=0)
         rows.append({c: row[c] for c in _COLS})
-    return {"rows": rows, "timing": {"run": int(run), "wall_s": wall, "truth_s": probe["truth_s"],
+    return {"rows": rows, "timing": {"run": int(run), "wall_s": wall, "cpu_s": cpu, "truth_s": probe["truth_s"],
                                      "guidance_s": probe["guidance_s"], "pid": os.getpid()}}
 
 
@@ -982,6 +982,7 @@ def run_campaign(spec: CampaignSpec, runs: int, out_dir, workers: Optional[int] 
             "truth_s": float(sum(t["truth_s"] for t in timings)),
             "guidance_s": float(sum(t["guidance_s"] for t in timings)),
             "run_wall_s_total": float(sum(t["wall_s"] for t in timings)),
+            "run_cpu_s_mean": float(np.mean([t["cpu_s"] for t in timings])) if timings else None,
             "worker_rss_mb": sorted(float(v) for v in rss.values())}
     summary["timing"] = tsum
     summary["lost"] = [{"run": k, "error": e} for k, e in lost]
