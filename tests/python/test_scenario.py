@@ -115,7 +115,8 @@ def test_gto_violates_rho_min_without_avoidance(gto):
 def test_gto_weight_converges_every_replan():
     """delta0 = GTO_DELTA0 (2.155e-11 1/s^4, ~498 Gamma^-8; docs/scenario.md): in the closed
     loop (C guidance, every perturbation, no navigation error) every one of the 58 replans'
-    damped avoidance iterations converges (the most any takes is 62 of the 64 allowed) and the
+    damped avoidance iterations converges (the first, cold, takes 55 of the 64 allowed; the warm
+    ones after it 1 to 8, docs/scenario.md) and the
     closest approach is >= 0.85 rho_min (measured 95.5 m, SC1-SC2); without avoidance the same
     loop still goes to 51 m. Needs the compiled core with ff_pmp_plan_avoid."""
     closedloop = pytest.importorskip("ffcore.closedloop")
