@@ -1524,23 +1524,35 @@ class PmpAvoider:
     def reference(self, steps: int, num_spacecraft: int) -> np.ndarray:
         """Copy of the work's reference, (steps+1, N, 3) positions (x, y, z) LVLH_D [m]: after a
         plan, its last relaxed reference (meaningless after an error)."""
-        size = (operator.index(steps) + 1) * operator.index(num_spacecraft) * 3
-        if size <= 0 or size > int(lib.FF_PMP_REF_MAX_LEN):
+        n_steps = _index(steps, "steps", lib.FF_ERR_STEPS_RANGE)
+        n_sc = _index(num_spacecraft, "num_spacecraft", lib.FF_ERR_SPACECRAFT_RANGE)
+        if not 1 <= n_sc <= MAX_SPACECRAFT:
+            raise error_for_status(lib.FF_ERR_SPACECRAFT_RANGE, "argument num_spacecraft: %d" % n_sc,
+                                   "num_spacecraft")
+        size = (n_steps + 1) * n_sc * 3
+        if n_steps < 0 or size > int(lib.FF_PMP_REF_MAX_LEN):
             raise error_for_status(lib.FF_ERR_STEPS_RANGE, "argument steps: (steps+1) N 3 = %d outside "
                                    "1..FF_PMP_REF_MAX_LEN" % size, "steps")
         buf = np.frombuffer(ffi.buffer(self._work.ref_pos_lvlhd_m), dtype=np.float64)[:size]
-        return buf.copy().reshape(operator.index(steps) + 1, operator.index(num_spacecraft), 3)
+        return buf.copy().reshape(n_steps + 1, n_sc, 3)
 
     def resample(self, num_spacecraft: int, theta_old: Scalar, steps_old: int, theta_new: Scalar,
                  steps_new: int, theta2: Scalar) -> None:
         """Move the work's reference from the grid (theta_old, steps_old) onto (theta_new,
         steps_new) with the same end theta2, in place (C ``ff_pmp_resample_reference``: linear in
         theta; theta_old <= theta_new < theta2, steps_new <= steps_old), for a warm start."""
-        check_status(lib.ff_pmp_resample_reference(
-            self._work, operator.index(num_spacecraft), _scalar(theta_old, "theta_old"),
-            operator.index(steps_old), _scalar(theta_new, "theta_new"), operator.index(steps_new),
-            _scalar(theta2, "theta2")), "resample N=%r, %r steps from %r to %r steps from %r, theta2 %r"
-            % (num_spacecraft, steps_old, theta_old, steps_new, theta_new, theta2))
+        n_sc = _index(num_spacecraft, "num_spacecraft", lib.FF_ERR_SPACECRAFT_RANGE)
+        n_old = _index(steps_old, "steps_old", lib.FF_ERR_STEPS_RANGE)
+        n_new = _index(steps_new, "steps_new", lib.FF_ERR_STEPS_RANGE)
+        th_old, th_new = _scalar(theta_old, "theta_old"), _scalar(theta_new, "theta_new")
+        th2 = _scalar(theta2, "theta2")
+        _check(lib.ff_pmp_resample_reference(self._work, n_sc, th_old, n_old, th_new, n_new, th2),
+               "resample N=%d, %d steps from %r to %d steps from %r, theta2 %r"
+               % (n_sc, n_old, th_old, n_new, th_new, th2),
+               (("theta_old", th_old), ("theta_new", th_new), ("theta2", th2)),
+               _culprits(SPACECRAFT_RANGE="num_spacecraft",
+                         STEPS_RANGE=lambda: "steps_new" if PMP_MIN_STEPS <= n_old <= MAX_STEPS else "steps_old",
+                         ANGLE_ORDER=lambda: "theta_new" if th_new < th_old else "theta2"))
 
 
 def pmp_plan_avoid(orbit: Orbit, theta1: Scalar, theta2: Scalar, initial_lvlh_dtheta: npt.ArrayLike,
@@ -1788,63 +1800,63 @@ class Guidance:
     @property
     def next_replan(self) -> float:
         """The next scheduled replan instant [s] (t2 when none is left; t1 before the first plan)."""
-        return float(self._g.next_replan_s)
+        return float(self._guidance().next_replan_s)
 
     @property
     def t1(self) -> float:
-        return float(self._g.config.t1_s)
+        return float(self._guidance().config.t1_s)
 
     @property
     def t2(self) -> float:
-        return float(self._g.config.t2_s)
+        return float(self._guidance().config.t2_s)
 
     @property
     def min_replan_window(self) -> float:
-        return float(self._g.config.min_replan_window_s)
+        return float(self._guidance().config.min_replan_window_s)
 
     @property
     def theta1(self) -> float:
         """theta(t1) [rad] (unwrapped)."""
-        return float(self._g.theta1_rad)
+        return float(self._guidance().theta1_rad)
 
     @property
     def theta2(self) -> float:
         """theta(t2) [rad]."""
-        return float(self._g.theta2_rad)
+        return float(self._guidance().theta2_rad)
 
     @property
     def dtheta_nominal(self) -> float:
         """(theta2 - theta1) / steps: the step size every replan keeps [rad]."""
-        return float(self._g.dtheta_nominal_rad)
+        return float(self._guidance().dtheta_nominal_rad)
 
     @property
     def have_plan(self) -> bool:
-        return bool(self._g.have_plan)
+        return bool(self._guidance().have_plan)
 
     @property
     def replans(self) -> int:
         """Successful replans so far."""
-        return int(self._g.replans)
+        return int(self._guidance().replans)
 
     @property
     def failed_replans(self) -> int:
         """Replan attempts that returned an error."""
-        return int(self._g.failed_replans)
+        return int(self._guidance().failed_replans)
 
     @property
     def warm_replans(self) -> int:
         """Successful replans whose avoidance iteration was warm-started."""
-        return int(self._g.warm_replans)
+        return int(self._guidance().warm_replans)
 
     @property
     def last_replan_warm(self) -> bool:
         """Whether the last replan attempt was warm-started."""
-        return bool(self._g.last_replan_warm)
+        return bool(self._guidance().last_replan_warm)
 
     @property
     def last_replan_status(self) -> int:
         """C status of the last replan attempt (FF_OK = 0 before any)."""
-        return int(self._g.last_replan_status)
+        return int(self._guidance().last_replan_status)
 
     @property
     def last_replan_error(self) -> Optional[FfcoreError]:
@@ -1855,22 +1867,22 @@ class Guidance:
     @property
     def plan_t(self) -> float:
         """Time of the stored plan's start [s]."""
-        return float(self._g.plan_t_s)
+        return float(self._guidance().plan_t_s)
 
     @property
     def plan_theta(self) -> float:
         """theta at the stored plan's start [rad]."""
-        return float(self._g.plan_theta_rad)
+        return float(self._guidance().plan_theta_rad)
 
     @property
     def plan_steps(self) -> int:
         """Steps of the stored plan (0 without one)."""
-        return int(self._g.plan.steps) if self.have_plan else 0
+        return int(self._guidance().plan.steps) if self.have_plan else 0
 
     @property
     def plan_cost(self) -> float:
         """J_energy of the stored plan [m^2/s^4 rad] (0 without one)."""
-        return float(self._g.plan.cost_energy) if self.have_plan else 0.0
+        return float(self._guidance().plan.cost_energy) if self.have_plan else 0.0
 
     @property
     def plan(self) -> Optional[PmpPlan]:
@@ -1878,17 +1890,19 @@ class Guidance:
         table the commands come from; no trajectory or unclamped controls), None without one."""
         if not self.have_plan:
             return None
-        p = self._g.plan
+        p = self._guidance().plan
         n, n_sc = int(p.steps), int(p.num_spacecraft)
-        uc = np.frombuffer(ffi.buffer(self._g.u_clamped_lvlhd_mps2), dtype=np.float64)[:3 * n * n_sc]
+        uc = np.frombuffer(ffi.buffer(self._guidance().u_clamped_lvlhd_mps2), dtype=np.float64)[:3 * n * n_sc]
         return PmpPlan(self.orbit, p, None, None, uc.reshape(n, n_sc, 3).copy())
 
     @property
     def report(self) -> Optional[PmpAvoidReport]:
         """Avoidance report of the stored plan (closest approach also with avoidance off), None
         without a plan."""
-        return PmpAvoidReport(self._g.report) if self.have_plan else None
+        return PmpAvoidReport(self._guidance().report) if self.have_plan else None
 
     def __repr__(self) -> str:
+        if getattr(self, "_g", None) is None or not hasattr(self, "_cmd_c"):
+            return "Guidance(<not initialised>)"
         return "Guidance(N=%d, t1=%r, t2=%r, replans=%d, next_replan=%r)" % (
             self.num_spacecraft, self.t1, self.t2, self.replans, self.next_replan)

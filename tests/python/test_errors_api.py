@@ -245,6 +245,13 @@ API_LIST = [
              **AVOID),
         ints=("steps", "avoidance.max_iterations"), other=("discretization", "avoidance.weight"),
         optional=AVOID_OPTIONAL + ("reference",)),
+    Api("PmpAvoider.resample",
+        lambda k, o: core.PmpAvoider(o, 10.0, W_UNIT).resample(k["num_spacecraft"], k["theta_old"], k["steps_old"],
+                                                               k["theta_new"], k["steps_new"], k["theta2"]),
+        dict(num_spacecraft=2, theta_old=0.5, steps_old=STEPS, theta_new=0.6, steps_new=16, theta2=1.5),
+        ints=("num_spacecraft", "steps_old", "steps_new")),
+    Api("PmpAvoider.reference", lambda k, o: core.PmpAvoider(o, 10.0, W_UNIT).reference(k["steps"], k["num_spacecraft"]),
+        dict(steps=STEPS, num_spacecraft=2), ints=("steps", "num_spacecraft")),
     Api("Guidance", lambda k, o: core.Guidance(o, _config(k)), dict(GUIDANCE_GOOD),
         ints=("steps", "avoidance.max_iterations"), other=("discretization", "avoidance.weight"),
         optional=AVOID_OPTIONAL),
@@ -774,7 +781,8 @@ def test_permutations_carry_non_finite_values():
 
 
 INT_KEYS = [(n, k) for n in sorted(API) for k in API[n].ints]
-RANGE_OF_INT = {"nodes": "FF_ERR_NODES_RANGE", "steps": "FF_ERR_STEPS_RANGE",
+RANGE_OF_INT = {"nodes": "FF_ERR_NODES_RANGE", "steps": "FF_ERR_STEPS_RANGE", "steps_old": "FF_ERR_STEPS_RANGE",
+                "steps_new": "FF_ERR_STEPS_RANGE", "num_spacecraft": "FF_ERR_SPACECRAFT_RANGE",
                 "avoidance.max_iterations": "FF_ERR_ITERATIONS_RANGE"}
 
 
@@ -871,3 +879,14 @@ def test_docs_row_counts_match_this_file():
     assert (int(m.group(1)), int(m.group(2))) == (len(MAPPED), len(ROWS))
     m = re.search(r"The other (\d+) cannot be expressed", text)
     assert m is not None and int(m.group(1)) == len(ROWS) - len(MAPPED)
+
+
+def test_uninitialised_guidance_properties():
+    """A Guidance made without __init__: every property and method is NotInitialisedError
+    naming the guidance; repr says so instead of raising."""
+    g = core.Guidance.__new__(core.Guidance)
+    assert repr(g) == "Guidance(<not initialised>)"
+    for name in ("have_plan", "next_replan", "replans", "plan", "report", "t1", "theta2"):
+        with pytest.raises(ffcore.NotInitialisedError) as excinfo:
+            getattr(g, name)
+        assert excinfo.value.argument == "guidance"
