@@ -35,13 +35,14 @@ def _with(args, name, value):
 
 
 def test_help():
-    for args in (["--help"], ["plan", "--help"], ["validate", "--help"]):
+    for args in (["--help"], ["plan", "--help"], ["validate", "--help"], ["gc", "--help"], ["campaign", "--help"]):
         res = run(*args)
         assert res.returncode == 0, args
         assert "usage:" in res.stdout
         assert res.stderr == ""
     assert "--thetaf" in run("plan", "--help").stdout
     assert "--plots" in run("validate", "--help").stdout
+    assert "Exit status 2 on bad input (nothing written)" in " ".join(run("campaign", "--help").stdout.split())
 
 
 def test_console_script_entry_point():
@@ -216,11 +217,15 @@ def test_validate_case_that_raises_fails(monkeypatch, capsys):
 
 
 def test_validate_plots_not_a_directory(tmp_path):
+    """Refused before any case runs (it returns at once) and nothing is written; more cases of
+    unwritable output folders in test_errors_cli.py."""
     target = tmp_path / "file.txt"
     target.write_text("x")
     res = run("validate", "--plots", str(target))
     assert res.returncode == 2 and res.stdout == ""
     assert len(res.stderr.splitlines()) == 1 and "--plots" in res.stderr
+    assert "not a directory" in res.stderr
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["file.txt"] and target.read_text() == "x"
 
 
 # ---------------------------------------------------------------------------
