@@ -41,6 +41,12 @@
 #include "ff_lu.h"
 #include "ff_math.h"
 
+/** Larger of two reals (a if b is NaN). */
+static ff_real ff_max(ff_real a, ff_real b)
+{
+    return (b > a) ? b : a;
+}
+
 /** Zero every field of a plan (valid_marker 0). */
 static void ff_eo_zero_plan(FfEoPlan *plan)
 {
@@ -82,6 +88,7 @@ static void ff_eo_zero_plan(FfEoPlan *plan)
     plan->meanf_rev = FF_R(0.0);
     plan->cost_j = FF_R(0.0);
     plan->cond_estimate = FF_R(0.0);
+    plan->miss_rel = FF_R(0.0);
     plan->ecc_anom0_rad = FF_R(0.0);
     plan->ecc_anomf_rad = FF_R(0.0);
     plan->mean0_principal_rad = FF_R(0.0);
@@ -127,6 +134,12 @@ static FfStatus ff_eo_check_plan_args(const FfOrbit *orbit, ff_real theta0_rad,
         status = FF_ERR_NULL_POINTER;
     } else {
         status = ff_orbit_check(orbit);
+    }
+    if ((status == FF_OK) && (orbit->ecc > FF_R(FF_EO_MAX_ECC))) {
+        /* e -> 1: the element basis loses ~eps / (1 - e)^2 (ff_eo.h, FF_EO_MAX_ECC) */
+        status = FF_ERR_ECC_RANGE;
+    } else {
+        /* eccentricity inside the planner's envelope, or earlier error */
     }
     if (status == FF_OK) {
         if ((ff_is_finite(theta0_rad) == 0) || (ff_is_finite(thetaf_rad) == 0) ||
@@ -459,6 +472,99 @@ static void ff_eo_solve_in_basis(const FfEoPlan *plan, const ff_real ck_c[FF_STA
     }
 }
 
+/** ff_eo_state_eval(): which half of eq. (32) to use. */
+#define FF_EO_HALF_AUTO (0)
+#define FF_EO_HALF_FIRST (1)
+#define FF_EO_HALF_SECOND (2)
+
+static void ff_eo_state_eval(const FfEoPlan *plan, ff_real theta_rad, int half,
+                             ff_real state_rsw[FF_STATE_DIM]);
+
+/**
+ * Self-check of a computed plan (ff_eo.h, FF_EO_MISS_REL): the planned thrust flown over
+ * the WHOLE arc in closed form, from xi0 to thetaf (the half of eq. (32) anchored at xi0,
+ * evaluated at thetaf) against xif, and back from xif to theta0 against xi0; and ff_eo_state()
+ * at both ends. Returns the largest difference, positions relative to S_r = max |r_i| and
+ * velocities relative to S_v = max |v_i| over xi0, xif and the state at the split theta_s
+ * (E = (E0 + Ef)/2), with the floors S_r >= S_v / rate_max and S_v >= S_r rate_min
+ * (rate_min/max the true-anomaly rates at apogee/perigee [rad/s]); 0 when every state is 0.
+ * A non-finite difference gives a non-finite result (refused by the caller).
+ */
+static ff_real ff_eo_self_check(const FfEoPlan *plan)
+{
+    const ff_real ecc = plan->orbit.ecc;
+    const ff_real eta3 = plan->orbit.eta * plan->orbit.eta * plan->orbit.eta;
+    const ff_real rate_min = (plan->orbit.n_rad_s * ((FF_R(1.0) - ecc) * (FF_R(1.0) - ecc))) / eta3;
+    const ff_real rate_max = (plan->orbit.n_rad_s * ((FF_R(1.0) + ecc) * (FF_R(1.0) + ecc))) / eta3;
+    const ff_real e_split =
+        plan->ecc_anom0_rad + (FF_R(0.5) * (plan->ecc_anomf_rad - plan->ecc_anom0_rad));
+    ff_real xs[FF_STATE_DIM];
+    ff_real xa[FF_STATE_DIM];
+    ff_real xb[FF_STATE_DIM];
+    ff_real x0[FF_STATE_DIM];
+    ff_real xf[FF_STATE_DIM];
+    const ff_real *const states[3] = {plan->xi0_rsw, plan->xif_rsw, xs};
+    ff_real e_p = FF_R(0.0);
+    ff_real k = FF_R(0.0);
+    ff_real theta_s;
+    ff_real scale = FF_R(0.0);
+    ff_real scale_v = FF_R(0.0);
+    ff_real d_pos = FF_R(0.0);
+    ff_real d_vel = FF_R(0.0);
+    ff_real d;
+    ff_real miss = FF_R(0.0);
+    int i;
+    int j;
+
+    /* theta at the split of E: tan(theta/2) = sqrt((1+e)/(1-e)) tan(E/2), same revolution */
+    ff_int_reduce(e_split, &e_p, &k);
+    theta_s = (FF_R(2.0) * FF_ATAN2(FF_SQRT(FF_R(1.0) + ecc) * FF_SIN(FF_R(0.5) * e_p),
+                                    FF_SQRT(FF_R(1.0) - ecc) * FF_COS(FF_R(0.5) * e_p))) +
+              (k * FF_TWO_PI);
+    if (theta_s < plan->theta0_rad) {
+        theta_s = plan->theta0_rad;
+    } else if (theta_s > plan->thetaf_rad) {
+        theta_s = plan->thetaf_rad;
+    } else {
+        /* inside the arc */
+    }
+    ff_eo_state_eval(plan, theta_s, FF_EO_HALF_AUTO, xs);
+    /* forward flight xi0 -> thetaf, backward flight xif -> theta0 (whole arc each) */
+    ff_eo_state_eval(plan, plan->thetaf_rad, FF_EO_HALF_FIRST, xa);
+    ff_eo_state_eval(plan, plan->theta0_rad, FF_EO_HALF_SECOND, xb);
+    ff_eo_state_eval(plan, plan->theta0_rad, FF_EO_HALF_AUTO, x0);
+    ff_eo_state_eval(plan, plan->thetaf_rad, FF_EO_HALF_AUTO, xf);
+    for (j = 0; j < 3; ++j) {
+        for (i = 0; i < 3; ++i) {
+            scale = ff_max(scale, FF_FABS(states[j][i]));
+            scale_v = ff_max(scale_v, FF_FABS(states[j][i + 3]));
+        }
+    }
+    /* cross floors: neither scale is 0 unless every state is (a pure-position or
+       pure-velocity problem is measured on the other group's scale) */
+    scale = ff_max(scale, scale_v / rate_max);
+    scale_v = ff_max(scale_v, scale * rate_min);
+    for (i = 0; i < FF_STATE_DIM; ++i) {
+        d = ff_max(ff_max(FF_FABS(xa[i] - plan->xif_rsw[i]), FF_FABS(xb[i] - plan->xi0_rsw[i])),
+                   ff_max(FF_FABS(x0[i] - plan->xi0_rsw[i]), FF_FABS(xf[i] - plan->xif_rsw[i])));
+        if (ff_is_finite(d) == 0) {
+            miss = d;
+        } else if (i < 3) {
+            d_pos = ff_max(d_pos, d);
+        } else {
+            d_vel = ff_max(d_vel, d);
+        }
+    }
+    if (ff_is_finite(miss) == 0) {
+        /* non-finite difference reported as is */
+    } else if (scale > FF_R(0.0)) {
+        miss = ff_max(d_pos / scale, d_vel / scale_v);
+    } else {
+        miss = FF_R(0.0);
+    }
+    return miss;
+}
+
 /** 1 if candidate a is usable and better conditioned than b (or b is unusable). */
 static int ff_eo_better(const FfEoCandidate *a, const FfEoCandidate *b)
 {
@@ -509,10 +615,13 @@ FfStatus ff_eo_plan(const FfOrbit *orbit, ff_real theta0_rad, ff_real thetaf_rad
     ff_real gam6;
     ff_real gam3;
     ff_real acc;
+    ff_real miss = FF_R(0.0);
     int i;
     int j;
     int k;
 
+    cand[0].cond = FF_R(0.0);
+    cand[1].cond = FF_R(0.0);
     status = ff_eo_check_plan_args(orbit, theta0_rad, thetaf_rad, xi0_rsw, xif_rsw, nodes,
                                    plan, work);
     if (plan != NULL) {
@@ -600,6 +709,12 @@ FfStatus ff_eo_plan(const FfOrbit *orbit, ff_real theta0_rad, ff_real thetaf_rad
             }
         }
         status = use->status;
+        if ((status == FF_OK) && (use->cond > FF_R(FF_EO_COND_MAX))) {
+            /* solvable but beyond the envelope the plan is vouched for (docs/envelope.md) */
+            status = FF_ERR_ILL_CONDITIONED;
+        } else {
+            /* accepted, or refused by the solve */
+        }
     } else {
         /* earlier error reported */
     }
@@ -657,6 +772,16 @@ FfStatus ff_eo_plan(const FfOrbit *orbit, ff_real theta0_rad, ff_real thetaf_rad
         plan->cond_estimate = use->cond;
         if (ff_eo_plan_finite(plan) != 0) {
             plan->valid_marker = FF_EO_PLAN_VALID_MARKER;
+            /* self-check: the planned thrust carries xi0 to xif (ff_eo.h, FF_EO_MISS_REL) */
+            miss = ff_eo_self_check(plan);
+            plan->miss_rel = miss;
+            if (!(miss <= (FF_R(FF_EO_MISS_REL) +
+                           (FF_R(FF_EO_MISS_COND_FACTOR) * use->cond * FF_EPS)))) {
+                ff_eo_zero_plan(plan);
+                status = FF_ERR_ILL_CONDITIONED;
+            } else {
+                /* plan vouched for */
+            }
         } else {
             /* finite inputs whose plan overflowed (extreme states or Gamma^6): refused */
             ff_eo_zero_plan(plan);
@@ -664,18 +789,18 @@ FfStatus ff_eo_plan(const FfOrbit *orbit, ff_real theta0_rad, ff_real thetaf_rad
         }
     } else if (plan != NULL) {
         ff_eo_zero_plan(plan);
-        if (status == FF_ERR_ILL_CONDITIONED) {
-            /* documented: the estimate that caused the refusal is kept */
-            plan->cond_estimate = use->cond;
-        } else {
-            /* every field zero */
-        }
     } else {
         /* no plan to zero */
     }
+    if ((plan != NULL) && (status == FF_ERR_ILL_CONDITIONED)) {
+        /* documented: the estimate (and the self-check's miss, if it ran) are kept */
+        plan->cond_estimate = use->cond;
+        plan->miss_rel = miss;
+    } else {
+        /* nothing kept */
+    }
     return status;
 }
-
 /** Check a plan and an evaluation angle in [theta0, thetaf]. */
 static FfStatus ff_eo_check_eval(const FfEoPlan *plan, ff_real theta_rad)
 {
@@ -853,9 +978,14 @@ static void ff_eo_costate_integral(ff_real ecc, ff_real eta, ff_real e_lo, ff_re
     }
 }
 
-FfStatus ff_eo_state(const FfEoPlan *plan, ff_real theta_rad, ff_real state_rsw[FF_STATE_DIM])
+/**
+ * Planned state at a checked theta in [theta0, thetaf] (the body of ff_eo_state()):
+ * half FF_EO_HALF_AUTO integrates from the nearer end (E split at (E0 + Ef)/2), FIRST
+ * from theta0 and SECOND from thetaf whatever theta (used by the self-check of ff_eo_plan()).
+ */
+static void ff_eo_state_eval(const FfEoPlan *plan, ff_real theta_rad, int half,
+                             ff_real state_rsw[FF_STATE_DIM])
 {
-    FfStatus status = FF_OK;
     ff_real c_inv[FF_MAT6_LEN];
     ff_real phi[FF_MAT6_LEN];
     ff_real v[FF_STATE_DIM];
@@ -880,14 +1010,10 @@ FfStatus ff_eo_state(const FfEoPlan *plan, ff_real theta_rad, ff_real state_rsw[
     ff_real sgn;
     ff_real esin;
     const ff_real *anchor;
+    int use_first;
     int i;
 
-    if ((plan == NULL) || (state_rsw == NULL)) {
-        status = FF_ERR_NULL_POINTER;
-    } else {
-        status = ff_eo_check_eval(plan, theta_rad);
-    }
-    if (status == FF_OK) {
+    {
         ecc = plan->orbit.ecc;
         eta = plan->orbit.eta;
         gam = plan->orbit.gamma_s05;
@@ -911,7 +1037,14 @@ FfStatus ff_eo_state(const FfEoPlan *plan, ff_real theta_rad, ff_real state_rsw[
         /* split at the midpoint of E: each half is anchored at its own boundary state */
         e_split = plan->ecc_anom0_rad + (FF_R(0.5) * (plan->ecc_anomf_rad - plan->ecc_anom0_rad));
         ff_th_c_inv_kernel(ecc, c_inv);
-        if (e_anom <= e_split) {
+        if (half == FF_EO_HALF_FIRST) {
+            use_first = 1;
+        } else if (half == FF_EO_HALF_SECOND) {
+            use_first = 0;
+        } else {
+            use_first = (e_anom <= e_split) ? 1 : 0;
+        }
+        if (use_first != 0) {
             /* first half, eq. (32) from theta0: xi~ = Phi~(theta; theta0) [a0 + Gamma^3 N0 C~^-1 v],
                v = int_theta0^theta Phi~_A^T (Phi~_A thrust_coef) / rho^6 (Omega from theta_m),
                N0 = N(Omega(theta0; theta_m)) carries the element change to Omega from theta0 */
@@ -951,8 +1084,23 @@ FfStatus ff_eo_state(const FfEoPlan *plan, ff_real theta_rad, ff_real state_rsw[
             state_rsw[i] = (gam / rho) * pseudo[i];
             state_rsw[i + 3] = ((esin / gam) * pseudo[i]) + ((rho / gam) * pseudo[i + 3]);
         }
+    }
+}
+
+FfStatus ff_eo_state(const FfEoPlan *plan, ff_real theta_rad, ff_real state_rsw[FF_STATE_DIM])
+{
+    FfStatus status = FF_OK;
+    if ((plan == NULL) || (state_rsw == NULL)) {
+        status = FF_ERR_NULL_POINTER;
     } else {
+        status = ff_eo_check_eval(plan, theta_rad);
+    }
+    if (status == FF_OK) {
+        ff_eo_state_eval(plan, theta_rad, FF_EO_HALF_AUTO, state_rsw);
+    } else if (state_rsw != NULL) {
         ff_int_zero(state_rsw, FF_STATE_DIM);
+    } else {
+        /* no output to zero */
     }
     return status;
 }

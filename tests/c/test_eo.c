@@ -352,12 +352,12 @@ static void test_bad_inputs(void)
     FF_CHECK_STATUS(ff_eo_state(&plan, 2.0 * tpi * FF_MAX_SPAN_REV, s6), FF_OK);
     FF_CHECK_NEAR(s6[0], xif[0], 1e-8);
 
-    /* a very short arc: the local basis keeps S' well conditioned (cond ~ 1, where the paper
-       basis had 6e12 and was refused), the plan meets its end state, and J equals 1/2 int T.T
-       (Simpson, 200 intervals: h^4 error negligible on 1e-5 rad) */
+    /* the shortest accepted arc (FF_EO_MIN_SPAN_RAD = 1e-2 rad): the local basis keeps S' well
+       conditioned (cond ~ 1, where the paper basis had ~1e7), the plan meets its end state, and
+       J equals 1/2 int T.T (Simpson, 200 intervals: h^4 error negligible on 1e-2 rad) */
     {
         const double th0 = 1.0;
-        const double thf = 1.0 + 1e-5;
+        const double thf = 1.0 + FF_EO_MIN_SPAN_RAD;
         FF_CHECK_STATUS(ff_eo_plan(&o, th0, thf, xi0, xif, nd, &plan, &work), FF_OK);
         FF_CHECK(plan.cond_estimate >= 1.0);
         FF_CHECK(plan.cond_estimate < 10.0);
@@ -368,7 +368,7 @@ static void test_bad_inputs(void)
             FF_CHECK_NEAR(s6[i], xif[i], (i < 3) ? 1e-9 : 1e-12);
         }
         FF_CHECK_REL(plan.cost_j, simpson(&plan, 200, 0), 1e-9);
-        (void)printf("1e-5 rad arc: cond %.2e, J %.6e\n", plan.cond_estimate, plan.cost_j);
+        (void)printf("1e-2 rad arc: cond %.2e, J %.6e\n", plan.cond_estimate, plan.cost_j);
         /* below FF_EO_MIN_SPAN_RAD the basis rounding (eps / span) is refused */
         PLAN_FAILS(ff_eo_plan(&o, th0, th0 + 0.5 * FF_EO_MIN_SPAN_RAD, xi0, xif, nd, &plan,
                               &work),
@@ -605,6 +605,140 @@ static void test_g_constant(void)
     }
 }
 
+/** Documented accuracy bound of an FF_OK plan (ff_eo.h): FF_EO_MISS_REL + 64 cond eps. */
+static double eo_bound(double cond)
+{
+    return FF_EO_MISS_REL + FF_EO_MISS_COND_FACTOR * cond * DBL_EPSILON;
+}
+
+/** |a - b| per position / velocity group relative to the group's max |ref|. */
+static double rel_state_err(const double a[6], const double ref[6])
+{
+    double sr = 0.0;
+    double sv = 0.0;
+    double er = 0.0;
+    double ev = 0.0;
+    int i;
+    for (i = 0; i < 3; ++i) {
+        sr = fmax(sr, fabs(ref[i]));
+        sv = fmax(sv, fabs(ref[i + 3]));
+        er = fmax(er, fabs(a[i] - ref[i]));
+        ev = fmax(ev, fabs(a[i + 3] - ref[i + 3]));
+    }
+    return fmax(er / sr, ev / sv);
+}
+
+/**
+ * The envelope's limits (docs/envelope.md): the two accuracy findings of docs/errors.md
+ * (fuzz reproducers tests/fuzz/crashes/fuzz_eo-744e2067e9 and -c4f7a412b0, decoded inputs),
+ * and the condition-estimate threshold FF_EO_COND_MAX just inside and just beyond.
+ * Expected J and mid-arc states: the extended-precision reference
+ * (ffcore.reference.plan(..., precision="extended"), numpy.longdouble, eps 1.1e-19; printed
+ * to 18 digits); tolerance: the documented bound FF_EO_MISS_REL + 64 cond eps.
+ */
+static void test_envelope_limits(void)
+{
+    FfOrbit o;
+    FfEoPlan plan;
+    FfEoWork work;
+    double s6[6];
+    int i;
+    /* finding (a): 1e-6 rad arc, a = 4.29e7 m, e = 1e-300, states ~250 m, ~0.2 m/s */
+    {
+        const double th0 = 9.9999999999999995e-07;
+        const double x0[6] = {2.3470011970336167e-304, -249.35878538185699, -249.35878538185699,
+                              -0.20973853101930562, -0.24935878538185699, -0.24935878538185699};
+        const double xf[6] = {-249.35878538185699, -249.35878538185699, -249.35878538185699,
+                              0.076746385140681342, -0.24935878538185699, -0.24990642110922398};
+        /* reference at the shortest accepted arc, theta0 .. theta0 + 1e-2, state at theta0 + 5e-3 */
+        const double j_ref = 9.25933317150896575e-06;
+        const double xm_ref[6] = {-1.29755835547099849e+02, -2.49658805875041793e+02,
+                                  -2.49349164899356481e+02, -2.62823690414777023e+00,
+                                  1.24681257784434521e-01,  1.24816613663877196e-01};
+        double xa[6];
+        double xb[6];
+        double e_split;
+        double th_s;
+        FF_CHECK_STATUS(ff_orbit_init(&o, 42858921.187151901, 1e-300, 398600441800000.0), FF_OK);
+        /* the fuzz input itself (span 1e-6 rad, halves 2.7e-4 apart): now below FF_EO_MIN_SPAN_RAD */
+        (void)memset(&plan, 0x55, sizeof plan);
+        FF_CHECK_STATUS(ff_eo_plan(&o, th0, 1.9999999999999999e-06, x0, xf, 32, &plan, &work),
+                        FF_ERR_SPAN_RANGE);
+        FF_CHECK(plan_is_zero(&plan, 0));
+        FF_CHECK_STATUS(ff_eo_plan(&o, th0, th0 + FF_EO_MIN_SPAN_RAD, x0, xf, FF_DEFAULT_NODES,
+                                   &plan, &work),
+                        FF_OK);
+        FF_CHECK(plan.miss_rel <= eo_bound(plan.cond_estimate));
+        FF_CHECK_REL(plan.cost_j, j_ref, eo_bound(plan.cond_estimate));
+        FF_CHECK_STATUS(ff_eo_state(&plan, th0 + 0.5 * FF_EO_MIN_SPAN_RAD, s6), FF_OK);
+        FF_CHECK(rel_state_err(s6, xm_ref) <= eo_bound(plan.cond_estimate));
+        /* the two halves at adjacent doubles either side of the split of E (the fuzz check) */
+        e_split = 0.5 * (plan.ecc_anom0_rad + plan.ecc_anomf_rad);
+        FF_CHECK_STATUS(ff_eccentric_to_true(1e-300, e_split, &th_s), FF_OK);
+        FF_CHECK_STATUS(ff_eo_state(&plan, nextafter(th_s, 0.0), xa), FF_OK);
+        FF_CHECK_STATUS(ff_eo_state(&plan, nextafter(th_s, 1.0), xb), FF_OK);
+        FF_CHECK(rel_state_err(xa, xb) <= eo_bound(plan.cond_estimate));
+        (void)printf("finding (a) at 1e-2 rad: cond %.3g, dJ/J %.1e, miss_rel %.1e, halves %.1e\n",
+                     plan.cond_estimate, fabs(plan.cost_j - j_ref) / j_ref, plan.miss_rel,
+                     rel_state_err(xa, xb));
+    }
+    /* finding (b): e = 1 - 1e-12 (a = 125.7 m) was accepted with xi0 met to 5e-4 only */
+    {
+        const double x0[6] = {-2.2973954498779025e-188, -2.2973954498779025e-188,
+                              -4.3473790820766462e-188, -4.3473790820766459e-191,
+                              -4.3473790820766459e-191, -2.2973954498779025e-191};
+        const double xf[6] = {-2.2973954498779025e-188, -8.994705453957766e-188,
+                              -4.3473790820766462e-188, -4.3473790820766459e-191,
+                              -4.339402492068091e-191,  -2.2973954498779025e-191};
+        FF_CHECK_STATUS(ff_orbit_init(&o, 125.66370614359172, 0.99999999999900002,
+                                      398600441800000.0),
+                        FF_OK);
+        (void)memset(&plan, 0x55, sizeof plan);
+        FF_CHECK_STATUS(ff_eo_plan(&o, -8.2812237735561141, -4.5852315144308671, x0, xf, 16, &plan,
+                                   &work),
+                        FF_ERR_ECC_RANGE);
+        FF_CHECK(plan_is_zero(&plan, 0));
+        FF_CHECK_STATUS(ff_orbit_init(&o, 2.6e7, nextafter(FF_EO_MAX_ECC, 1.0), 398600441800000.0),
+                        FF_OK);
+        FF_CHECK_STATUS(ff_eo_plan(&o, 0.0, 1.0, x0, xf, FF_DEFAULT_NODES, &plan, &work),
+                        FF_ERR_ECC_RANGE);
+    }
+    /* FF_EO_COND_MAX: e = 0.99 (= FF_EO_MAX_ECC, accepted), a = 2.6e7 m, from apogee */
+    {
+        const double x0[6] = {100.0, 50.0, -30.0, 0.01, -0.02, 0.005};
+        const double xf[6] = {-80.0, 120.0, 40.0, -0.01, 0.015, -0.002};
+        const double th0 = tpi;
+        /* just inside: one revolution, cond 7.9e6 (reference state at theta0 + pi) */
+        const double j_in = 3.22327640484132971e-13;
+        const double xm_in[6] = {-1.44521572805415790e+01, -3.41371370484018098e+03,
+                                 -1.45606232779536382e-01, -3.60773180717791774e+02,
+                                 4.61321405630375114e+00,  3.12649973657904312e-01};
+        FF_CHECK_STATUS(ff_orbit_init(&o, 2.6e7, FF_EO_MAX_ECC, 398600441800000.0), FF_OK);
+        FF_CHECK_STATUS(ff_eo_plan(&o, th0, th0 + 2.0 * tpi, x0, xf, FF_DEFAULT_NODES, &plan, &work),
+                        FF_OK);
+        FF_CHECK(plan.cond_estimate > 0.5 * FF_EO_COND_MAX);
+        FF_CHECK(plan.cond_estimate <= FF_EO_COND_MAX);
+        FF_CHECK_REL(plan.cost_j, j_in, eo_bound(plan.cond_estimate));
+        FF_CHECK_STATUS(ff_eo_state(&plan, th0 + tpi, s6), FF_OK);
+        FF_CHECK(rel_state_err(s6, xm_in) <= eo_bound(plan.cond_estimate));
+        (void)printf("threshold, inside: cond %.3g, dJ/J %.1e, dxi %.1e, miss_rel %.1e\n",
+                     plan.cond_estimate, fabs(plan.cost_j - j_in) / j_in, rel_state_err(s6, xm_in),
+                     plan.miss_rel);
+        /* just beyond: 1 rad, cond 1.5e7 > FF_EO_COND_MAX: refused, estimate kept */
+        (void)memset(&plan, 0x55, sizeof plan);
+        FF_CHECK_STATUS(ff_eo_plan(&o, th0, th0 + 1.0, x0, xf, FF_DEFAULT_NODES, &plan, &work),
+                        FF_ERR_ILL_CONDITIONED);
+        FF_CHECK(plan.cond_estimate > FF_EO_COND_MAX);
+        FF_CHECK(plan.cond_estimate < 2.0 * FF_EO_COND_MAX);
+        FF_CHECK(plan_is_zero(&plan, 1));
+        (void)printf("threshold, beyond: cond %.3g refused\n", plan.cond_estimate);
+        for (i = 0; i < 6; ++i) {
+            s6[i] = 1.0;
+        }
+        FF_CHECK_STATUS(ff_eo_state(&plan, th0, s6), FF_ERR_NOT_INITIALISED);
+    }
+}
+
 int main(void)
 {
     test_paper_case();
@@ -612,6 +746,7 @@ int main(void)
     test_against_mpmath();
     test_element_basis();
     test_g_constant();
+    test_envelope_limits();
     test_bad_inputs();
     FF_TEST_END();
 }

@@ -36,16 +36,61 @@ extern "C" {
 
 /**
  * Shortest arc ff_eo_plan() accepts [rad]. The local basis keeps S' well
- * conditioned however short the arc (cond_estimate -> 1), but its slope columns
- * (~ theta - theta_m) are formed from O(1) quantities, so they carry a relative
- * rounding of about eps / span that cond_estimate cannot see: 2e-10 at this limit
- * in double (1e-5 in float). Shorter arcs are refused with ::FF_ERR_SPAN_RANGE.
+ * conditioned however short the arc (cond_estimate -> 1), but the plan and its state
+ * lose accuracy that cond_estimate cannot see: the basis columns (~ theta - theta_m)
+ * are formed from O(1) quantities, and the boundary velocities are a vanishing part
+ * of a trajectory whose mid-arc velocity grows like 1/span. Measured against the
+ * extended reference (docs/envelope.md, relative to the trajectory scale, random
+ * states and starts): worst 5.6e-9 at 1e-6 rad (e = 0), 1.6e-7 (e = 0.9), 1.3e-4
+ * (e = 0.99); 9e-11 at 1e-2 rad (e <= 0.95). The fuzz finding of docs/errors.md
+ * (2.7e-4 at 1e-6 rad) led to raising this from 1e-6 to 1e-2 rad, in double as in
+ * float. Shorter arcs are refused with ::FF_ERR_SPAN_RANGE.
+ */
+#define FF_EO_MIN_SPAN_RAD (1.0e-2)
+
+/**
+ * Largest eccentricity ff_eo_plan() accepts. As e -> 1 the closed form loses about
+ * 50 eps / (1 - e)^2 whatever cond_estimate says (C~^-1 and Phi~^-1 carry 1/(1 - e^2)
+ * factors that cancel): measured 2e-10 at e = 0.99, 7e-9 at 0.999, 4e-6 at 0.9999
+ * (cond 1), and 5e-4 at e = 1 - 1e-12 (fuzz finding). Larger e gives ::FF_ERR_ECC_RANGE.
+ */
+#define FF_EO_MAX_ECC (0.99)
+
+/**
+ * Largest cond_estimate of the equilibrated S' for which ff_eo_plan() returns a plan;
+ * above it ::FF_ERR_ILL_CONDITIONED. The error of J, T and the state grows like
+ * cond_estimate * eps (measured 0.1..1 times it up to 1.3e10, docs/envelope.md): this
+ * limit keeps that term below 64 cond eps = 1.4e-7 of the trajectory scale. No case of
+ * the envelope sweep at e <= 0.95 reaches it (largest 1.5e5); e = 0.99 arcs of about a
+ * revolution from apogee do (1.5e7). Float builds keep FF_COND_MAX (1e5).
  */
 #if FF_REAL_IS_FLOAT
-#define FF_EO_MIN_SPAN_RAD (1.0e-2)
+#define FF_EO_COND_MAX (1.0e5)
 #else
-#define FF_EO_MIN_SPAN_RAD (1.0e-6)
+#define FF_EO_COND_MAX (1.0e7)
 #endif
+
+/**
+ * Self-check bound of ff_eo_plan(). After solving, the plan flies its own thrust over the
+ * whole arc in closed form: the half of eq. (32) anchored at xi0 evaluated at thetaf
+ * (against xif) and the half anchored at xif evaluated at theta0 (against xi0), plus
+ * ff_eo_state() at both ends. The largest difference, positions relative to S_r = max |r_i|
+ * and velocities relative to S_v = max |v_i| over xi0, xif and the state at the split
+ * (E = (E0 + Ef)/2), with floors S_r >= S_v / rate_max and S_v >= S_r rate_min (true-anomaly
+ * rates at perigee and apogee [rad/s]), is FfEoPlan::miss_rel; the plan is refused with
+ * ::FF_ERR_ILL_CONDITIONED when
+ *     miss_rel > FF_EO_MISS_REL + FF_EO_MISS_COND_FACTOR * cond_estimate * eps.
+ * So every FF_OK plan carries xi0 to xif within this bound (in exact free motion); the
+ * envelope sweep (docs/envelope.md) checks the same bound against the extended reference and
+ * DOP853 integration. Cost: about two and a half ff_eo_state() integrals per plan.
+ */
+#if FF_REAL_IS_FLOAT
+#define FF_EO_MISS_REL (1.0e-2)
+#else
+#define FF_EO_MISS_REL (1.0e-8)
+#endif
+/** Condition-estimate factor of the self-check bound (see FF_EO_MISS_REL). */
+#define FF_EO_MISS_COND_FACTOR (64.0)
 
 /** Value of FfEoPlan::valid_marker for a plan made by ff_eo_plan(). */
 #define FF_EO_PLAN_VALID_MARKER (0x0FFE0A11u)
@@ -103,6 +148,8 @@ typedef struct {
                                          the anchor of ff_eo_state() on the second half of the arc */
     ff_real meanf_principal_rad;    /**< M(thetaf) = meanf_principal_rad + 2 pi meanf_rev [rad] */
     ff_real meanf_rev;              /**< revolution index of M(thetaf) (integer-valued) */
+    ff_real miss_rel;               /**< self-check miss (see FF_EO_MISS_REL), relative; kept on
+                                         the FF_ERR_ILL_CONDITIONED refusal of the self-check */
     unsigned int valid_marker;      /**< FF_EO_PLAN_VALID_MARKER once planned */
 } FfEoPlan;
 
@@ -127,7 +174,8 @@ typedef struct {
  *                        ff_th_s_matrix()); FF_DEFAULT_NODES is the validated default
  *                        for every span up to FF_MAX_SPAN_REV revolutions
  * @param[out] plan       zeroed (valid_marker 0) on error; with ::FF_ERR_ILL_CONDITIONED
- *                        the refused condition estimate is kept in cond_estimate
+ *                        the refused condition estimate is kept in cond_estimate (and the
+ *                        self-check's miss in miss_rel when the self-check refused it)
  * @param[in,out] work    scratch
  *
  * Basis choice: the STM basis of the midpoint (FF_EO_BASIS_MIDPOINT_STM) is solved
@@ -145,18 +193,22 @@ typedef struct {
  * G^-1 K' with K' = M^-1 K~ (both boundary states carried to theta_m by the STM)
  * and G = Phi~ C~^-1 Phi~^T, a constant integer matrix (independent of theta and e).
  * cond_estimate is the 1-norm condition estimate of the equilibrated S'; the plan
- * is refused with ::FF_ERR_ILL_CONDITIONED when it exceeds FF_COND_MAX (as
- * ff_linsolve()). Relative errors of J, Lambda~0 and T are bounded by about
- * cond_estimate * machine epsilon plus the rounding of the local basis itself
- * (about eps / span in rad): measured against 40-digit mpmath, J to <= 7e-14 and
- * T to <= 7e-13 of max|T| on 0.05-0.2 rad arcs at e = 0.9 (docs/quadrature.md).
+ * is refused with ::FF_ERR_ILL_CONDITIONED when it exceeds FF_EO_COND_MAX (1e7), or when
+ * the self-check (FF_EO_MISS_REL) finds that the planned thrust does not carry xi0 to xif
+ * within FF_EO_MISS_REL + FF_EO_MISS_COND_FACTOR * cond_estimate * eps. Relative errors of
+ * J, Lambda~0 and T are about cond_estimate * eps plus a part cond_estimate does not see
+ * (short arcs, e -> 1; hence FF_EO_MIN_SPAN_RAD and FF_EO_MAX_ECC): measured against
+ * 40-digit mpmath, J to <= 7e-14 and T to <= 7e-13 of max|T| on 0.05-0.2 rad arcs at
+ * e = 0.9 (docs/quadrature.md); over the envelope sweep (docs/envelope.md) every FF_OK plan
+ * is within the self-check bound against the extended reference and DOP853 integration.
  * @return ::FF_OK; ::FF_ERR_NULL_POINTER; ::FF_ERR_NOT_INITIALISED; ::FF_ERR_NOT_FINITE
  *         (NaN/Inf in an argument, or finite states so extreme that J, Lambda~0, the thrust
  *         coefficients or a plan matrix overflow: plan zeroed);
- *         ::FF_ERR_ANGLE_ORDER; ::FF_ERR_SPAN_RANGE (span too long or below FF_EO_MIN_SPAN_RAD);
- *         ::FF_ERR_NODES_RANGE; ::FF_ERR_OUT_OF_RANGE; ::FF_ERR_SINGULAR or
- *         ::FF_ERR_ILL_CONDITIONED when S' cannot be trusted in either basis (a guard:
- *         no input of the test suite reaches it since the local basis).
+ *         ::FF_ERR_ECC_RANGE (e > FF_EO_MAX_ECC); ::FF_ERR_ANGLE_ORDER;
+ *         ::FF_ERR_SPAN_RANGE (span too long or below FF_EO_MIN_SPAN_RAD);
+ *         ::FF_ERR_NODES_RANGE; ::FF_ERR_OUT_OF_RANGE; ::FF_ERR_SINGULAR (S' cannot be
+ *         factored in either basis); ::FF_ERR_ILL_CONDITIONED (cond_estimate above
+ *         FF_EO_COND_MAX in the basis used, or the self-check above its bound).
  */
 FfStatus ff_eo_plan(const FfOrbit *orbit, ff_real theta0_rad, ff_real thetaf_rad,
                     const ff_real xi0_rsw[FF_STATE_DIM], const ff_real xif_rsw[FF_STATE_DIM],
