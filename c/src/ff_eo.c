@@ -882,15 +882,16 @@ FfStatus ff_eo_thrust(const FfEoPlan *plan, ff_real theta_rad, ff_real thrust_rs
  * ff_int_panels(), the same q^5 weight, compensated sum over panels). This is S~ lam
  * integrated as a vector: Phi~_A lam (the costate, ~ the thrust) is formed at each node
  * first, so the entries of S~ (up to 1/rho^6 ~ 1e6 at e = 0.9) never multiply lam and
- * cancel. E_hi == E_lo gives exactly 0.
+ * cancel. E_hi <= E_lo gives exactly 0 without evaluating a node.
  */
 static void ff_eo_costate_integral(ff_real ecc, ff_real eta, ff_real e_lo, ff_real e_hi,
                                    ff_real e_ref, int nodes, const ff_real lam[FF_STATE_DIM],
                                    ff_real v[FF_STATE_DIM])
 {
-    const int panels = ff_int_panels(nodes, e_hi - e_lo);
+    /* an empty span (the state at its own anchor) needs no quadrature */
+    const int panels = (e_hi > e_lo) ? ff_int_panels(nodes, e_hi - e_lo) : 0;
     const ff_real one_m_e2 = (FF_R(1.0) - ecc) * (FF_R(1.0) + ecc);
-    const ff_real h = (e_hi - e_lo) / (ff_real)panels;
+    const ff_real h = (panels > 0) ? ((e_hi - e_lo) / (ff_real)panels) : FF_R(0.0);
     const ff_real half_h = FF_R(0.5) * h;
     const ff_real inv_eta3 = FF_R(1.0) / (eta * eta * eta);
     const ff_real sin_ref = FF_SIN(e_ref);
