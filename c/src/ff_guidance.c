@@ -9,6 +9,7 @@
 
 #include "ffcore/ff_guidance.h"
 #include "ff_math.h"
+#include "ff_pmp_internal.h"
 
 FfStatus ff_guidance_config_init(FfGuidanceConfig *config)
 {
@@ -47,26 +48,8 @@ static FfStatus ff_gd_check_avoid(const FfPmpAvoidance *av)
     const FfPmpAvoidMode m = av->mode;
     if ((m != FF_PMP_AVOID_OFF) && (m != FF_PMP_AVOID_FIXED) && (m != FF_PMP_AVOID_AUTO)) {
         status = FF_ERR_BAD_MODE;
-    } else if ((ff_is_finite(av->rho_min_m) == 0) || (ff_is_finite(av->delta0) == 0) ||
-               (ff_is_finite(av->relaxation) == 0) || (ff_is_finite(av->tol_rel) == 0) ||
-               (ff_is_finite(av->auto_growth) == 0) || (ff_is_finite(av->auto_fraction) == 0)) {
-        status = FF_ERR_NOT_FINITE;
-    } else if (av->rho_min_m <= FF_R(0.0)) {
-        status = FF_ERR_RHO_MIN_RANGE;
-    } else if ((av->delta0 < FF_R(0.0)) || ((m == FF_PMP_AVOID_AUTO) && (av->delta0 <= FF_R(0.0)))) {
-        status = FF_ERR_WEIGHT_RANGE;
-    } else if ((av->relaxation <= FF_R(0.0)) || (av->relaxation > FF_R(1.0))) {
-        status = FF_ERR_RELAXATION_RANGE;
-    } else if ((av->max_iterations < 1) || (av->max_iterations > FF_PMP_AVOID_MAX_ITER)) {
-        status = FF_ERR_ITERATIONS_RANGE;
-    } else if (av->tol_rel <= FF_R(0.0)) {
-        status = FF_ERR_TOLERANCE_RANGE;
-    } else if ((m == FF_PMP_AVOID_AUTO) &&
-               ((av->auto_growth <= FF_R(1.0)) || (av->auto_fraction <= FF_R(0.0)) ||
-                (av->auto_fraction > FF_R(1.0)))) {
-        status = FF_ERR_CONTINUATION_RANGE;
     } else {
-        status = FF_OK;
+        status = ff_pmp_check_avoid_values(av);
     }
     return status;
 }

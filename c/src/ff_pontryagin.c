@@ -24,6 +24,7 @@
 #include "ff_lu.h"
 #include "ff_lvlh_kernel.h"
 #include "ff_math.h"
+#include "ff_pmp_internal.h"
 
 /* Gauss-Legendre nodes on [-1, 1] and weights, numpy.polynomial.legendre.leggauss(m) printed with %.17e. */
 #if FF_PMP_GL_NODES == 4
@@ -1221,19 +1222,13 @@ FfStatus ff_pmp_avoidance_unit_weight(const FfOrbit *orbit, ff_real *delta0)
  * out-of-range setting is a bad input all the same); only the auto-specific ones (delta0 > 0,
  * continuation) and the reference are checked in their modes alone.
  */
-static FfStatus ff_pmp_check_avoid(const FfPmpAvoidance *av, const FfPmpAvoidWork *aw,
-                                   const FfPmpProblem *pb)
+FfStatus ff_pmp_check_avoid_values(const FfPmpAvoidance *av)
 {
     FfStatus status = FF_OK;
     const FfPmpAvoidMode m = av->mode;
-    if ((m != FF_PMP_AVOID_OFF) && (m != FF_PMP_AVOID_FIXED) && (m != FF_PMP_AVOID_AUTO) &&
-        (m != FF_PMP_AVOID_REFERENCE)) {
-        status = FF_ERR_BAD_MODE;
-    } else if ((m != FF_PMP_AVOID_OFF) && (aw == NULL)) {
-        status = FF_ERR_NULL_POINTER; /* only OFF runs without a reference workspace */
-    } else if ((ff_is_finite(av->rho_min_m) == 0) || (ff_is_finite(av->delta0) == 0) ||
-               (ff_is_finite(av->relaxation) == 0) || (ff_is_finite(av->tol_rel) == 0) ||
-               (ff_is_finite(av->auto_growth) == 0) || (ff_is_finite(av->auto_fraction) == 0)) {
+    if ((ff_is_finite(av->rho_min_m) == 0) || (ff_is_finite(av->delta0) == 0) ||
+        (ff_is_finite(av->relaxation) == 0) || (ff_is_finite(av->tol_rel) == 0) ||
+        (ff_is_finite(av->auto_growth) == 0) || (ff_is_finite(av->auto_fraction) == 0)) {
         status = FF_ERR_NOT_FINITE;
     } else if (av->rho_min_m <= FF_R(0.0)) {
         status = FF_ERR_RHO_MIN_RANGE;
@@ -1252,13 +1247,33 @@ static FfStatus ff_pmp_check_avoid(const FfPmpAvoidance *av, const FfPmpAvoidWor
         status = FF_ERR_CONTINUATION_RANGE;
     } else if ((av->warm_start != 0) && (av->warm_start != 1)) {
         status = FF_ERR_BAD_MODE;
-    } else if (((m == FF_PMP_AVOID_REFERENCE) ||
-                ((av->warm_start == 1) && ((m == FF_PMP_AVOID_FIXED) || (m == FF_PMP_AVOID_AUTO)))) &&
-               (ff_all_finite(aw->ref_pos_lvlhd_m,
-                                  (pb->steps + 1) * pb->num_spacecraft * 3) == 0)) {
-        status = FF_ERR_NOT_FINITE;
     } else {
         status = FF_OK;
+    }
+    return status;
+}
+
+/** Mode, reference workspace, values, then the reference itself when it is read. */
+static FfStatus ff_pmp_check_avoid(const FfPmpAvoidance *av, const FfPmpAvoidWork *aw,
+                                   const FfPmpProblem *pb)
+{
+    FfStatus status = FF_OK;
+    const FfPmpAvoidMode m = av->mode;
+    if ((m != FF_PMP_AVOID_OFF) && (m != FF_PMP_AVOID_FIXED) && (m != FF_PMP_AVOID_AUTO) &&
+        (m != FF_PMP_AVOID_REFERENCE)) {
+        status = FF_ERR_BAD_MODE;
+    } else if ((m != FF_PMP_AVOID_OFF) && (aw == NULL)) {
+        status = FF_ERR_NULL_POINTER; /* only OFF runs without a reference workspace */
+    } else {
+        status = ff_pmp_check_avoid_values(av);
+    }
+    if ((status == FF_OK) &&
+        ((m == FF_PMP_AVOID_REFERENCE) ||
+         ((av->warm_start == 1) && ((m == FF_PMP_AVOID_FIXED) || (m == FF_PMP_AVOID_AUTO)))) &&
+        (ff_all_finite(aw->ref_pos_lvlhd_m, (pb->steps + 1) * pb->num_spacecraft * 3) == 0)) {
+        status = FF_ERR_NOT_FINITE;
+    } else {
+        /* checked, or no reference read */
     }
     return status;
 }
