@@ -591,6 +591,27 @@ static void pmp_rows(void)
     PA("reference element NaN (REFERENCE)", FF_ERR_NOT_FINITE,
        (av.mode = FF_PMP_AVOID_REFERENCE, av.delta0 = 1e-30, aw.ref_pos_lvlhd_m[4] = (double)NAN));
     aw.ref_pos_lvlhd_m[4] = 0.0;
+    PA("warm_start not 0 or 1", FF_ERR_BAD_MODE, (av.mode = FF_PMP_AVOID_FIXED, av.warm_start = 2));
+    PA("reference element NaN (warm_start = 1, FIXED)", FF_ERR_NOT_FINITE,
+       (av.mode = FF_PMP_AVOID_FIXED, av.warm_start = 1, aw.ref_pos_lvlhd_m[4] = (double)NAN));
+    aw.ref_pos_lvlhd_m[4] = 0.0;
+    /* ff_pmp_resample_reference: every error leaves the reference as it was */
+#define RS(input, want, call)                                                                              ROW("ff_pmp_resample_reference", input, want, "reference untouched",                                      (fill(aw.ref_pos_lvlhd_m, 60), (call)), sent(aw.ref_pos_lvlhd_m, 60))
+    RS("work NULL", FF_ERR_NULL_POINTER, ff_pmp_resample_reference(NULL, 2, 0.0, 16, 0.1, 16, 1.0));
+    RS("theta_old NaN", FF_ERR_NOT_FINITE, ff_pmp_resample_reference(&aw, 2, (double)NAN, 16, 0.1, 16, 1.0));
+    RS("theta2 +Inf", FF_ERR_NOT_FINITE, ff_pmp_resample_reference(&aw, 2, 0.0, 16, 0.1, 16, (double)INFINITY));
+    RS("N = 0", FF_ERR_SPACECRAFT_RANGE, ff_pmp_resample_reference(&aw, 0, 0.0, 16, 0.1, 16, 1.0));
+    RS("steps_old > FF_MAX_STEPS", FF_ERR_STEPS_RANGE, ff_pmp_resample_reference(&aw, 2, 0.0, FF_MAX_STEPS + 1, 0.1, 16, 1.0));
+    RS("steps_new > steps_old", FF_ERR_STEPS_RANGE, ff_pmp_resample_reference(&aw, 2, 0.0, 16, 0.1, 17, 1.0));
+    RS("steps_new < FF_PMP_MIN_STEPS", FF_ERR_STEPS_RANGE, ff_pmp_resample_reference(&aw, 2, 0.0, 16, 0.1, FF_PMP_MIN_STEPS - 1, 1.0));
+    RS("theta_new < theta_old", FF_ERR_ANGLE_ORDER, ff_pmp_resample_reference(&aw, 2, 0.2, 16, 0.1, 16, 1.0));
+    RS("theta2 <= theta_new", FF_ERR_ANGLE_ORDER, ff_pmp_resample_reference(&aw, 2, 0.0, 16, 1.0, 16, 1.0));
+    ROW("ff_pmp_resample_reference", "reference element NaN", FF_ERR_NOT_FINITE, "reference untouched",
+        (fill(aw.ref_pos_lvlhd_m, 60), aw.ref_pos_lvlhd_m[50] = (double)NAN,
+         ff_pmp_resample_reference(&aw, 2, 0.0, 9, 0.1, 9, 1.0)),
+        (aw.ref_pos_lvlhd_m[0] == (ff_real)FF_SENT) && isnan(aw.ref_pos_lvlhd_m[50]));
+#undef RS
+    (void)memset(aw.ref_pos_lvlhd_m, 0, sizeof(ff_real) * 60u);
     /* two spacecraft at the same position over the whole reference: coincident direction, no division by 0 */
     ROW("ff_pmp_plan_avoid", "two spacecraft coincident (REFERENCE, all nodes)", FF_OK,
         "plan valid and finite (coincident direction +x_D, FF_PMP_COINCIDENT_REL)",
@@ -620,6 +641,8 @@ static void guidance_rows(void)
     GI("steps > FF_MAX_STEPS", FF_ERR_STEPS_RANGE, gc.steps = FF_MAX_STEPS + 1);
     GI("discretization not a FfPmpDiscretization", FF_ERR_BAD_MODE, gc.discretization = (FfPmpDiscretization)3);
     GI("avoidance mode not a FfPmpAvoidMode", FF_ERR_BAD_MODE, gc.avoidance.mode = (FfPmpAvoidMode)9);
+    GI("warm_start not 0 or 1", FF_ERR_BAD_MODE, gc.warm_start = 2);
+    GI("avoidance.warm_start not 0 or 1", FF_ERR_BAD_MODE, gc.avoidance.warm_start = -1);
     GI("t2 = t1", FF_ERR_ANGLE_ORDER, gc.t2_s = gc.t1_s);
     GI("span > FF_MAX_SPAN_REV rev", FF_ERR_SPAN_RANGE, gc.t2_s = gc.t1_s + 1e9);
     GI("|theta(t)| too large", FF_ERR_OUT_OF_RANGE, (gc.t1_s = 1e13, gc.t2_s = 1e13 + 1000.0));
