@@ -45,6 +45,7 @@ import numpy as np
 
 MU_EARTH_M3S2 = 3.986004418e14  # same value as FF_MU_EARTH_M3S2 (checked in the tests)
 DEFAULT_SAMPLES = 5
+MAX_SAMPLES = 100000  # thrust samples of ``plan`` (one C call and one output line each)
 
 
 class UsageError(Exception):
@@ -63,6 +64,8 @@ def check_writable_dir(option: str, path: str) -> None:
     """UsageError unless folder ``path`` exists or can be created, and can be written: checked
     with a probe folder made and removed in it (or in its nearest existing ancestor), so the
     folder's contents are unchanged."""
+    if not path:
+        raise UsageError(option, "empty path")
     full = os.path.abspath(path)
     if os.path.exists(full) and not os.path.isdir(full):
         raise UsageError(option, "not a directory: %r" % path)
@@ -182,6 +185,8 @@ def _samples(text: str) -> int:
         raise argparse.ArgumentTypeError("invalid integer: %r" % text) from None
     if value < 2:
         raise argparse.ArgumentTypeError("must be at least 2 (theta0 and thetaf), got %d" % value)
+    if value > MAX_SAMPLES:
+        raise argparse.ArgumentTypeError("must be at most %d, got %d" % (MAX_SAMPLES, value))
     return value
 
 
@@ -242,7 +247,7 @@ def build_parser() -> argparse.ArgumentParser:
                              f"of {gl_order} up to {max_nodes} (default {default_nodes})")
     p_plan.add_argument("--samples", type=_samples, default=DEFAULT_SAMPLES, metavar="K",
                         help="thrust samples at K equally spaced theta from theta0 to thetaf "
-                             "inclusive (K >= 2, default %(default)s)")
+                             "inclusive (2 <= K <= %d, default %%(default)s)" % MAX_SAMPLES)
     p_plan.add_argument("--json", action="store_true", help="print one JSON object instead of a summary")
     p_plan.set_defaults(handler=_cmd_plan)
 

@@ -118,6 +118,26 @@ def test_plan_nodes_beyond_c_int_or_range(capsys, nodes):
     assert_refused(rc, out, err, "--nodes", "FF_ERR_NODES_RANGE")
 
 
+@pytest.mark.parametrize("samples", ["1000000000", str(cli.MAX_SAMPLES + 1)])
+def test_plan_too_many_samples(capsys, samples):
+    """A sample count that would exhaust memory is refused by the parser, not by the OOM killer."""
+    rc, out, err = run_main(capsys, PLAN + ["--samples", samples])
+    assert_refused(rc, out, err, "--samples", "at most %d" % cli.MAX_SAMPLES)
+
+
+@pytest.mark.parametrize("argv, option", [
+    (["validate", "--plots", ""], "--plots"),
+    (["gc", "--scenario", "gto", "--plots", ""], "--plots"),
+    (["campaign", "--scenario", "gto", "--runs", "2", "--out", ""], "--out"),
+])
+def test_empty_output_folder(tmp_path, capsys, monkeypatch, argv, option):
+    """An empty folder name is refused (it would mean the current folder)."""
+    monkeypatch.chdir(tmp_path)
+    rc, out, err = run_main(capsys, argv)
+    assert_refused(rc, out, err, option, "empty path")
+    assert os.listdir(tmp_path) == []
+
+
 def test_plan_unwritable_stdout_subprocess():
     """Standard output on a full device (--json > /dev/full): one line, exit 2, no traceback
     and no 'Exception ignored' from the interpreter's final flush."""
