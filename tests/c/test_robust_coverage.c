@@ -219,6 +219,28 @@ static void test_avoid_early_exits(void)
     FF_CHECK(rep.iterations == 0 && rep.auto_steps == 1 && rep.auto_reached == 1);
     FF_CHECK(rep.closest_m >= av.auto_fraction * av.rho_min_m);
 
+    /* the same with warm_start = 1 (the reference in awork is the finite one the previous call
+       left): ff_pontryagin.h, "with no pair inside rho_min it is returned as without warm
+       start" */
+    av.warm_start = 1;
+    FF_CHECK_STATUS(ff_pmp_plan_avoid(&o, &pb, &av, &pwork, &awork, &plan, &rep, NULL), FF_OK);
+    FF_CHECK(same_plan(&plan, &free_plan) != 0);
+    FF_CHECK(rep.iterations == 0 && rep.auto_steps == 1 && rep.auto_reached == 1);
+    av.warm_start = 0;
+
+    /* OFF ignores warm_start = 1: the reference is read (and checked for NaN/Inf, ff_pontryagin.h)
+       only in FF_PMP_AVOID_REFERENCE, or with warm_start in FIXED / AUTO; the free plan */
+    awork.ref_pos_lvlhd_m[0] = (ff_real)NAN;
+    av.mode = FF_PMP_AVOID_OFF;
+    av.warm_start = 1;
+    FF_CHECK_STATUS(ff_pmp_plan_avoid(&o, &pb, &av, &pwork, &awork, &plan, &rep, NULL), FF_OK);
+    FF_CHECK(same_plan(&plan, &free_plan) != 0);
+    av.mode = FF_PMP_AVOID_AUTO; /* and AUTO refuses that reference */
+    FF_CHECK_STATUS(ff_pmp_plan_avoid(&o, &pb, &av, &pwork, &awork, &plan, &rep, NULL),
+                    FF_ERR_NOT_FINITE);
+    awork.ref_pos_lvlhd_m[0] = 0.0;
+    av.warm_start = 0;
+
     /* AUTO whose continuation cannot reach the goal in FF_PMP_AUTO_MAX_STEPS weights:
        auto_growth = 1.0001 raises delta0 by 0.23 % over 24 weights, far from the ~1e3-fold
        rise the pair needs (test_pontryagin.c test_avoid_auto); ff_pontryagin.h: the
@@ -249,10 +271,103 @@ static void test_avoid_early_exits(void)
     FF_CHECK(plan.valid_marker == 0u && plan.cost_energy == 0.0);
 }
 
+/* ff_pmp_resample_reference: the argument rows test_pontryagin.c does not have (header:
+   FF_ERR_NOT_FINITE for any non-finite angle, FF_ERR_STEPS_RANGE for steps_old or steps_new
+   below FF_PMP_MIN_STEPS; on error the reference is left unchanged) */
+static void test_resample_rows(void)
+{
+    const int n_old = 8;
+    const int len = (n_old + 1) * 3;
+    int k;
+    int same = 1;
+    for (k = 0; k < len; ++k) {
+        awork.ref_pos_lvlhd_m[k] = (ff_real)(100.0 + k);
+    }
+    FF_CHECK_STATUS(ff_pmp_resample_reference(&awork, 1, 0.0, n_old, (double)NAN, 4, 1.0),
+                    FF_ERR_NOT_FINITE);
+    FF_CHECK_STATUS(ff_pmp_resample_reference(&awork, 1, 0.0, FF_PMP_MIN_STEPS - 1, 0.5, 4, 1.0),
+                    FF_ERR_STEPS_RANGE);
+    FF_CHECK_STATUS(ff_pmp_resample_reference(&awork, 1, 0.0, n_old, 0.5, FF_PMP_MIN_STEPS - 1, 1.0),
+                    FF_ERR_STEPS_RANGE);
+    for (k = 0; k < len; ++k) {
+        same = (awork.ref_pos_lvlhd_m[k] == (ff_real)(100.0 + k)) ? same : 0;
+    }
+    FF_CHECK(same != 0);
+}
+
+/* ------------------------------------------------------------------------ */
+/* ff_guidance: when a replan is warm-started                                */
+/* ------------------------------------------------------------------------ */
+
+static FfGuidance guid;
+
+/**
+ * ff_guidance.h, "Warm start": a replan is warm-started only if it starts at or after the
+ * stored plan's start with no more steps; an earlier start is cold. In FF_PMP_AVOID_AUTO the
+ * continuation resumes at the stored plan's delta0_used only when that is above the
+ * configured start, so the weight never drops below the start. The crossing pair of
+ * crossing_pair() as guidance states (LVLH_D, d/dt), on the same GTO window.
+ */
+static void test_guidance_warm_rules(void)
+{
+    const ff_real a1[6] = {3000, -0.04, -800, -0.04, 300, -0.04};
+    const ff_real b1[6] = {-250, 0.0, 60, 0.0, 0, 0.0};
+    FfOrbit o;
+    FfGuidanceConfig c;
+    ff_real states[FF_MAX_SPACECRAFT * FF_STATE_DIM] = {0};
+    ff_real unit = 0.0;
+    int i;
+    FF_CHECK_STATUS(ff_orbit_init(&o, 2.66241e7, 0.7304, 3.986e14), FF_OK);
+    FF_CHECK_STATUS(ff_guidance_config_init(&c), FF_OK);
+    FF_CHECK(c.warm_start == 1); /* the default */
+    c.t1_s = 14416.94;
+    c.t2_s = 28816.94;
+    c.num_spacecraft = 2;
+    c.steps = 400;
+    for (i = 0; i < 6; ++i) {
+        c.target_lvlhd_dt[i] = b1[i];
+        c.target_lvlhd_dt[6 + i] = -b1[i];
+        states[i] = a1[i];
+        states[6 + i] = -a1[i];
+    }
+    c.mass_kg[0] = 300.0;
+    c.mass_kg[1] = 300.0;
+    c.u_min_n = 0.0;
+    c.u_max_n = 1.0;
+    FF_CHECK_STATUS(ff_pmp_avoidance_unit_weight(&o, &unit), FF_OK);
+    c.avoidance.mode = FF_PMP_AVOID_FIXED;
+    c.avoidance.rho_min_m = 400.0;
+    c.avoidance.delta0 = 30.0 * unit;
+    FF_CHECK_STATUS(ff_guidance_init(&guid, &o, &c), FF_OK);
+    FF_CHECK_STATUS(ff_guidance_replan_lvlhd_dt(&guid, c.t1_s + 2000.0, states), FF_OK);
+    FF_CHECK(guid.last_replan_warm == 0); /* first replan */
+    FF_CHECK_STATUS(ff_guidance_replan_lvlhd_dt(&guid, c.t1_s + 1000.0, states), FF_OK);
+    FF_CHECK(guid.last_replan_warm == 0); /* earlier start than the stored plan: cold */
+    FF_CHECK_STATUS(ff_guidance_replan_lvlhd_dt(&guid, c.t1_s + 1400.0, states), FF_OK);
+    FF_CHECK(guid.last_replan_warm == 1); /* later start, fewer steps: warm */
+    FF_CHECK(guid.warm_replans == 1 && guid.replans == 3);
+
+    /* AUTO with a start weight that needs no raising (rho_min = 10 m, far below the pair's
+       closest approach): warm replans keep the configured start weight */
+    c.avoidance.mode = FF_PMP_AVOID_AUTO;
+    c.avoidance.rho_min_m = 10.0;
+    c.avoidance.delta0 = unit;
+    FF_CHECK_STATUS(ff_guidance_init(&guid, &o, &c), FF_OK);
+    FF_CHECK_STATUS(ff_guidance_replan_lvlhd_dt(&guid, c.t1_s, states), FF_OK);
+    FF_CHECK_STATUS(ff_guidance_replan_lvlhd_dt(&guid, c.t1_s + 400.0, states), FF_OK);
+    (void)printf("guidance AUTO warm: warm %d, delta0_used / start %.6g, auto_steps %d, closest %.1f m\n",
+                 guid.last_replan_warm, (double)(guid.report.delta0_used / unit), guid.report.auto_steps,
+                 (double)guid.report.closest_m);
+    FF_CHECK(guid.last_replan_warm == 1);
+    FF_CHECK(guid.report.delta0_used >= c.avoidance.delta0);
+}
+
 int main(void)
 {
     test_lvlh_stm_reduction();
     test_lu_estimator();
     test_avoid_early_exits();
+    test_resample_rows();
+    test_guidance_warm_rules();
     FF_TEST_END();
 }
