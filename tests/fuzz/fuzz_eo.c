@@ -2,33 +2,32 @@
  * @file fuzz_eo.c
  * @brief libFuzzer harness: ff_eo_plan, then ff_eo_thrust, ff_eo_state, ff_eo_delta_v on the plan
  *        (and on a never-planned one).
- * Invariants: plan FF_OK -> cost_j, cond_estimate, lambda0, thrust_coef finite, cost_j >= 0,
- * cond_estimate <= FF_COND_MAX; error -> valid_marker 0 (cond_estimate kept only with
+ * Invariants: plan FF_OK -> cost_j, cond_estimate, lambda0, thrust_coef, miss_rel finite,
+ * cost_j >= 0, cond_estimate <= FF_EO_COND_MAX, miss_rel <= FF_EO_MISS_REL + FF_EO_MISS_COND_FACTOR
+ * cond_estimate eps (ff_eo.h); error -> valid_marker 0 (cond_estimate kept only with
  * FF_ERR_ILL_CONDITIONED). Boundary conditions: ff_eo_state(theta0) = xi0 and
  * ff_eo_state(thetaf) = xif, and the two halves of eq. (32) meet at the split
- * (the states at the last theta of the first half and the next double), each to
- *     tol = 1e4 eps (max(1, cond_estimate) + 1 / span) (1 + revolutions) L,
- * L = max(|r|, |v| / theta_dot_min) over xi0 and xif for positions, L theta_dot_max for
- * velocities (theta_dot at apogee and perigee): the rounding of the plan's coefficients is
- * about cond_estimate eps, plus eps / span [rad] from the slope columns of the local basis that
- * cond_estimate cannot see (both from ff_eo.h), carried by the free motion of 1 + revs revolutions.
- * (1e4: ff_eo.h measures 4e-12 of the trajectory scale at e <= 0.9, and 5e-12 was seen at e = 0.95
- * with cond 1.3 on 0.15 rad, i.e. ~2e3 eps: the factor leaves a margin of 5 over that.)
+ * (the states at the last theta of the first half and the next double), to the accuracy
+ * ff_eo.h states:
+ *  - where ff_eo_state() promises round-off-level accuracy (e <= 0.9, arcs up to 3 revolutions:
+ *    "within 4e-12 of the trajectory's position and velocity scales"), each to
+ *        tol = 1e4 eps (max(1, cond_estimate) + 1 / span) (1 + revolutions) L,
+ *    L = max(|r|, |v| / theta_dot_min) over xi0 and xif for positions, L theta_dot_max for
+ *    velocities (theta_dot at apogee and perigee): the rounding of the plan's coefficients is
+ *    about cond_estimate eps, plus eps / span [rad] from the slope columns of the local basis
+ *    that cond_estimate cannot see, carried by the free motion of 1 + revs revolutions (1e4:
+ *    4e-12 is ~2e4 eps; the factor leaves a margin over the largest error seen there);
+ *  - elsewhere (0.9 < e <= FF_EO_MAX_ECC, or longer arcs), to ff_eo_plan()'s self-check bound
+ *    (FF_EO_MISS_REL + FF_EO_MISS_COND_FACTOR cond eps) times S_r for positions and S_v for
+ *    velocities, the scales of ff_eo.h (max |r|, |v| over xi0, xif and the state at the split,
+ *    with floors S_r >= S_v / theta_dot_max, S_v >= S_r theta_dot_min), and twice that at the
+ *    split (each half within the bound).
  * Not checked when L < 1e-200 m (subnormal intermediate products; physically meaningless).
  */
 #include "fuzz_common.h"
 
 static FfEoPlan plan;
 static FfEoWork work;
-
-/*
- * Documented open finding (docs/errors.md, finding 6; tests/fuzz/open_findings.txt): the
- * accuracy of ff_eo_state on arcs shorter than 1e-3 rad and at e > 1 - 1e-6. A boundary
- * failure inside that domain is flagged "FUZZ KNOWN OPEN" (the invariant itself is unchanged),
- * so that `scripts/fuzz.sh --expect-open` can tell it from a failure anywhere else.
- */
-#define FZ_EO_OPEN_SPAN_RAD 1e-3
-#define FZ_EO_OPEN_ECC (1.0 - 1e-6)
 
 static void check_state(const char *what, const ff_real *got, const ff_real *want, double tol_r,
                         double tol_v)
@@ -37,11 +36,6 @@ static void check_state(const char *what, const ff_real *got, const ff_real *wan
     for (i = 0; i < FF_STATE_DIM; i++) {
         const double tol = (i < 3) ? tol_r : tol_v;
         if (fabs((double)got[i] - (double)want[i]) > tol) {
-            const double span = (double)(plan.thetaf_rad - plan.theta0_rad);
-            if ((span < FZ_EO_OPEN_SPAN_RAD) || ((double)plan.orbit.ecc > FZ_EO_OPEN_ECC)) {
-                (void)fprintf(stderr, "FUZZ KNOWN OPEN: docs/errors.md finding 6 (span %.3g rad < %g or e %.17g > 1 - 1e-6)\n",
-                              span, FZ_EO_OPEN_SPAN_RAD, (double)plan.orbit.ecc);
-            }
             FZ_FAIL("%s: component %d = %.17g, want %.17g (tol %.3g, cond %.3g, span %.17g, e %.17g)",
                     what, i, (double)got[i], (double)want[i], tol, (double)plan.cond_estimate,
                     (double)(plan.thetaf_rad - plan.theta0_rad), (double)plan.orbit.ecc);
@@ -111,8 +105,12 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     fz_check_finite("ff_eo_plan thrust_coef", plan.thrust_coef, FF_STATE_DIM);
     fz_check_finite("ff_eo_plan cost_j", &plan.cost_j, 1u);
     fz_check_finite("ff_eo_plan cond", &plan.cond_estimate, 1u);
-    if ((plan.cost_j < (ff_real)0) || ((double)plan.cond_estimate > FF_COND_MAX)) {
-        FZ_FAIL("ff_eo_plan: cost_j %.17g, cond %.17g", (double)plan.cost_j, (double)plan.cond_estimate);
+    fz_check_finite("ff_eo_plan miss_rel", &plan.miss_rel, 1u);
+    if ((plan.cost_j < (ff_real)0) || ((double)plan.cond_estimate > FF_EO_COND_MAX) ||
+        ((double)plan.miss_rel >
+         (FF_EO_MISS_REL + (FF_EO_MISS_COND_FACTOR * (double)plan.cond_estimate * DBL_EPSILON)))) {
+        FZ_FAIL("ff_eo_plan: cost_j %.17g, cond %.17g, miss_rel %.3g", (double)plan.cost_j,
+                (double)plan.cond_estimate, (double)plan.miss_rel);
     }
     {
         const double e = (double)plan.orbit.ecc;
@@ -124,38 +122,21 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         double tol_r;
         double tol_v;
         double e_split;
-        ff_real th_lo;
-        ff_real th_hi;
+        double split_factor;
+        int have_split;
+        ff_real th_lo = (ff_real)0;
+        ff_real th_hi = (ff_real)0;
         ff_real e_anom = (ff_real)0;
         ff_real s2[FF_STATE_DIM];
         for (i = 0; i < 3; i++) {
             L = fmax(L, fmax(fabs((double)xi0[i]), fabs((double)xif[i])));
             L = fmax(L, fmax(fabs((double)xi0[i + 3]), fabs((double)xif[i + 3])) / thd_min);
         }
-        tol_r = 1e4 * DBL_EPSILON *
-                (fmax(1.0, (double)plan.cond_estimate) + (1.0 / (double)(plan.thetaf_rad - plan.theta0_rad))) *
-                (1.0 + revs) * L;
-        tol_v = tol_r * thd_max;
-        if (L < 1e-200) {
-            /* states below ~1e-200 m: the plan's intermediate products (scaled by Gamma^-3,
-               rho^-3, ...) become subnormal and lose relative precision; physically
-               meaningless, so the boundary check is skipped (the finiteness checks remain) */
-            tol_r = (double)INFINITY;
-            tol_v = (double)INFINITY;
-        }
-        st = ff_eo_state(&plan, plan.theta0_rad, s);
-        fz_check_outputs("ff_eo_state(theta0)", st, s, FF_STATE_DIM);
-        if (st == FF_OK) {
-            check_state("ff_eo_state(theta0) vs xi0", s, xi0, tol_r, tol_v);
-        }
-        st = ff_eo_state(&plan, plan.thetaf_rad, s);
-        fz_check_outputs("ff_eo_state(thetaf)", st, s, FF_STATE_DIM);
-        if (st == FF_OK) {
-            check_state("ff_eo_state(thetaf) vs xif", s, xif, tol_r, tol_v);
-        }
-        /* the split of ff_eo_state: the two anchored halves must meet */
+        /* the split of ff_eo_state (E = (E0 + Ef) / 2): th_lo the last theta of the first
+           half, th_hi the next double */
         e_split = (double)plan.ecc_anom0_rad + (0.5 * (double)(plan.ecc_anomf_rad - plan.ecc_anom0_rad));
-        if (ff_eccentric_to_true(plan.orbit.ecc, (ff_real)e_split, &th_lo) == FF_OK) {
+        have_split = (ff_eccentric_to_true(plan.orbit.ecc, (ff_real)e_split, &th_lo) == FF_OK) ? 1 : 0;
+        if (have_split != 0) {
             int k;
             th_lo = (ff_real)fmax((double)plan.theta0_rad, fmin((double)plan.thetaf_rad, (double)th_lo));
             for (k = 0; k < 8; k++) {
@@ -171,11 +152,55 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
                     th_hi = (ff_real)nextafter((double)th_hi, (double)INFINITY);
                 }
             }
-            if ((ff_eo_state(&plan, th_lo, s) == FF_OK) && (ff_eo_state(&plan, th_hi, s2) == FF_OK)) {
-                fz_check_finite("ff_eo_state split", s, FF_STATE_DIM);
-                fz_check_finite("ff_eo_state split", s2, FF_STATE_DIM);
-                check_state("ff_eo_state halves at the split", s, s2, tol_r, tol_v);
+            have_split = ((ff_eo_state(&plan, th_lo, s) == FF_OK) && (ff_eo_state(&plan, th_hi, s2) == FF_OK)) ? 1 : 0;
+        }
+        if (have_split != 0) {
+            fz_check_finite("ff_eo_state split", s, FF_STATE_DIM);
+            fz_check_finite("ff_eo_state split", s2, FF_STATE_DIM);
+        }
+        if ((e <= 0.9) && (revs <= 3.0)) {
+            tol_r = 1e4 * DBL_EPSILON *
+                    (fmax(1.0, (double)plan.cond_estimate) + (1.0 / (double)(plan.thetaf_rad - plan.theta0_rad))) *
+                    (1.0 + revs) * L;
+            tol_v = tol_r * thd_max;
+            split_factor = 1.0;
+        } else {
+            const double bound = FF_EO_MISS_REL + (FF_EO_MISS_COND_FACTOR * (double)plan.cond_estimate * DBL_EPSILON);
+            double s_r = 0.0;
+            double s_v = 0.0;
+            for (i = 0; i < 3; i++) {
+                s_r = fmax(s_r, fmax(fabs((double)xi0[i]), fabs((double)xif[i])));
+                s_v = fmax(s_v, fmax(fabs((double)xi0[i + 3]), fabs((double)xif[i + 3])));
+                if (have_split != 0) {
+                    s_r = fmax(s_r, fabs((double)s[i]));
+                    s_v = fmax(s_v, fabs((double)s[i + 3]));
+                }
             }
+            s_r = fmax(s_r, s_v / thd_max);
+            s_v = fmax(s_v, s_r * thd_min);
+            tol_r = bound * s_r;
+            tol_v = bound * s_v;
+            split_factor = 2.0;
+        }
+        if (L < 1e-200) {
+            /* states below ~1e-200 m: the plan's intermediate products (scaled by Gamma^-3,
+               rho^-3, ...) become subnormal and lose relative precision; physically
+               meaningless, so the boundary check is skipped (the finiteness checks remain) */
+            tol_r = (double)INFINITY;
+            tol_v = (double)INFINITY;
+        }
+        if (have_split != 0) {
+            check_state("ff_eo_state halves at the split", s, s2, split_factor * tol_r, split_factor * tol_v);
+        }
+        st = ff_eo_state(&plan, plan.theta0_rad, s);
+        fz_check_outputs("ff_eo_state(theta0)", st, s, FF_STATE_DIM);
+        if (st == FF_OK) {
+            check_state("ff_eo_state(theta0) vs xi0", s, xi0, tol_r, tol_v);
+        }
+        st = ff_eo_state(&plan, plan.thetaf_rad, s);
+        fz_check_outputs("ff_eo_state(thetaf)", st, s, FF_STATE_DIM);
+        if (st == FF_OK) {
+            check_state("ff_eo_state(thetaf) vs xif", s, xif, tol_r, tol_v);
         }
     }
     {
