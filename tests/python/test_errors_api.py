@@ -890,3 +890,26 @@ def test_uninitialised_guidance_properties():
         with pytest.raises(ffcore.NotInitialisedError) as excinfo:
             getattr(g, name)
         assert excinfo.value.argument == "guidance"
+
+
+@pytest.mark.parametrize("how", ["fixed", "auto", "guidance"])
+def test_coincident_spacecraft_are_not_an_error(how):
+    """Two spacecraft at the same position (here at both ends: identical initial and target
+    states) are not an error (docs/errors.md, general rules): the avoidance gradient uses a fixed
+    direction. The plan is finite, the closest approach is 0 (node 0) and the endpoint violation
+    is reported."""
+    same, target = [[50.0, 0.0, 10.0, 0.0, 0.0, 0.0]] * 2, [[100.0, 0.0, 20.0, 0.0, 5.0, 0.0]] * 2
+    if how == "guidance":
+        g = core.Guidance(ORB, core.GuidanceConfig(t1=T1, t2=T2, targets_lvlh_dt=target, masses=10.0, steps=STEPS,
+                                                   avoidance=core.Avoidance(10.0, W_UNIT)))
+        command, replanned = g.step(T1 + 100.0, same)
+        assert replanned and np.all(np.isfinite(command))
+        report, plan = g.report, g.plan
+        assert np.all(np.isfinite(plan.controls_clamped))
+    else:
+        plan, report = core.pmp_plan_avoid(ORB, 0.5, 1.5, same, target, 10.0,
+                                           core.Avoidance(10.0, W_UNIT if how == "fixed" else "auto"), steps=STEPS)
+        assert np.all(np.isfinite(plan.trajectory)) and np.all(np.isfinite(plan.controls))
+        assert report.mode == how
+    assert report.closest == 0.0 and report.endpoint_violation
+    assert math.isfinite(plan.cost)
