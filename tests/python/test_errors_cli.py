@@ -478,3 +478,24 @@ def test_campaign_bad_out_subprocess(tmp_path):
     assert res.returncode == 2 and res.stdout == ""
     assert len(res.stderr.splitlines()) == 1 and "--out" in res.stderr and "Traceback" not in res.stderr
     assert sorted(os.listdir(tmp_path)) == ["afile"]
+
+
+@pytest.mark.parametrize("which, what", [("--scenario", "folder"), ("--dispersions", "folder"),
+                                         ("--dispersions", "missing"), ("--scenario", "not JSON")])
+def test_campaign_unreadable_inputs(tmp_path, capsys, which, what):
+    """Unreadable scenario or dispersions files: one line naming the option, exit 2, no --out."""
+    good = tmp_path / "s.json"
+    good.write_text(json.dumps(cheap_dict()))
+    bad = tmp_path / "bad"
+    if what == "folder":
+        bad.mkdir()
+    elif what == "not JSON":
+        bad.write_text("{")
+    argv = ["campaign", "--scenario", str(bad if which == "--scenario" else good), "--runs", "2",
+            "--out", str(tmp_path / "out"), "--workers", "1", "--no-progress"]
+    if which == "--dispersions":
+        argv += ["--dispersions", str(bad)]
+    before = snapshot(tmp_path)
+    rc, out, err = run_main(capsys, argv)
+    assert_refused(rc, out, err, which, "not valid JSON" if what == "not JSON" else "cannot read")
+    assert snapshot(tmp_path) == before
