@@ -374,6 +374,23 @@ def test_gc_c_error_during_the_run(tmp_path, capsys, monkeypatch, staging):
 
 
 @needs_guidance
+def test_gc_c_error_in_a_real_run(tmp_path, capsys, staging):
+    """Not simulated: a navigation error of 1e200 m makes the first replan overflow in the C
+    planner (every input finite): FF_ERR_NOT_FINITE raised from the closed loop, with the
+    progress bar on, ends as one line, exit 2, nothing written."""
+    d = cheap_dict()
+    d["navigation"]["position_sigma"] = 1e200
+    path = tmp_path / "nav.json"
+    path.write_text(json.dumps(d))
+    before = snapshot(tmp_path)
+    rc, out, err = run_main(capsys, ["gc", "--scenario", str(path), "--dt", "600", "--json",
+                                     "--plots", str(tmp_path / "figs")])
+    assert_refused(rc, out, err, "--scenario", "FF_ERR_NOT_FINITE", "the result overflows", "guidance step at t=")
+    assert snapshot(tmp_path) == before
+    assert os.listdir(staging) == []
+
+
+@needs_guidance
 def test_gc_plots_under_a_file_is_refused_before_the_run(tmp_path, capsys, monkeypatch):
     (tmp_path / "afile").write_text("x")
     monkeypatch.setattr(closedloop, "run", lambda *a, **k: pytest.fail("the run must not start"))
