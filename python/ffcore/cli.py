@@ -878,10 +878,14 @@ def _cmd_gc(args: argparse.Namespace) -> int:
             # problems the scenario loader leaves to the C core (FF_MAX_SPACECRAFT, FF_MAX_STEPS, a
             # mass below FF_PMP_MIN_MASS_KG, ...): refused before the progress bar starts
             preflight(sc, sc.avoidance is not None and avoidance is not False)
-            result = closedloop.run(sc, dt=closedloop.DEFAULT_DT if args.dt is None else args.dt,
-                                    avoidance=avoidance, progress=not args.no_progress)
         except core.FfcoreError as err:
             raise _scenario_refused(err) from None
+        try:
+            result = closedloop.run(sc, dt=closedloop.DEFAULT_DT if args.dt is None else args.dt,
+                                    avoidance=avoidance, progress=not args.no_progress)
+        except core.FfcoreError as err:  # a C status in the middle of the closed loop (a replan)
+            raise UsageError("--scenario", "during the closed loop: %s [%s]"
+                             % (err, err.status_name or "code %d" % err.code)) from None
         if staged is not None:
             plots_written = staged.publish(write_gc_plots(staged.dir, sc, result))
     finally:

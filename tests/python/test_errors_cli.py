@@ -367,7 +367,7 @@ def test_gc_c_error_during_the_run(tmp_path, capsys, monkeypatch, staging):
     path.write_text(json.dumps(cheap_dict()))
     before = snapshot(tmp_path)
     rc, out, err = run_main(capsys, ["gc", "--scenario", str(path), "--plots", str(tmp_path / "figs")])
-    assert_refused(rc, out, err.strip("\r"), "--scenario", "FF_ERR_ILL_CONDITIONED",
+    assert_refused(rc, out, err.strip("\r"), "--scenario: during the closed loop:", "FF_ERR_ILL_CONDITIONED",
                    core.status_message(lib.FF_ERR_ILL_CONDITIONED))
     assert snapshot(tmp_path) == before
     assert os.listdir(staging) == []
@@ -385,7 +385,8 @@ def test_gc_c_error_in_a_real_run(tmp_path, capsys, staging):
     before = snapshot(tmp_path)
     rc, out, err = run_main(capsys, ["gc", "--scenario", str(path), "--dt", "600", "--json",
                                      "--plots", str(tmp_path / "figs")])
-    assert_refused(rc, out, err, "--scenario", "FF_ERR_NOT_FINITE", "the result overflows", "guidance step at t=")
+    assert_refused(rc, out, err, "--scenario: during the closed loop:", "FF_ERR_NOT_FINITE", "the result overflows",
+                   "guidance step at t=")
     assert snapshot(tmp_path) == before
     assert os.listdir(staging) == []
 
