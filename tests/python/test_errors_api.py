@@ -708,6 +708,18 @@ def test_ill_conditioned_linsolve_keeps_the_estimate():
     assert est is not None and math.isfinite(est) and est > core.COND_MAX
 
 
+def test_ill_conditioned_eo_plan_keeps_the_estimate():
+    """ff_eo_plan refuses an arc of 1 rad from apogee at e = 0.99 (cond_estimate ~1.5e7, above
+    FF_EO_COND_MAX of ff_eo.h, 1e7 or lower; docs/envelope.md): IllConditionedError, no single
+    argument at fault, and the refused estimate is kept (ff_eo_plan keeps cond_estimate)."""
+    orbit = ffcore.Orbit(4.29e7, 0.99)
+    with pytest.raises(ffcore.FfcoreError) as excinfo:
+        ffcore.plan(orbit, math.pi, math.pi + 1.0, [1e3, 0, 0, 0, 0.1, 0], [2e3, 0, 0, 0, 0.2, 0])
+    check_error(excinfo.value, "FF_ERR_ILL_CONDITIONED", None)
+    est = excinfo.value.cond_estimate
+    assert est is not None and math.isfinite(est) and est > 1e7
+
+
 def test_ill_conditioned_avoidance_plan():
     """A fixed avoidance weight 1e12 times the orbit's unit weight with two coincident spacecraft
     makes the penalised system ill-conditioned: the planner refuses it (IllConditionedError, no
