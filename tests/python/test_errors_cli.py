@@ -112,6 +112,14 @@ def test_plan_c_side_refusals(capsys, option, value, expected):
     assert_refused(rc, out, err, *expected)
 
 
+def test_plan_ill_conditioned(capsys):
+    """e = 0.99, 1 rad from apogee: ff_eo_plan refuses (cond_estimate ~1.5e7 > FF_EO_COND_MAX)."""
+    argv = _with(_with(_with(_with(PLAN, "--sma", "4.29e7"), "--ecc", "0.99"), "--theta0", repr(math.pi)),
+                 "--thetaf", repr(math.pi + 1.0))
+    rc, out, err = run_main(capsys, argv + ["--json"])
+    assert_refused(rc, out, err, "--theta0/--thetaf", "FF_ERR_ILL_CONDITIONED")
+
+
 @pytest.mark.parametrize("nodes", [str(2 ** 40), "-16", "2049"])
 def test_plan_nodes_beyond_c_int_or_range(capsys, nodes):
     rc, out, err = run_main(capsys, PLAN + ["--nodes", nodes])
