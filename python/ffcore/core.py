@@ -1134,7 +1134,7 @@ class PmpPlan:
 
     def step_index(self, theta_rad: npt.ArrayLike):
         """Index k of the step [theta_k, theta_k+1) containing theta, clipped to [0, n-1]."""
-        th = np.asarray(theta_rad, dtype=np.float64)
+        th = _reals(theta_rad, "theta_rad")
         k = np.floor((th - self.theta1) / self.dtheta).astype(int)
         k = np.clip(k, 0, self.steps - 1)
         return int(k) if k.ndim == 0 else k
