@@ -1766,7 +1766,13 @@ FfStatus ff_pmp_resample_reference(FfPmpAvoidWork *work, int num_spacecraft, ff_
             for (i = 0; (i < (FF_MAX_SPACECRAFT * 3)) && (i < len); ++i) {
                 const ff_real a = ref[(j * len) + i];
                 const ff_real b = ref[((j + 1) * len) + i];
-                ref[(k * len) + i] = (w >= FF_R(1.0)) ? b : (a + (w * (b - a)));
+                const ff_real lo = (a < b) ? a : b;
+                const ff_real hi = (a < b) ? b : a;
+                /* convex combination, clamped to [lo, hi]: no overflow near the largest reals
+                   (b - a could overflow), and the result never leaves its two nodes' hull */
+                ff_real v = ((FF_R(1.0) - w) * a) + (w * b);
+                v = (v < lo) ? lo : ((v > hi) ? hi : v);
+                ref[(k * len) + i] = (w >= FF_R(1.0)) ? b : v;
             }
         }
     }

@@ -13,6 +13,7 @@
  *    ff_th_stm (not from the planner's own LVLH_D kernels), to <= 1e-9;
  *  - clamping (eq. 9) and every bad-input status with the documented outputs.
  */
+#include <float.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -1203,6 +1204,15 @@ static void test_resample_reference(void)
     for (i = 0; i < 3 * N * (n_old + 1); ++i)
         worst_lin = fmax(worst_lin, fabs(avoid_work.ref_pos_lvlhd_m[i] - sin(0.01 * i)));
     FF_CHECK(worst_lin <= 1e-13);
+    /* references near the largest reals (found by tests/fuzz/fuzz_resample.c: b - a overflowed
+       to -inf with FF_OK): every value stays finite and between its two nodes */
+    for (i = 0; i < 3 * N * (n_old + 1); ++i)
+        avoid_work.ref_pos_lvlhd_m[i] = ((i / (3 * N)) % 2 == 0) ? DBL_MAX : -DBL_MAX;
+    FF_CHECK_STATUS(ff_pmp_resample_reference(&avoid_work, N, th_o, n_old, th_n, n_new, th2), FF_OK);
+    for (i = 0; i < 3 * N * (n_new + 1); ++i) {
+        double v = avoid_work.ref_pos_lvlhd_m[i];
+        FF_CHECK(isfinite(v) && v <= DBL_MAX && v >= -DBL_MAX);
+    }
     /* errors: the reference is untouched */
     avoid_work.ref_pos_lvlhd_m[0] = 7.0;
 #define RS_FAIL(call, want)                                          \
