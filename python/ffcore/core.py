@@ -1135,6 +1135,9 @@ class PmpPlan:
     def step_index(self, theta_rad: npt.ArrayLike):
         """Index k of the step [theta_k, theta_k+1) containing theta, clipped to [0, n-1]."""
         th = _reals(theta_rad, "theta_rad")
+        bad = _first_non_finite((("theta_rad", th),))
+        if bad is not None:  # NaN would become an arbitrary integer, clipped to a valid step
+            raise error_for_status(lib.FF_ERR_NOT_FINITE, "argument %s = %r is not finite" % bad, bad[0])
         k = np.floor((th - self.theta1) / self.dtheta).astype(int)
         k = np.clip(k, 0, self.steps - 1)
         return int(k) if k.ndim == 0 else k

@@ -925,3 +925,17 @@ def test_coincident_spacecraft_are_not_an_error(how):
         assert report.mode == how
     assert report.closest == 0.0 and report.endpoint_violation
     assert math.isfinite(plan.cost)
+
+
+def test_pmp_plan_step_index_and_command_refuse_non_finite_angles():
+    """PmpPlan.step_index / .command are pure Python: a NaN angle would become an arbitrary
+    integer clipped to a valid step; they raise NotFiniteError naming it instead."""
+    p = API["pmp_plan"].run()
+    assert p.step_index(0.5) == 0 and p.step_index(1.5) == STEPS - 1
+    for call, expected in ((lambda: p.step_index(NAN), "theta_rad"), (lambda: p.command(INF), "theta_rad"),
+                           (lambda: p.step_index([1.0, NAN]), "theta_rad[1]")):
+        with pytest.raises(ffcore.NotFiniteError) as excinfo:
+            call()
+        check_error(excinfo.value, "FF_ERR_NOT_FINITE", expected)
+    with pytest.raises(TypeError, match="^theta_rad"):
+        p.command(None)
