@@ -3,9 +3,10 @@
  * @brief libFuzzer harness: ff_pmp_resample_reference (warm-start resampling of an avoidance
  *        reference), with fuzzed grids, angles, spacecraft counts and reference contents.
  * Invariants: status in range; on error the reference is untouched (byte for byte); on FF_OK
- * every output value lies within the range of its column (spacecraft, axis) of the input up to
- * 4 eps of the column's magnitude (linear interpolation never leaves the hull of its two
- * nodes), the last node equals the old last node exactly, and the outputs are finite.
+ * every output value lies within the range of its column (spacecraft, axis) of the input,
+ * exactly (the interpolation is clamped to its two nodes), the last node equals the old last
+ * node exactly, and the outputs are finite (found by this harness: b - a overflowed for
+ * references near +-DBL_MAX and gave -inf / NaN with FF_OK; fixed by the clamped convex form).
  */
 #include <float.h>
 #include <string.h>
@@ -55,18 +56,14 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     for (i = 0; i < n_sc * 3; i++) {
         double lo = DBL_MAX;
         double hi = -DBL_MAX;
-        double mag;
-        double tol;
         for (k = 0; k <= steps_old; k++) {
             const double v = (double)before[(k * n_sc * 3) + i];
             lo = (v < lo) ? v : lo;
             hi = (v > hi) ? v : hi;
         }
-        mag = (fabs(lo) > fabs(hi)) ? fabs(lo) : fabs(hi);
-        tol = 4.0 * (double)FF_EPS * mag;
         for (k = 0; k <= steps_new; k++) {
             const double v = (double)work.ref_pos_lvlhd_m[(k * n_sc * 3) + i];
-            if (!isfinite(v) || (v < lo - tol) || (v > hi + tol)) {
+            if (!isfinite(v) || (v < lo) || (v > hi)) { /* exact: the C code clamps to the two nodes' range */
                 FZ_FAIL("ff_pmp_resample_reference: node %d column %d = %.17g outside [%.17g, %.17g]", k, i,
                         v, lo, hi);
             }
