@@ -1549,10 +1549,14 @@ class PmpAvoider:
         n_new = _index(steps_new, "steps_new", lib.FF_ERR_STEPS_RANGE)
         th_old, th_new = _scalar(theta_old, "theta_old"), _scalar(theta_new, "theta_new")
         th2 = _scalar(theta2, "theta2")
+        named: Tuple[Tuple[str, Any], ...] = (("theta_old", th_old), ("theta_new", th_new), ("theta2", th2))
+        if 1 <= n_sc <= MAX_SPACECRAFT and 0 <= n_old and (n_old + 1) * n_sc * 3 <= int(lib.FF_PMP_REF_MAX_LEN):
+            # the work's reference is an input too (a NaN in it is FF_ERR_NOT_FINITE): name its element
+            ref = np.frombuffer(ffi.buffer(self._work.ref_pos_lvlhd_m), dtype=np.float64)
+            named += (("reference", ref[:(n_old + 1) * n_sc * 3].reshape(n_old + 1, n_sc, 3)),)
         _check(lib.ff_pmp_resample_reference(self._work, n_sc, th_old, n_old, th_new, n_new, th2),
                "resample N=%d, %d steps from %r to %d steps from %r, theta2 %r"
-               % (n_sc, n_old, th_old, n_new, th_new, th2),
-               (("theta_old", th_old), ("theta_new", th_new), ("theta2", th2)),
+               % (n_sc, n_old, th_old, n_new, th_new, th2), named,
                _culprits(SPACECRAFT_RANGE="num_spacecraft",
                          STEPS_RANGE=lambda: "steps_new" if PMP_MIN_STEPS <= n_old <= MAX_STEPS else "steps_old",
                          ANGLE_ORDER=lambda: "theta_new" if th_new < th_old else "theta2"))

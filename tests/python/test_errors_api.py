@@ -339,6 +339,27 @@ def _coincident():
     return p
 
 
+GOOD_REFERENCE = np.repeat(np.array([[[50.0, 0.0, 10.0], [-50.0, 0.0, -10.0]]]), STEPS + 1, axis=0)
+
+
+def _warm_plan(nan_at):
+    """A warm-started fixed-weight plan from a reference with one NaN element."""
+    ref = kwargs(Api("ref", None, dict(reference=GOOD_REFERENCE)), dict(reference=nan_at))["reference"]
+    avoider = core.PmpAvoider(ORB, 10.0, W_UNIT)
+    return avoider.plan(*_pmp_args(PMP_GOOD), steps=STEPS, reference=ref, warm_start=True)
+
+
+def _resample_nan_reference():
+    """The avoider's work holds a reference with a NaN (left by a refused plan): resampling it
+    is refused too, naming the element."""
+    avoider = core.PmpAvoider(ORB, 10.0, W_UNIT)
+    ref = GOOD_REFERENCE.copy()
+    ref[3, 1, 2] = NAN
+    with pytest.raises(core.NotFiniteError):
+        avoider.plan(*_pmp_args(PMP_GOOD), steps=STEPS, reference=ref, warm_start=True)
+    return avoider.resample(2, 0.5, STEPS, 0.6, 16, 1.5)
+
+
 ROW_CASES: Dict[Tuple[str, str], Case] = {
     # ff_orbit_init / ff_orbit_check
     ("ff_orbit_init", "a NaN"): C("Orbit", "sma_m", sma_m=NAN),
@@ -516,6 +537,21 @@ ROW_CASES: Dict[Tuple[str, str], Case] = {
     ("ff_pmp_plan_avoid", "reference element NaN (REFERENCE)"):
         C("pmp_plan_avoid(reference)", "reference[3, 1, 2]", reference=At((3, 1, 2), NAN)),
     ("ff_pmp_plan_avoid", "two spacecraft coincident (REFERENCE, all nodes)"): Case(None, custom=_coincident),
+    ("ff_pmp_plan_avoid", "reference element NaN (warm_start = 1, FIXED)"):
+        Case(None, argument="reference[3, 1, 2]", custom=lambda: _warm_plan(At((3, 1, 2), NAN))),
+    # reference resampling (PmpAvoider.resample)
+    ("ff_pmp_resample_reference", "theta_old NaN"): C("PmpAvoider.resample", "theta_old", theta_old=NAN),
+    ("ff_pmp_resample_reference", "theta2 +Inf"): C("PmpAvoider.resample", "theta2", theta2=INF),
+    ("ff_pmp_resample_reference", "N = 0"): C("PmpAvoider.resample", "num_spacecraft", num_spacecraft=0),
+    ("ff_pmp_resample_reference", "steps_old > FF_MAX_STEPS"):
+        C("PmpAvoider.resample", "steps_old", steps_old=core.MAX_STEPS + 1),
+    ("ff_pmp_resample_reference", "steps_new > steps_old"): C("PmpAvoider.resample", "steps_new", steps_new=STEPS + 1),
+    ("ff_pmp_resample_reference", "steps_new < FF_PMP_MIN_STEPS"):
+        C("PmpAvoider.resample", "steps_new", steps_new=core.PMP_MIN_STEPS - 1),
+    ("ff_pmp_resample_reference", "theta_new < theta_old"): C("PmpAvoider.resample", "theta_new", theta_new=0.4),
+    ("ff_pmp_resample_reference", "theta2 <= theta_new"): C("PmpAvoider.resample", "theta2", theta2=0.6),
+    ("ff_pmp_resample_reference", "reference element NaN"):
+        Case(None, argument="reference[3, 1, 2]", custom=lambda: _resample_nan_reference()),
     # guidance object
     ("ff_guidance_init", "orbit not initialised"): C("Guidance", "orbit", orbit=BAD_ORBIT),
     ("ff_guidance_init", "t1 NaN"): C("Guidance", "t1", t1=NAN),
@@ -649,6 +685,8 @@ EXCLUDED = [
     ("ff_true_to_eccentric", r"^e ", _E_ONLY), ("ff_eccentric_to_true", r"^e ", _E_ONLY),
     ("ff_eccentric_to_mean", r"^e ", _E_ONLY), ("ff_true_to_mean", r"^e ", _E_ONLY),
     ("ff_mean_to_true", r"^e ", _E_ONLY), ("ff_mean_to_eccentric", r"^e ", _E_ONLY),
+    (None, r"warm_start not 0 or 1$", "warm_start is a bool in Python (PmpAvoider.plan, GuidanceConfig; "
+                                      "anything else is a TypeError) and Avoidance has no warm_start: only 0/1 reach C"),
 ]
 
 
@@ -853,6 +891,9 @@ def test_orbit_of_the_wrong_class(name):
      "avoidance"),
     (lambda: core.clamp_thrust([1.0, 2.0, 3.0], 0.0, 1.0, mode=["axis"]), "mode"),
     (lambda: core.pmp_plan(ORB, *_pmp_args(PMP_GOOD), discretization=None), "discretization"),
+    (lambda: core.PmpAvoider(ORB, 10.0, W_UNIT).plan(*_pmp_args(PMP_GOOD), steps=STEPS, warm_start=1), "warm_start"),
+    (lambda: core.Guidance(ORB, core.GuidanceConfig(**dict(_config(GUIDANCE_GOOD).__dict__, warm_start=2))),
+     "warm_start"),
 ])
 def test_objects_of_the_wrong_type(func, bad):
     """A settings object or mode of the wrong type is a TypeError naming it (not an
