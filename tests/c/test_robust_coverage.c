@@ -296,6 +296,34 @@ static void test_resample_rows(void)
 }
 
 /* ------------------------------------------------------------------------ */
+/* ff_eo_plan: the condition limit FF_EO_COND_MAX                            */
+/* ------------------------------------------------------------------------ */
+
+static FfEoPlan eplan;
+static FfEoWork ework;
+
+/**
+ * ff_eo.h (FF_EO_COND_MAX): "e = 0.99 arcs of about a revolution from apogee" reach
+ * cond_estimate 1.5e7, above FF_EO_COND_MAX = 1e7: refused with FF_ERR_ILL_CONDITIONED,
+ * cond_estimate kept (as with every FF_ERR_ILL_CONDITIONED), plan not valid. The same arc at
+ * e = 0.98 stays below the limit and is planned. Orbit: the GTO of Cho et al. 2009 (a).
+ */
+static void test_eo_cond_limit(void)
+{
+    const ff_real xi0[6] = {1000.0, -500.0, 200.0, 0.1, -0.2, 0.05};
+    const ff_real xif[6] = {-300.0, 800.0, -100.0, -0.05, 0.1, 0.02};
+    const double th0 = 3.141592653589793; /* apogee */
+    FfOrbit o;
+    FF_CHECK_STATUS(ff_orbit_init(&o, 2.66241e7, 0.99, 3.986004418e14), FF_OK);
+    FF_CHECK_STATUS(ff_eo_plan(&o, th0, th0 + 1.0, xi0, xif, 64, &eplan, &ework), FF_ERR_ILL_CONDITIONED);
+    FF_CHECK(eplan.cond_estimate > FF_EO_COND_MAX && eplan.cond_estimate < 1e8);
+    FF_CHECK(eplan.valid_marker == 0u);
+    FF_CHECK_STATUS(ff_orbit_init(&o, 2.66241e7, 0.98, 3.986004418e14), FF_OK);
+    FF_CHECK_STATUS(ff_eo_plan(&o, th0, th0 + 1.0, xi0, xif, 64, &eplan, &ework), FF_OK);
+    FF_CHECK(eplan.cond_estimate <= FF_EO_COND_MAX);
+}
+
+/* ------------------------------------------------------------------------ */
 /* ff_guidance: when a replan is warm-started                                */
 /* ------------------------------------------------------------------------ */
 
@@ -362,6 +390,84 @@ static void test_guidance_warm_rules(void)
     FF_CHECK(guid.report.delta0_used >= c.avoidance.delta0);
 }
 
+/**
+ * ff_guidance.h: the next replan instant is the first point of the grids t1 + k replan_every_s
+ * (before t_f = t2 - final_window_s) and t_f + m final_replan_every_s strictly after t. At a t
+ * that is itself a rounded grid point, (t - t1) / period can round below k, so the grid formula
+ * gives t back: it must step on to the next point. The two t below were found by a search over
+ * grid points (Python, the same double arithmetic): t = t1 + 4 * 400.1 and t = t_f + 70.1.
+ */
+static void test_guidance_grid_rounding(void)
+{
+    FfOrbit o;
+    FfGuidanceConfig c;
+    ff_real next = 0.0;
+    FF_CHECK_STATUS(ff_orbit_init(&o, 2.66241e7, 0.7304, 3.986e14), FF_OK);
+    FF_CHECK_STATUS(ff_guidance_config_init(&c), FF_OK);
+    c.t1_s = 14416.94;
+    c.t2_s = 28816.94;
+    c.num_spacecraft = 1;
+    c.mass_kg[0] = 300.0;
+    c.replan_every_s = 400.1;
+    c.final_replan_every_s = 70.1;
+    c.final_window_s = 1800.0;
+    FF_CHECK_STATUS(ff_guidance_init(&guid, &o, &c), FF_OK);
+    {
+        const double t = c.t1_s + (4.0 * c.replan_every_s); /* 16017.34 */
+        FF_CHECK_STATUS(ff_guidance_next_replan_s(&guid, t, &next), FF_OK);
+        FF_CHECK(next > t);
+        FF_CHECK_NEAR(next, c.t1_s + (5.0 * c.replan_every_s), 1e-9); /* the grid point, to rounding */
+    }
+    {
+        const double tf = c.t2_s - c.final_window_s;
+        const double t = tf + c.final_replan_every_s; /* 27087.04 */
+        FF_CHECK_STATUS(ff_guidance_next_replan_s(&guid, t, &next), FF_OK);
+        FF_CHECK(next > t);
+        FF_CHECK_NEAR(next, tf + (2.0 * c.final_replan_every_s), 1e-9);
+    }
+}
+
+/* ff_eo_plan from rest to rest: the energy-optimal transfer between two zero states is no
+   thrust at all (eq. 31: J = 0 and Lambda~0 = 0 for K~ = 0), and its self-check measures the
+   miss on a zero scale as 0 (ff_eo.h) */
+static void test_eo_rest_to_rest(void)
+{
+    const ff_real zero[6] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+    ff_real t3[3] = {1.0, 1.0, 1.0};
+    FfOrbit o;
+    int i;
+    int ok = 1;
+    FF_CHECK_STATUS(ff_orbit_init(&o, 2.66241e7, 0.7304, 3.986e14), FF_OK);
+    FF_CHECK_STATUS(ff_eo_plan(&o, 0.5, 2.0, zero, zero, 64, &eplan, &ework), FF_OK);
+    FF_CHECK(eplan.cost_j == 0.0 && eplan.miss_rel == 0.0);
+    for (i = 0; i < 6; ++i) {
+        ok = (eplan.lambda0[i] == 0.0) ? ok : 0;
+    }
+    FF_CHECK(ok != 0);
+    FF_CHECK_STATUS(ff_eo_thrust(&eplan, 1.0, t3), FF_OK);
+    FF_CHECK(t3[0] == 0.0 && t3[1] == 0.0 && t3[2] == 0.0);
+}
+
+/* ff_pmp_plan: NaN / Inf in u_min_n alone (ff_pontryagin.h: FF_ERR_NOT_FINITE for NaN/Inf in
+   any real of the problem; plan zeroed); test_robust_errors.c has the other fields */
+static void test_pmp_umin_not_finite(void)
+{
+    FfOrbit o;
+    FfPmpProblem pb;
+    FfPmpAvoidance av;
+    FfPmpPlan plan;
+    FfPmpAvoidReport rep;
+    crossing_pair(&o, &pb, &av, 50);
+    pb.u_min_n = (ff_real)NAN;
+    FF_CHECK_STATUS(ff_pmp_plan(&o, &pb, &pwork, &plan, NULL), FF_ERR_NOT_FINITE);
+    FF_CHECK(plan.valid_marker == 0u);
+    pb.u_min_n = (ff_real)INFINITY;
+    av.mode = FF_PMP_AVOID_OFF;
+    FF_CHECK_STATUS(ff_pmp_plan_avoid(&o, &pb, &av, &pwork, &awork, &plan, &rep, NULL),
+                    FF_ERR_NOT_FINITE);
+    FF_CHECK(plan.valid_marker == 0u);
+}
+
 int main(void)
 {
     test_lvlh_stm_reduction();
@@ -369,5 +475,9 @@ int main(void)
     test_avoid_early_exits();
     test_resample_rows();
     test_guidance_warm_rules();
+    test_eo_cond_limit();
+    test_guidance_grid_rounding();
+    test_eo_rest_to_rest();
+    test_pmp_umin_not_finite();
     FF_TEST_END();
 }
