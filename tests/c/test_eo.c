@@ -703,28 +703,38 @@ static void test_envelope_limits(void)
         FF_CHECK_STATUS(ff_eo_plan(&o, 0.0, 1.0, x0, xf, FF_DEFAULT_NODES, &plan, &work),
                         FF_ERR_ECC_RANGE);
     }
-    /* FF_EO_COND_MAX: e = 0.99 (= FF_EO_MAX_ECC, accepted), a = 2.6e7 m, from apogee */
+    /* e = FF_EO_MAX_ECC is accepted (a = 2.6e7 m, 1 rad from perigee) */
+    {
+        const double x0[6] = {100.0, 50.0, -30.0, 0.01, -0.02, 0.005};
+        const double xf[6] = {-80.0, 120.0, 40.0, -0.01, 0.015, -0.002};
+        FF_CHECK_STATUS(ff_orbit_init(&o, 2.6e7, FF_EO_MAX_ECC, 398600441800000.0), FF_OK);
+        FF_CHECK_STATUS(ff_eo_plan(&o, 0.0, 1.0, x0, xf, FF_DEFAULT_NODES, &plan, &work), FF_OK);
+        FF_CHECK(plan.miss_rel <= eo_bound(plan.cond_estimate));
+    }
+    /* FF_EO_COND_MAX: e = 0.98, a = 2.6e7 m, from apogee */
     {
         const double x0[6] = {100.0, 50.0, -30.0, 0.01, -0.02, 0.005};
         const double xf[6] = {-80.0, 120.0, 40.0, -0.01, 0.015, -0.002};
         const double th0 = tpi;
-        /* just inside: one revolution, cond 7.9e6 (reference state at theta0 + pi) */
-        const double j_in = 3.22327640484132971e-13;
-        const double xm_in[6] = {-1.44521572805415790e+01, -3.41371370484018098e+03,
-                                 -1.45606232779536382e-01, -3.60773180717791774e+02,
-                                 4.61321405630375114e+00,  3.12649973657904312e-01};
-        FF_CHECK_STATUS(ff_orbit_init(&o, 2.6e7, FF_EO_MAX_ECC, 398600441800000.0), FF_OK);
+        /* just inside: one revolution, cond 9.9e5 (reference state at theta0 + pi) */
+        const double j_in = 4.39087238077984951e-13;
+        const double xm_in[6] = {-2.19300513455538280e+01, -2.34456512279542085e+03,
+                                 -2.91941855143513673e-01, -8.69367001466418685e+01,
+                                 2.47299971783683770e+00,  1.55844928571554880e-01};
+        FF_CHECK_STATUS(ff_orbit_init(&o, 2.6e7, 0.98, 398600441800000.0), FF_OK);
         FF_CHECK_STATUS(ff_eo_plan(&o, th0, th0 + 2.0 * tpi, x0, xf, FF_DEFAULT_NODES, &plan, &work),
                         FF_OK);
         FF_CHECK(plan.cond_estimate > 0.5 * FF_EO_COND_MAX);
         FF_CHECK(plan.cond_estimate <= FF_EO_COND_MAX);
+        FF_CHECK(plan.miss_rel <= eo_bound(plan.cond_estimate));
         FF_CHECK_REL(plan.cost_j, j_in, eo_bound(plan.cond_estimate));
         FF_CHECK_STATUS(ff_eo_state(&plan, th0 + tpi, s6), FF_OK);
         FF_CHECK(rel_state_err(s6, xm_in) <= eo_bound(plan.cond_estimate));
         (void)printf("threshold, inside: cond %.3g, dJ/J %.1e, dxi %.1e, miss_rel %.1e\n",
                      plan.cond_estimate, fabs(plan.cost_j - j_in) / j_in, rel_state_err(s6, xm_in),
                      plan.miss_rel);
-        /* just beyond: 1 rad, cond 1.5e7 > FF_EO_COND_MAX: refused, estimate kept */
+        /* just beyond: 1 rad, cond 1.37e6 > FF_EO_COND_MAX: refused, estimate kept (the
+           reference plans it, J = 2.0656549266508974e-10: solvable, but not vouched for) */
         (void)memset(&plan, 0x55, sizeof plan);
         FF_CHECK_STATUS(ff_eo_plan(&o, th0, th0 + 1.0, x0, xf, FF_DEFAULT_NODES, &plan, &work),
                         FF_ERR_ILL_CONDITIONED);

@@ -58,16 +58,20 @@ extern "C" {
 
 /**
  * Largest cond_estimate of the equilibrated S' for which ff_eo_plan() returns a plan;
- * above it ::FF_ERR_ILL_CONDITIONED. The error of J, T and the state grows like
- * cond_estimate * eps (measured 0.1..1 times it up to 1.3e10, docs/envelope.md): this
- * limit keeps that term below 64 cond eps = 1.4e-7 of the trajectory scale. No case of
- * the envelope sweep at e <= 0.95 reaches it (largest 1.5e5); e = 0.99 arcs of about a
- * revolution from apogee do (1.5e7). Float builds keep FF_COND_MAX (1e5).
+ * above it ::FF_ERR_ILL_CONDITIONED. The error of J and of the anchored state grows like
+ * cond_estimate * eps (0.1..1 times it up to 1.3e10 against the extended reference), but
+ * the planned thrust flown over the whole arc misses by up to ~1e4 cond eps (DOP853 and
+ * the self-check, docs/envelope.md): with 1e7, e = 0.99 plans over 10 revolutions from
+ * perigee (cond 7.9e6) were accepted while their flown thrust missed xif by 6.7e-7 of the
+ * trajectory scale. At 1e6 every FF_OK plan of the sweep is within the bound
+ * FF_EO_MISS_REL + 64 cond eps <= 2.4e-8. No case of the sweep at e <= 0.95 reaches it
+ * (largest 1.5e5); e = 0.97..0.99 arcs of 1 rad to 10 revolutions do. Float builds keep
+ * FF_COND_MAX (1e5).
  */
 #if FF_REAL_IS_FLOAT
 #define FF_EO_COND_MAX (1.0e5)
 #else
-#define FF_EO_COND_MAX (1.0e7)
+#define FF_EO_COND_MAX (1.0e6)
 #endif
 
 /**
@@ -193,7 +197,7 @@ typedef struct {
  * G^-1 K' with K' = M^-1 K~ (both boundary states carried to theta_m by the STM)
  * and G = Phi~ C~^-1 Phi~^T, a constant integer matrix (independent of theta and e).
  * cond_estimate is the 1-norm condition estimate of the equilibrated S'; the plan
- * is refused with ::FF_ERR_ILL_CONDITIONED when it exceeds FF_EO_COND_MAX (1e7), or when
+ * is refused with ::FF_ERR_ILL_CONDITIONED when it exceeds FF_EO_COND_MAX (1e6), or when
  * the self-check (FF_EO_MISS_REL) finds that the planned thrust does not carry xi0 to xif
  * within FF_EO_MISS_REL + FF_EO_MISS_COND_FACTOR * cond_estimate * eps. Relative errors of
  * J, Lambda~0 and T are about cond_estimate * eps plus a part cond_estimate does not see
