@@ -303,10 +303,12 @@ static FfEoPlan eplan;
 static FfEoWork ework;
 
 /**
- * ff_eo.h (FF_EO_COND_MAX): "e = 0.99 arcs of about a revolution from apogee" reach
- * cond_estimate 1.5e7, above FF_EO_COND_MAX = 1e7: refused with FF_ERR_ILL_CONDITIONED,
- * cond_estimate kept (as with every FF_ERR_ILL_CONDITIONED), plan not valid. The same arc at
- * e = 0.98 stays below the limit and is planned. Orbit: the GTO of Cho et al. 2009 (a).
+ * ff_eo.h (FF_EO_COND_MAX): a plan whose cond_estimate exceeds FF_EO_COND_MAX is refused with
+ * FF_ERR_ILL_CONDITIONED, cond_estimate kept (as with every FF_ERR_ILL_CONDITIONED), plan not
+ * valid. A one-radian arc from apogee at e = 0.99 has cond_estimate 1.5e7 (measured; ff_eo.h
+ * names e = 0.99 arcs near apogee as the ones that reach the limit), above the limit (1e6 or
+ * 1e7 as it was); the same arc at e = 0.9 is far below it and is planned. Orbit: the GTO of
+ * Cho et al. 2009 (a).
  */
 static void test_eo_cond_limit(void)
 {
@@ -317,8 +319,9 @@ static void test_eo_cond_limit(void)
     FF_CHECK_STATUS(ff_orbit_init(&o, 2.66241e7, 0.99, 3.986004418e14), FF_OK);
     FF_CHECK_STATUS(ff_eo_plan(&o, th0, th0 + 1.0, xi0, xif, 64, &eplan, &ework), FF_ERR_ILL_CONDITIONED);
     FF_CHECK(eplan.cond_estimate > FF_EO_COND_MAX && eplan.cond_estimate < 1e8);
+    FF_CHECK_REL(eplan.cond_estimate, 1.48e7, 0.05); /* the measured value: the estimate is deterministic */
     FF_CHECK(eplan.valid_marker == 0u);
-    FF_CHECK_STATUS(ff_orbit_init(&o, 2.66241e7, 0.98, 3.986004418e14), FF_OK);
+    FF_CHECK_STATUS(ff_orbit_init(&o, 2.66241e7, 0.9, 3.986004418e14), FF_OK);
     FF_CHECK_STATUS(ff_eo_plan(&o, th0, th0 + 1.0, xi0, xif, 64, &eplan, &ework), FF_OK);
     FF_CHECK(eplan.cond_estimate <= FF_EO_COND_MAX);
 }
@@ -427,6 +430,30 @@ static void test_guidance_grid_rounding(void)
     }
 }
 
+/**
+ * ff_eo.h (FF_EO_MISS_REL): a plan whose own thrust, flown over the arc, misses by more than
+ * FF_EO_MISS_REL + FF_EO_MISS_COND_FACTOR cond eps is refused with FF_ERR_ILL_CONDITIONED,
+ * miss_rel kept. Here the quadrature is too coarse for the arc: 16 nodes per revolution over
+ * 1.13 revolutions at e = 0.984 (found by a random search of ff_eo_plan inputs: cond 2.3e5 is
+ * below FF_EO_COND_MAX, miss_rel 3.4e-6, so only the self-check refuses it; 256 nodes give the
+ * same refusal, so it is the conditioning of the arc, not the quadrature).
+ */
+static void test_eo_self_check_refusal(void)
+{
+    const ff_real xi0[6] = {38.838059578284707, -15.619836940316954, -14.612715228573405,
+                            1.2967281259329808, 0.91669333479327553, -0.75919972680631687};
+    const ff_real xif[6] = {-35.327467077066046, 10.760514592167356, -35.412671640653016,
+                            -0.37658393226190434, 1.9858540638025577, 2.5913932982181929};
+    const double th0 = 5.5964800788073248;
+    const double th1 = th0 + 7.1094427556888151;
+    FfOrbit o;
+    FF_CHECK_STATUS(ff_orbit_init(&o, 11861707.571445026, 0.98389297288092459, 3.986004418e14), FF_OK);
+    FF_CHECK_STATUS(ff_eo_plan(&o, th0, th1, xi0, xif, 16, &eplan, &ework), FF_ERR_ILL_CONDITIONED);
+    FF_CHECK(eplan.cond_estimate <= FF_EO_COND_MAX);
+    FF_CHECK(eplan.miss_rel > FF_EO_MISS_REL + (FF_EO_MISS_COND_FACTOR * eplan.cond_estimate * DBL_EPSILON));
+    FF_CHECK(eplan.valid_marker == 0u);
+}
+
 /* ff_eo_plan from rest to rest: the energy-optimal transfer between two zero states is no
    thrust at all (eq. 31: J = 0 and Lambda~0 = 0 for K~ = 0), and its self-check measures the
    miss on a zero scale as 0 (ff_eo.h) */
@@ -478,6 +505,7 @@ int main(void)
     test_eo_cond_limit();
     test_guidance_grid_rounding();
     test_eo_rest_to_rest();
+    test_eo_self_check_refusal();
     test_pmp_umin_not_finite();
     FF_TEST_END();
 }
