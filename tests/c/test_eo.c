@@ -703,6 +703,30 @@ static void test_envelope_limits(void)
         FF_CHECK_STATUS(ff_eo_plan(&o, 0.0, 1.0, x0, xf, FF_DEFAULT_NODES, &plan, &work),
                         FF_ERR_ECC_RANGE);
     }
+    /* the self-check: e = 0.97, 4.3249 rad from perigee, cond 5.6e5 < FF_EO_COND_MAX (the
+       envelope sweep's case, seed 5, scale 100 m). With the self-check disabled the plan was
+       FF_OK with its anchored state within 5.5e-11 of the extended reference, but its thrust
+       flown by DOP853 (rtol 3e-14) missed xif by 2.0e-7 of the trajectory scale, 11 times the
+       bound 1.8e-8 (docs/envelope.md): now refused, cond_estimate and miss_rel kept */
+    {
+        const double x0[6] = {-24.981707870400033, 28.981708715548617, 27.432638734936834,
+                              -0.0031155515156343237, -0.00020000733986896838,
+                              0.007586270625583963};
+        const double xf[6] = {-8.304586419031846, 49.83627424116938, 34.06266897533176,
+                              -0.004011279197627729, -0.005860608255538805,
+                              -0.005277655053399285};
+        FF_CHECK_STATUS(ff_orbit_init(&o, 2.6e7, 0.97, 398600441800000.0), FF_OK);
+        (void)memset(&plan, 0x55, sizeof plan);
+        FF_CHECK_STATUS(ff_eo_plan(&o, 0.0, 4.324900987440161, x0, xf, FF_DEFAULT_NODES, &plan,
+                                   &work),
+                        FF_ERR_ILL_CONDITIONED);
+        FF_CHECK(plan.cond_estimate > 1e5);
+        FF_CHECK(plan.cond_estimate <= FF_EO_COND_MAX);
+        FF_CHECK(plan.miss_rel > eo_bound(plan.cond_estimate));
+        FF_CHECK(plan_is_zero(&plan, 1));
+        (void)printf("self-check refusal: cond %.3g, miss_rel %.2g (bound %.2g)\n",
+                     plan.cond_estimate, plan.miss_rel, eo_bound(plan.cond_estimate));
+    }
     /* e = FF_EO_MAX_ECC is accepted (a = 2.6e7 m, 1 rad from perigee) */
     {
         const double x0[6] = {100.0, 50.0, -30.0, 0.01, -0.02, 0.005};
