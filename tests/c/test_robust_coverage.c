@@ -495,6 +495,44 @@ static void test_pmp_umin_not_finite(void)
     FF_CHECK(plan.valid_marker == 0u);
 }
 
+/**
+ * A Pontryagin problem whose Gramian Q(n-1) cannot be factored: the Euler recurrence over 20
+ * revolutions at e = 0.95 (a = 4.3e7 m, 200 steps, states 1e4..1e5 m). docs/errors.md (finding
+ * 7, measurements) reports FF_ERR_SINGULAR for Euler from n = 200 on at e = 0.95 over 20
+ * revolutions; ff_pontryagin.h: FF_ERR_SINGULAR, plan zeroed. The same through
+ * ff_pmp_plan_avoid (mode OFF), whose per-spacecraft solve loop is separate.
+ */
+static void test_pmp_singular_gramian(void)
+{
+    FfOrbit o;
+    FfPmpProblem pb;
+    FfPmpAvoidance av;
+    FfPmpAvoidReport rep;
+    FfPmpPlan plan;
+    int i;
+    FF_CHECK_STATUS(ff_orbit_init(&o, 4.3e7, 0.95, 3.986004418e14), FF_OK);
+    FF_CHECK_STATUS(ff_pmp_problem_init(&pb), FF_OK);
+    pb.theta1_rad = 10.0;
+    pb.theta2_rad = 10.0 + (20.0 * 6.283185307179586);
+    pb.num_spacecraft = 1;
+    pb.steps = 200;
+    pb.discretization = FF_PMP_EULER;
+    for (i = 0; i < 6; i += 2) {
+        pb.initial_lvlhd_dth[i] = 1e4 * (double)(i + 1);
+        pb.target_lvlhd_dth[i] = -2e4 * (double)(i + 1);
+        pb.initial_lvlhd_dth[i + 1] = 1e3;
+        pb.target_lvlhd_dth[i + 1] = -1e3;
+    }
+    pb.mass_kg[0] = 300.0;
+    pb.u_min_n = 0.0;
+    pb.u_max_n = 1.0;
+    FF_CHECK_STATUS(ff_pmp_plan(&o, &pb, &pwork, &plan, NULL), FF_ERR_SINGULAR);
+    FF_CHECK(plan.valid_marker == 0u);
+    FF_CHECK_STATUS(ff_pmp_avoidance_init(&av), FF_OK);
+    FF_CHECK_STATUS(ff_pmp_plan_avoid(&o, &pb, &av, &pwork, &awork, &plan, &rep, NULL), FF_ERR_SINGULAR);
+    FF_CHECK(plan.valid_marker == 0u);
+}
+
 int main(void)
 {
     test_lvlh_stm_reduction();
@@ -507,5 +545,6 @@ int main(void)
     test_eo_rest_to_rest();
     test_eo_self_check_refusal();
     test_pmp_umin_not_finite();
+    test_pmp_singular_gramian();
     FF_TEST_END();
 }
