@@ -514,7 +514,7 @@ static void test_pmp_singular_gramian(void)
     FF_CHECK_STATUS(ff_pmp_problem_init(&pb), FF_OK);
     pb.theta1_rad = 10.0;
     pb.theta2_rad = 10.0 + (20.0 * 6.283185307179586);
-    pb.num_spacecraft = 1;
+    pb.num_spacecraft = 2; /* the first spacecraft's failure ends the loop over both */
     pb.steps = 200;
     pb.discretization = FF_PMP_EULER;
     for (i = 0; i < 6; i += 2) {
@@ -522,8 +522,13 @@ static void test_pmp_singular_gramian(void)
         pb.target_lvlhd_dth[i] = -2e4 * (double)(i + 1);
         pb.initial_lvlhd_dth[i + 1] = 1e3;
         pb.target_lvlhd_dth[i + 1] = -1e3;
+        pb.initial_lvlhd_dth[6 + i] = -pb.initial_lvlhd_dth[i];
+        pb.target_lvlhd_dth[6 + i] = -pb.target_lvlhd_dth[i];
+        pb.initial_lvlhd_dth[6 + i + 1] = -1e3;
+        pb.target_lvlhd_dth[6 + i + 1] = 1e3;
     }
     pb.mass_kg[0] = 300.0;
+    pb.mass_kg[1] = 300.0;
     pb.u_min_n = 0.0;
     pb.u_max_n = 1.0;
     FF_CHECK_STATUS(ff_pmp_plan(&o, &pb, &pwork, &plan, NULL), FF_ERR_SINGULAR);
