@@ -1042,8 +1042,10 @@ static void ff_eo_state_eval(const FfEoPlan *plan, ff_real theta_rad, int half,
             use_first = 1;
         } else if (half == FF_EO_HALF_SECOND) {
             use_first = 0;
+        } else if (e_anom <= e_split) {
+            use_first = 1; /* FF_EO_HALF_AUTO: the half of the nearer anchor */
         } else {
-            use_first = (e_anom <= e_split) ? 1 : 0;
+            use_first = 0;
         }
         if (use_first != 0) {
             /* first half, eq. (32) from theta0: xi~ = Phi~(theta; theta0) [a0 + Gamma^3 N0 C~^-1 v],
