@@ -202,6 +202,11 @@ FfStatus ff_linsolve(int n, const ff_real *a, const ff_real *b, ff_real *x,
 
 /* ff_eo.h */
 #define FF_EO_PLAN_VALID_MARKER ...
+static const double FF_EO_MIN_SPAN_RAD;
+static const double FF_EO_MAX_ECC;
+static const double FF_EO_COND_MAX;
+static const double FF_EO_MISS_REL;
+static const double FF_EO_MISS_COND_FACTOR;
 typedef struct {
     FfOrbit orbit;
     ff_real theta0_rad;
@@ -215,6 +220,7 @@ typedef struct {
     ff_real a0[...];
     ff_real cost_j;
     ff_real cond_estimate;
+    ff_real miss_rel;
     unsigned int valid_marker;
     ...;
 } FfEoPlan;
@@ -263,6 +269,7 @@ FfStatus ff_lvlh_state_dth_to_dt(const FfOrbit *orbit, ff_real theta_rad,
 
 /* ff_pontryagin.h */
 #define FF_PMP_MIN_STEPS ...
+static const double FF_PMP_MIN_MASS_KG;
 #define FF_PMP_DEFAULT_STEPS ...
 #define FF_PMP_GL_NODES ...
 #define FF_PMP_TRAJ_MAX_LEN ...

@@ -937,9 +937,11 @@ def plan(orbit: Orbit, theta0: Scalar, thetaf: Scalar, initial: npt.ArrayLike,
                "theta0=%r rad, thetaf=%r rad, nodes=%d" % (th0, thf, n_nodes),
                (("theta0", th0), ("thetaf", thf), ("initial", xi0), ("final", xif)),
                _culprits(NOT_INITIALISED="orbit", ANGLE_ORDER="thetaf", SPAN_RANGE="thetaf",
+                         ECC_RANGE="orbit",  # the orbit's e above FF_EO_MAX_ECC (docs/envelope.md)
                          NODES_RANGE="nodes", OUT_OF_RANGE=_larger(("theta0", th0), ("thetaf", thf))))
     except IllConditionedError as err:
         err.cond_estimate = float(cplan.cond_estimate)  # ff_eo_plan keeps it (docs/errors.md)
+        err.miss_rel = float(cplan.miss_rel)  # the self-check's miss, kept when it refused
         raise
     return Plan(orbit, cplan)
 

@@ -452,6 +452,21 @@ static void eo_rows(void)
     EP("nodes not a multiple of FF_GL_ORDER", FF_ERR_NODES_RANGE, &orb, 0.0, 1.0, st6, st6, 33);
     EP("nodes > FF_MAX_NODES", FF_ERR_NODES_RANGE, &orb, 0.0, 1.0, st6, st6, FF_MAX_NODES + FF_GL_ORDER);
     EP("|theta| too large", FF_ERR_OUT_OF_RANGE, &orb, OOR_ANG, OOR_ANG + 1.0, st6, st6, 64);
+    {
+        /* limits of the planner's envelope (docs/envelope.md): e above FF_EO_MAX_ECC, and a
+           condition estimate above FF_EO_COND_MAX (e = 0.98, one radian after apogee: 1.4e6
+           whatever the states, measured by the envelope sweep) */
+        static FfOrbit o995;
+        static FfOrbit o98;
+        (void)ff_orbit_init(&o995, 2.6e7, 0.995, 3.986004418e14);
+        (void)ff_orbit_init(&o98, 2.6e7, 0.98, 3.986004418e14);
+        EP("e > FF_EO_MAX_ECC (e = 0.995)", FF_ERR_ECC_RANGE, &o995, 0.0, 1.0, st6, st6, 64);
+        ROW("ff_eo_plan", "cond_estimate > FF_EO_COND_MAX (e = 0.98, theta pi .. pi + 1)", FF_ERR_ILL_CONDITIONED,
+            "plan zeroed but cond_estimate kept",
+            ((void)memset(&ep, 0x55, sizeof ep), ff_eo_plan(&o98, TWO_PI / 2.0, (TWO_PI / 2.0) + 1.0, st6, st6, 64, &ep, &ew)),
+            (ep.valid_marker == 0u) && (ep.cost_j == 0.0) && (ep.cond_estimate > FF_EO_COND_MAX) &&
+                zero(ep.lambda0, 6) && zero(ep.thrust_coef, 6));
+    }
 
 #define ET(input, want, p, th)                                                                        \
     ROW("ff_eo_thrust", input, want, "thrust zeroed", (F6, ff_eo_thrust((p), (th), v6)), zero(v6, 3))

@@ -463,6 +463,9 @@ ROW_CASES: Dict[Tuple[str, str], Case] = {
     ("ff_eo_plan", "nodes not a multiple of FF_GL_ORDER"): C("plan", "nodes", nodes=core.GL_ORDER + 1),
     ("ff_eo_plan", "nodes > FF_MAX_NODES"): C("plan", "nodes", nodes=core.MAX_NODES + core.GL_ORDER),
     ("ff_eo_plan", "|theta| too large"): C("plan", "thetaf", theta0=OOR_ANG, thetaf=OOR_ANG + 1.0),
+    ("ff_eo_plan", "e > FF_EO_MAX_ECC (e = 0.995)"): C("plan", "orbit", orbit=ffcore.Orbit(2.6e7, 0.995)),
+    ("ff_eo_plan", "cond_estimate > FF_EO_COND_MAX (e = 0.98, theta pi .. pi + 1)"):
+        C("plan", None, orbit=ffcore.Orbit(2.6e7, 0.98), theta0=math.pi, thetaf=math.pi + 1.0),
     ("ff_eo_thrust", "plan never made (zeroed)"): Case(None, argument="plan", custom=lambda: _zeroed_plan().thrust(0.0)),
     ("ff_eo_thrust", "theta NaN"): C("Plan.thrust", "theta_rad", theta_rad=NAN),
     ("ff_eo_thrust", "theta < theta0"): C("Plan.thrust", "theta_rad", theta_rad=0.4),
