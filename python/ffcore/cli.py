@@ -282,7 +282,21 @@ def build_parser() -> argparse.ArgumentParser:
 
     from ffcore.campaign import add_campaign_parser  # Monte Carlo campaigns on Dask (issue 6)
     add_campaign_parser(sub).set_defaults(handler=_cmd_campaign)
+
+    from ffcore import envelope  # numerical envelope of ff_eo_plan (issue 5, docs/envelope.md)
+    p_env = sub.add_parser("envelope", help="numerical envelope of the energy-optimal planner "
+                           "(docs/envelope.md)", description=envelope.DESCRIPTION)
+    envelope.add_arguments(p_env).set_defaults(handler=_cmd_envelope)
     return parser
+
+
+def _cmd_envelope(args: argparse.Namespace) -> int:
+    from ffcore import envelope
+
+    if args.jobs < 1:
+        raise UsageError("--jobs", "must be >= 1, got %d" % args.jobs)
+    check_writable_dir("--out", args.out)  # refused before the sweep, not after it
+    return envelope.run(args)
 
 
 # ---------------------------------------------------------------------------

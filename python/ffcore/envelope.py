@@ -70,13 +70,13 @@ REFUSAL_STATUSES = ("FF_ERR_ILL_CONDITIONED", "FF_ERR_ECC_RANGE")
 EPS = float(np.finfo(float).eps)
 
 
-#: Constants of c/include/ffcore/ff_eo.h (double build), mirrored here until the binding
-#: exports them; tests/python/test_envelope.py checks them against the header.
-FF_EO_MISS_REL = 1.0e-8
-FF_EO_MISS_COND_FACTOR = 64.0
-FF_EO_COND_MAX = 1.0e6
-FF_EO_MAX_ECC = 0.99
-FF_EO_MIN_SPAN_RAD = 1.0e-2
+#: Constants of c/include/ffcore/ff_eo.h, from the compiled binding (the build's own values);
+#: tests/python/test_envelope.py also checks them against the header's double-build values.
+FF_EO_MISS_REL = float(lib.FF_EO_MISS_REL)
+FF_EO_MISS_COND_FACTOR = float(lib.FF_EO_MISS_COND_FACTOR)
+FF_EO_COND_MAX = float(lib.FF_EO_COND_MAX)
+FF_EO_MAX_ECC = float(lib.FF_EO_MAX_ECC)
+FF_EO_MIN_SPAN_RAD = float(lib.FF_EO_MIN_SPAN_RAD)
 
 
 def miss_bound(cond: float) -> float:
@@ -358,11 +358,13 @@ def _worker(args):
     return run_case(case, integrate)
 
 
-def main(argv: Optional[Sequence[str]] = None) -> int:
-    ap = argparse.ArgumentParser(prog="ffcore envelope", description=(
-        "Numerical envelope of ff_eo_plan: e x span x start x state scale, against the extended "
-        "reference and DOP853 integration (docs/envelope.md). Exit 1 if an FF_OK plan misses "
-        "by more than the documented bound or a case ends with an undocumented status."))
+DESCRIPTION = ("Numerical envelope of ff_eo_plan: e x span x start x state scale, against the extended "
+               "reference and DOP853 integration (docs/envelope.md). Exit 1 if an FF_OK plan misses "
+               "by more than the documented bound or a case ends with an undocumented status.")
+
+
+def add_arguments(ap: argparse.ArgumentParser) -> argparse.ArgumentParser:
+    """The options of the sweep (``python -m ffcore.envelope`` and ``ffcore envelope``)."""
     ap.add_argument("--quick", action="store_true", help="the CI grid (96 cases, about 20 s)")
     ap.add_argument("--out", default="envelope", help="output directory (default: envelope)")
     ap.add_argument("--jobs", type=int, default=1, help="worker processes (default 1)")
@@ -371,9 +373,19 @@ def main(argv: Optional[Sequence[str]] = None) -> int:
     ap.add_argument("--no-integrate", action="store_true", help="skip the DOP853 integration (check against the reference only)")
     ap.add_argument("--long-table", action="store_true",
                     help="print one row per e and span band instead of one per e")
+    return ap
+
+
+def main(argv: Optional[Sequence[str]] = None) -> int:
+    ap = add_arguments(argparse.ArgumentParser(prog="ffcore envelope", description=DESCRIPTION))
     a = ap.parse_args(argv)
     if a.jobs < 1:
         ap.error("--jobs must be >= 1")
+    return run(a)
+
+
+def run(a: argparse.Namespace) -> int:
+    """The sweep with parsed options ``a`` (see :func:`add_arguments`); returns the exit status."""
     cases = make_cases(a.quick, a.seed)
     t0 = time.perf_counter()
     todo = [(c, not a.no_integrate) for c in cases]

@@ -35,7 +35,8 @@ def _with(args, name, value):
 
 
 def test_help():
-    for args in (["--help"], ["plan", "--help"], ["validate", "--help"], ["gc", "--help"], ["campaign", "--help"]):
+    for args in (["--help"], ["plan", "--help"], ["validate", "--help"], ["gc", "--help"], ["campaign", "--help"],
+                 ["envelope", "--help"]):
         res = run(*args)
         assert res.returncode == 0, args
         assert "usage:" in res.stdout
@@ -333,3 +334,22 @@ def test_gc_bad_arguments(tmp_path):
         res = run("gc", *args)
         assert res.returncode == 2 and res.stdout == "", args
         assert len(res.stderr.splitlines()) == 1 and name in res.stderr, (args, res.stderr)
+
+
+def test_envelope_command(tmp_path):
+    """`ffcore envelope` is the sweep of ffcore.envelope (docs/envelope.md): --quick writes the
+    table files and exits 0 when every FF_OK plan is within the documented bound (the same grid
+    as tests/python/test_envelope.py); a bad --jobs or an --out that cannot be a folder is one
+    line and exit 2, before any work and with nothing written."""
+    out = tmp_path / "env"
+    res = run("envelope", "--quick", "--no-plot", "--out", str(out))
+    assert res.returncode == 0, res.stderr
+    assert sorted(p.name for p in out.iterdir()) == ["envelope.csv", "envelope.json"]
+    assert "96 cases" in res.stdout
+    bad = run("envelope", "--quick", "--jobs", "0", "--out", str(tmp_path / "never"))
+    assert bad.returncode == 2 and bad.stderr.count("\n") == 1 and "--jobs" in bad.stderr
+    blocker = tmp_path / "file"
+    blocker.write_text("x")
+    bad = run("envelope", "--quick", "--out", str(blocker / "sub"))
+    assert bad.returncode == 2 and "--out" in bad.stderr and "Traceback" not in bad.stderr
+    assert not (tmp_path / "never").exists() and blocker.read_text() == "x"
