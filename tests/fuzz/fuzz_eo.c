@@ -9,9 +9,11 @@
  * ff_eo_state(thetaf) = xif, and the two halves of eq. (32) meet at the split
  * (the states at the last theta of the first half and the next double), to the accuracy
  * ff_eo.h states:
- *  - where ff_eo_state() promises round-off-level accuracy (e <= 0.9, arcs up to 3 revolutions:
- *    "within 4e-12 of the trajectory's position and velocity scales", "the two halves meet at
- *    the split to the same level"), the ends and the split each to
+ *  - where ff_eo_state() promises round-off-level accuracy (e <= 0.9, arcs up to 3 revolutions,
+ *    at least the validated FF_DEFAULT_NODES nodes per revolution: "within 4e-12 of the
+ *    trajectory's position and velocity scales", "the two halves meet at the split to the same
+ *    level"; with 16 nodes docs/quadrature.md measures quadrature errors up to 1e-9 at e = 0.9),
+ *    the ends and the split each to
  *        tol = 1e4 eps (max(1, cond_estimate) + 1 / span) (1 + revolutions) L
  *              + 16 eps max|theta| ((1 + e) / (1 - e))^2 L,
  *    L = max(|r|, |v| / theta_dot_min) over xi0, xif and the state at the split (the
@@ -22,12 +24,12 @@
  *    leaves a margin over the largest error seen there); the second term is the rounding of
  *    the unwrapped angles themselves (eps |theta|, 3e-11 at theta = 1.3e5 rad, where the
  *    fuzzer met it), amplified up to the perigee/apogee rate ratio;
- *  - elsewhere (0.9 < e <= FF_EO_MAX_ECC, or longer arcs) ff_eo.h bounds only the ends, by
+ *  - elsewhere (0.9 < e <= FF_EO_MAX_ECC, longer arcs, fewer nodes) ff_eo.h bounds only the ends, by
  *    ff_eo_plan()'s self-check (FF_EO_MISS_REL + FF_EO_MISS_COND_FACTOR cond eps) times S_r for
  *    positions and S_v for velocities, the scales of ff_eo.h (max |r|, |v| over xi0, xif and
  *    the state at the split, with floors S_r >= S_v / theta_dot_max, S_v >= S_r theta_dot_min):
- *    the ends are checked to that; the split is not (a disagreement of 3.4e-8 S at e = 0.946
- *    was seen there, tests/fuzz/crashes/README.md).
+ *    the ends are checked to that; the split is not (disagreements up to 3.4e-8 S were seen
+ *    there with 16 and 48 nodes: quadrature error, tests/fuzz/crashes/README.md).
  * Not checked when L < 1e-200 m (subnormal intermediate products; physically meaningless).
  */
 #include "fuzz_common.h"
@@ -38,9 +40,8 @@ static FfEoWork work;
 /*
  * Open findings (tests/fuzz/crashes/README.md, tests/fuzz/open_findings.txt): on inputs with no
  * physical meaning -- an orbit below 1 km (a = pi m, 125.7 m: fuzz specials) or a state
- * component above 1e100 m -- ff_eo_state and ff_eo_delta_v can return FF_OK with +-Inf, and
- * the halves of ff_eo_state can disagree at the split far above ff_eo.h's 4e-12. A failure on
- * such an input is flagged "FUZZ KNOWN OPEN" (the invariants are unchanged), so that
+ * component above 1e100 m -- ff_eo_state and ff_eo_delta_v can return FF_OK with +-Inf. A
+ * failure on such an input is flagged "FUZZ KNOWN OPEN" (the invariants are unchanged), so that
  * `scripts/fuzz.sh --expect-open` can tell it from a failure on any other input.
  */
 static int fz_eo_extreme = 0;
@@ -202,7 +203,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
                 L = fmax(L, fmax(fabs((double)s[i]), fabs((double)s[i + 3]) / thd_min));
             }
         }
-        if ((e <= 0.9) && (revs <= 3.0)) {
+        if ((e <= 0.9) && (revs <= 3.0) && (plan.nodes >= FF_DEFAULT_NODES)) {
             const double th_abs = fmax(fabs((double)plan.theta0_rad), fabs((double)plan.thetaf_rad));
             const double rate_ratio = ((1.0 + e) * (1.0 + e)) / ((1.0 - e) * (1.0 - e));
             tol_r = (1e4 * DBL_EPSILON *
