@@ -32,41 +32,43 @@ static double mat_rel_diff(const ff_real *a, const ff_real *b)
 }
 
 /**
- * The STM is a smooth function of theta, so at a theta where the kernel's principal-angle
- * split has to correct itself, the STM must agree with its values one double either side.
- * Without the correction the mean anomaly would be off by 2 pi (a whole period of elapsed
- * time), which changes the secular entries by 2 pi / (elapsed mean anomaly) of their size:
- * 8e-2 at 25 pi, 5e-6 at 4e5 pi, against a tolerance of 1e-8.
- * The two angles were found by a search over odd multiples of pi (Python, the same double
- * arithmetic: k = floor((theta + pi) / 2 pi), p = theta - 2 pi k):
+ * The Yamanaka-Ankersen STM depends on theta only through sin theta, cos theta and the elapsed
+ * mean anomaly M(theta) - M(theta0); both are unchanged when theta and theta0 are shifted by
+ * the same multiple K of 2 pi (to the rounding of K in double: 3e-15 rad for 24 pi, 5e-11 rad
+ * for 4e5 pi). So STM(theta; theta - 1) must equal STM(theta - K; theta - 1 - K) at angles where
+ * the kernel's principal-angle split has to correct itself, while the shifted angles need no
+ * correction. Without the E-across-the-cut correction the elapsed mean anomaly is off by 2 pi,
+ * which changes the secular entries by far more than the tolerance 1e-8 (the test fails with it
+ * removed: 8 checks). Without the second reduction step (p < -pi) the STM comes out the same, the
+ * E correction compensating, so there the test checks the result, not that the step is needed.
+ * The angles were found by a search over odd multiples of pi
+ * (Python, the same double arithmetic: k = floor((theta + pi) / 2 pi), p = theta - 2 pi k):
  *  - 78.53981633974483 (25 pi rounded): p = pi - 3.6e-15 > 0 but sin(theta) = -4.9e-16 < 0,
- *    so atan2 puts E at -pi: the "theta > 0, E < -pi/2" correction;
- *  - -1256633.9198432637: p = -pi - 1.1e-10 < -pi: the second reduction step.
+ *    so atan2 puts E at -pi: the "theta > 0, E < -pi/2" correction; K = 24 pi;
+ *  - -1256633.9198432637: p = -pi - 1.1e-10 < -pi: the second reduction step; K = -4e5 pi.
  */
 static void test_lvlh_stm_reduction(void)
 {
     const double thetas[2] = {78.53981633974483, -1256633.9198432637};
+    const double shifts[2] = {24.0 * 3.141592653589793, -400000.0 * 3.141592653589793};
     const double eccs[2] = {0.0, 0.3};
     FfOrbit o;
     ff_real s0[FF_MAT6_LEN];
-    ff_real sm[FF_MAT6_LEN];
-    ff_real sp[FF_MAT6_LEN];
+    ff_real s1[FF_MAT6_LEN];
     int i;
     int j;
     for (j = 0; j < 2; ++j) {
         FF_CHECK_STATUS(ff_orbit_init(&o, 7.0e6, eccs[j], 3.986004418e14), FF_OK);
         for (i = 0; i < 2; ++i) {
             const double th = thetas[i];
-            const double th0 = th - 1.0; /* one radian earlier: an ordinary interval */
-            FF_CHECK_STATUS(ff_lvlh_stm(&o, th, th0, s0), FF_OK);
-            FF_CHECK_STATUS(ff_lvlh_stm(&o, nextafter(th, -(double)INFINITY), th0, sm), FF_OK);
-            FF_CHECK_STATUS(ff_lvlh_stm(&o, nextafter(th, (double)INFINITY), th0, sp), FF_OK);
-            FF_CHECK(mat_rel_diff(s0, sm) <= 1e-8);
-            FF_CHECK(mat_rel_diff(s0, sp) <= 1e-8);
-            /* and from the start of the interval: the same angle as theta0 */
+            const double th_s = th - shifts[i];
+            /* theta at the end of the interval, and at its start */
+            FF_CHECK_STATUS(ff_lvlh_stm(&o, th, th - 1.0, s0), FF_OK);
+            FF_CHECK_STATUS(ff_lvlh_stm(&o, th_s, th_s - 1.0, s1), FF_OK);
+            FF_CHECK(mat_rel_diff(s0, s1) <= 1e-8);
             FF_CHECK_STATUS(ff_lvlh_stm(&o, th + 1.0, th, s0), FF_OK);
-            FF_CHECK_STATUS(ff_lvlh_stm(&o, th + 1.0, nextafter(th, (double)INFINITY), sp), FF_OK);
-            FF_CHECK(mat_rel_diff(s0, sp) <= 1e-8);
+            FF_CHECK_STATUS(ff_lvlh_stm(&o, th_s + 1.0, th_s, s1), FF_OK);
+            FF_CHECK(mat_rel_diff(s0, s1) <= 1e-8);
         }
     }
 }
