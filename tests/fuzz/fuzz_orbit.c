@@ -2,7 +2,11 @@
  * @file fuzz_orbit.c
  * @brief libFuzzer harness: ff_orbit_init/check, the anomaly conversions, Kepler's
  *        equation, time <-> true anomaly, the true-anomaly rate, ff_status_message.
- * Invariants (besides fuzz_common.h's): Kepler residual |E - e sin E - M| <= 1e-11 + 4e-16 |M|
+ * Invariants (besides fuzz_common.h's): Kepler residual |E - e sin E - M| <= 1e-11 + 8 eps |M|
+ * (the solver's absolute tolerance, plus the rounding of E and M themselves to doubles, half an
+ * ulp <= eps |x| each, carried by |1 - e cos E| <= 2, and of the residual's two subtractions:
+ * 4 eps |M|, doubled; 4e-16 |M| = 1.8 eps |M| was a false alarm at M = 5.2e5 rad, e = 1 - 1e-12,
+ * residual 2 eps |M|, tests/fuzz/crashes/fuzz_orbit-aa830819ab)
  * (FF_KEPLER_TOL_RAD on the reduced anomaly plus the rounding of the revolution
  * reduction); the theta -> E -> theta round trip to 1e-9 (1 + |theta|) eps-scaled; E on the
  * same revolution as theta (|E - theta| <= pi); theta_dot > 0; t -> theta -> t to
@@ -88,7 +92,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     if (st == FF_OK) {
         const double res = fabs(((double)e_anom - (ecc * sin((double)e_anom))) - ang);
         fz_check_finite("ff_mean_to_eccentric", &e_anom, 1u);
-        if (res > (1e-11 + (4e-16 * fabs(ang)))) {
+        if (res > (1e-11 + (8.0 * DBL_EPSILON * fabs(ang)))) {
             FZ_FAIL("Kepler residual %.3g for M = %.17g, e = %.17g, E = %.17g", res, ang, ecc,
                     (double)e_anom);
         }
