@@ -5,10 +5,14 @@
  *        and max_iterations <= 8 so that one execution stays fast.
  * Invariants: status in range; FF_OK -> every plan field and written buffer finite,
  * clamped commands within u_max / mass per axis, X(0) = a exactly and
- *     |X(n) - b| <= tol = 1e4 eps max(1, cond_xz, cond_y) (1 + revolutions) S
+ *     |X(n) - b| <= tol = max(1e4 eps max(1, cond_xz, cond_y) (1 + revolutions) S,
+ *                             FF_PMP_MISS_REL S_ab + FF_PMP_MISS_ABS_M)
  * per component (positions; velocities likewise), S = the largest |X(k)| of the planned
  * trajectory (the solve of eq. 19 is backward stable in the equilibrated Q, so the target
- * residual is cond * eps relative to the trajectory scale), and miss_pos_m / miss_vel_m_rad
+ * residual is cond * eps relative to the trajectory scale), S_ab = max |a_i|, |b_i|: the second
+ * term is the bound ff_pontryagin.h states for an FF_OK plan (finding 7 of docs/errors.md; the
+ * round-off estimate alone was exceeded by 25 % at cond 89, e = 0.89, 5 steps over 1.8
+ * revolutions, tests/fuzz/crashes/fuzz_pmp-miss-n5-e089), and miss_pos_m / miss_vel_m_rad
  * agree with that residual; avoidance report finite, closest_i < closest_j for N > 1.
  * Errors: plan.valid_marker 0 and cost 0; buffers zeroed over min(capacity, max length).
  */
@@ -191,6 +195,13 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
             fz_check_finite("traj", traj, ntraj);
             S = fz_max_abs(traj, ntraj);
             tol = 1e4 * DBL_EPSILON * cond * (1.0 + revs) * fmax(S, 1e-300);
+            {
+                /* ff_pontryagin.h's own bound on an FF_OK plan's miss (finding 7 of
+                   docs/errors.md), S_ab = max |a_i|, |b_i| over the spacecraft */
+                const double s_ab = fmax(fz_max_abs(pb.initial_lvlhd_dth, (size_t)(N * FF_STATE_DIM)),
+                                         fz_max_abs(pb.target_lvlhd_dth, (size_t)(N * FF_STATE_DIM)));
+                tol = fmax(tol, (FF_PMP_MISS_REL * s_ab) + FF_PMP_MISS_ABS_M);
+            }
             for (sc = 0; sc < N; sc++) {
                 for (i = 0; i < FF_STATE_DIM; i++) {
                     const double x0 = (double)traj[(sc * FF_STATE_DIM) + i];
