@@ -14,7 +14,8 @@
 # input of that group was flagged by its harness as inside the documented domain of that open
 # finding (the harness prints "FUZZ KNOWN OPEN: ..."); any other failure still fails.
 # FZ_BUILD_DIR=DIR builds and works in DIR instead of build/fuzz (two runs side by side).
-# Needs clang's libFuzzer runtime (Debian: clang-14 ships it in libclang-rt-14-dev or clang-14).
+# Needs clang's libFuzzer runtime (Debian: libclang-rt-14-dev); without it the script stops with
+# exit status 2 and says so (a probe harness is linked first), it never skips silently.
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$here"
