@@ -40,8 +40,9 @@ static FfEoWork work;
 /*
  * Open findings (tests/fuzz/crashes/README.md, tests/fuzz/open_findings.txt): on inputs with no
  * physical meaning -- an orbit below 1 km (a = pi m, 125.7 m: fuzz specials) or a state
- * component above 1e100 m -- ff_eo_state and ff_eo_delta_v can return FF_OK with +-Inf. A
- * failure on such an input is flagged "FUZZ KNOWN OPEN" (the invariants are unchanged), so that
+ * component above 1e100 m -- ff_eo_state and ff_eo_delta_v can return FF_OK with +-Inf, and
+ * ff_eo_plan FF_OK with a (tiny) negative cost_j. A failure on such an input is flagged
+ * "FUZZ KNOWN OPEN" (the invariants are unchanged), so that
  * `scripts/fuzz.sh --expect-open` can tell it from a failure on any other input.
  */
 static int fz_eo_extreme = 0;
@@ -146,6 +147,11 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     fz_check_finite("ff_eo_plan cost_j", &plan.cost_j, 1u);
     fz_check_finite("ff_eo_plan cond", &plan.cond_estimate, 1u);
     fz_check_finite("ff_eo_plan miss_rel", &plan.miss_rel, 1u);
+    if ((plan.cost_j < (ff_real)0) && ((double)plan.cond_estimate <= FF_EO_COND_MAX) &&
+        ((double)plan.miss_rel <=
+         (FF_EO_MISS_REL + (FF_EO_MISS_COND_FACTOR * (double)plan.cond_estimate * DBL_EPSILON)))) {
+        fz_eo_flag_open("ff_eo_plan cost_j < 0");
+    }
     if ((plan.cost_j < (ff_real)0) || ((double)plan.cond_estimate > FF_EO_COND_MAX) ||
         ((double)plan.miss_rel >
          (FF_EO_MISS_REL + (FF_EO_MISS_COND_FACTOR * (double)plan.cond_estimate * DBL_EPSILON)))) {
