@@ -68,6 +68,19 @@ for h in "${harnesses[@]}"; do
   if [ -d "tests/fuzz/corpus/$h" ]; then cp -n "tests/fuzz/corpus/$h"/* "$work"/ 2>/dev/null || true; fi
   log="$build/$h.log"
   echo "== $h: ${seconds} s =="
+  # Regression replay: every saved reproducer of this harness that is not listed as open must
+  # pass (fixed findings and fixed harness false alarms stay fixed).
+  for rep in tests/fuzz/crashes/"$h"-*; do
+    [ -f "$rep" ] || continue
+    rid="${rep#tests/fuzz/crashes/$h-}"
+    if [ -f "$open_list" ] && awk -v h="$h" -v id="$rid" '$1 == h && $2 == id { found = 1 } END { exit !found }' "$open_list"; then
+      continue
+    fi
+    if ! "$build/$h" "$rep" >"$build/replay.log" 2>&1; then
+      echo "  REGRESSION: saved reproducer $rep fails again: $(grep -m1 -E 'FUZZ INVARIANT FAILED|runtime error|ERROR:' "$build/replay.log" || echo 'see the replay log')"
+      failed+=("$h(replay $rid)")
+    fi
+  done
   # Fork mode with -ignore_crashes: a failing input is recorded and fuzzing goes on, so one
   # run reports every distinct failure, not only the first.
   set +e

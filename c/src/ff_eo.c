@@ -615,7 +615,9 @@ FfStatus ff_eo_plan(const FfOrbit *orbit, ff_real theta0_rad, ff_real thetaf_rad
     ff_real gam6;
     ff_real gam3;
     ff_real acc;
+    ff_real acc_abs;
     ff_real miss = FF_R(0.0);
+    int neg_cost = 0;
     int i;
     int j;
     int k;
@@ -725,9 +727,11 @@ FfStatus ff_eo_plan(const FfOrbit *orbit, ff_real theta0_rad, ff_real thetaf_rad
         gam3 = orbit->gamma_s05 * orbit->gamma_s05 * orbit->gamma_s05;
         gam6 = gam3 * gam3;
         acc = FF_R(0.0);
+        acc_abs = FF_R(0.0);
         for (i = 0; i < FF_STATE_DIM; ++i) {
             plan->mu_local[i] = -use->g[i] / gam6;
             acc += use->rhs[i] * use->g[i];
+            acc_abs += FF_FABS(use->rhs[i] * use->g[i]);
         }
         for (i = 0; i < FF_MAT6_LEN; ++i) {
             plan->basis_m[i] = use->b[i];
@@ -735,6 +739,16 @@ FfStatus ff_eo_plan(const FfOrbit *orbit, ff_real theta0_rad, ff_real thetaf_rad
         }
         /* J = (M^T C~ K~)^T S'^-1 (M^T C~ K~) / (2 Gamma^6) (eq. 31) */
         plan->cost_j = acc / (FF_R(2.0) * gam6);
+        /* J is a positive semi-definite form (eq. 31): a negative sum within the rounding of its
+           terms (fuzz_eo-d4196c28c1: -3e-300 with subnormal states) is a vanishing J, 0; beyond
+           that rounding the plan cannot be vouched for */
+        if ((acc < FF_R(0.0)) && (-acc <= (FF_R(64.0) * FF_EPS * acc_abs))) {
+            plan->cost_j = FF_R(0.0);
+        } else if (acc < FF_R(0.0)) {
+            neg_cost = 1; /* refused below */
+        } else {
+            /* J >= 0 */
+        }
         /* nu = B mu (costate coefficients, Omega from theta_m): T = -Gamma^3 Phi~_A nu / rho^3 */
         ff_int_mat6_vec(use->b, plan->mu_local, nu);
         for (i = 0; i < FF_STATE_DIM; ++i) {
@@ -770,7 +784,11 @@ FfStatus ff_eo_plan(const FfOrbit *orbit, ff_real theta0_rad, ff_real thetaf_rad
             ff_eo_paper_gramian(c_inv, plan->s_local, plan->s_f);
         }
         plan->cond_estimate = use->cond;
-        if (ff_eo_plan_finite(plan) != 0) {
+        if (neg_cost != 0) {
+            /* J < 0 beyond the rounding of its terms: not a plan to vouch for */
+            ff_eo_zero_plan(plan);
+            status = FF_ERR_ILL_CONDITIONED;
+        } else if (ff_eo_plan_finite(plan) != 0) {
             plan->valid_marker = FF_EO_PLAN_VALID_MARKER;
             /* self-check: the planned thrust carries xi0 to xif (ff_eo.h, FF_EO_MISS_REL) */
             miss = ff_eo_self_check(plan);
@@ -1100,6 +1118,13 @@ FfStatus ff_eo_state(const FfEoPlan *plan, ff_real theta_rad, ff_real state_rsw[
     }
     if (status == FF_OK) {
         ff_eo_state_eval(plan, theta_rad, FF_EO_HALF_AUTO, state_rsw);
+        if (ff_all_finite(state_rsw, FF_STATE_DIM) == 0) {
+            /* a valid plan whose trajectory overflows between its (finite) ends */
+            status = FF_ERR_NOT_FINITE;
+            ff_int_zero(state_rsw, FF_STATE_DIM);
+        } else {
+            /* finite state */
+        }
     } else if (state_rsw != NULL) {
         ff_int_zero(state_rsw, FF_STATE_DIM);
     } else {
@@ -1184,6 +1209,13 @@ FfStatus ff_eo_delta_v(const FfEoPlan *plan, int nodes, ff_real *delta_v_m_s)
             total += part;
         }
         *delta_v_m_s = half_h * total;
+        if (ff_is_finite(*delta_v_m_s) == 0) {
+            /* finite plan, overflowing integral of |T| */
+            status = FF_ERR_NOT_FINITE;
+            *delta_v_m_s = FF_R(0.0);
+        } else {
+            /* finite delta-v */
+        }
     } else {
         /* delta-v stays 0 */
     }

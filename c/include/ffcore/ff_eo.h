@@ -125,7 +125,7 @@ typedef struct {
                                          formed as M^-T S' M^-1 (not used by the solve) */
     ff_real lambda0[FF_STATE_DIM];  /**< Lambda~0 = -S~f^-1 C~ K~ / Gamma^6 (eq. 28) = M mu_local */
     ff_real a0[FF_STATE_DIM];       /**< Phi~0^-1 xi~0 (homogeneous part of eq. 32), paper basis */
-    ff_real cost_j;                 /**< J [m^2/s^4] (eq. 31) */
+    ff_real cost_j;                 /**< J [m^2/s^4] (eq. 31), >= 0 (a negative sum within 64 eps of its terms is 0; beyond, FF_ERR_ILL_CONDITIONED) */
     ff_real cond_estimate;          /**< 1-norm condition estimate of the equilibrated S' solve */
     ff_real sf_inv_ck[FF_STATE_DIM];   /**< S~f^-1 C~ K~ = -Gamma^6 Lambda~0 (bracket of eq. 32) */
     ff_real thrust_coef[FF_STATE_DIM]; /**< -Gamma^3 basis_m mu_local [s^(3/2)]:
@@ -249,8 +249,11 @@ FfStatus ff_eo_thrust(const FfEoPlan *plan, ff_real theta_rad, ff_real thrust_rs
  * at e <= 0.9 (docs/quadrature.md, "Accuracy of the planned state"). The two halves meet at
  * the split to the same level (not bit-continuous).
  * @param[in]  theta_rad in [theta0, thetaf]
+ * The two halves meet at the split to that level from FF_DEFAULT_NODES nodes per revolution
+ * on; with fewer the quadrature error dominates (up to ~4e-8 of the scale at 16 nodes).
  * @param[out] state_rsw zeroed on error
- * @return as ff_eo_thrust().
+ * @return as ff_eo_thrust(), and ::FF_ERR_NOT_FINITE also when the state overflows at theta
+ *         (finite ends, extreme states: docs/errors.md finding 9).
  */
 FfStatus ff_eo_state(const FfEoPlan *plan, ff_real theta_rad, ff_real state_rsw[FF_STATE_DIM]);
 
@@ -260,7 +263,8 @@ FfStatus ff_eo_state(const FfEoPlan *plan, ff_real theta_rad, ff_real state_rsw[
  * @param[in]  nodes nodes per revolution of E as for ff_th_s_matrix() (|T| has kinks
  *                   where T = 0: use several times the plan's count for 1e-8 accuracy)
  * @param[out] delta_v_m_s 0 on error
- * @return ::FF_OK; ::FF_ERR_NULL_POINTER; ::FF_ERR_NOT_INITIALISED; ::FF_ERR_NODES_RANGE.
+ * @return ::FF_OK; ::FF_ERR_NULL_POINTER; ::FF_ERR_NOT_INITIALISED; ::FF_ERR_NODES_RANGE;
+ *         ::FF_ERR_NOT_FINITE (the integral overflows: finite plan, extreme states).
  */
 FfStatus ff_eo_delta_v(const FfEoPlan *plan, int nodes, ff_real *delta_v_m_s);
 
