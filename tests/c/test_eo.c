@@ -773,6 +773,60 @@ static void test_envelope_limits(void)
     }
 }
 
+/**
+ * Extreme but accepted inputs found by tests/fuzz/fuzz_eo.c (docs/errors.md finding 9; inputs as
+ * decoded in tests/fuzz/crashes/README.md, rounded). Expected, from ff_types.h's contract (FF_OK
+ * outputs are finite, J >= 0) rather than from a value: each call returns FF_OK with finite
+ * outputs or the documented error with zeroed outputs, and each error path is reached.
+ */
+static void test_extreme_outputs(void)
+{
+    FfOrbit o;
+    FfEoPlan p;
+    FfEoWork work;
+    const double pi = 3.14159265358979323846;
+    double st[6], dv = 1.0;
+    int i, k, bad = 0;
+    /* a = pi m, e ~ 0: the trajectory overflows between finite ends (fuzz_eo-d747451b3b) */
+    const double a0[6] = {-12742.06, 66717.28, -2.1236768413824674e+304, -12.74, -12.74, -12.74};
+    const double af[6] = {8495.03, -15894.44, -2.1236768413824674e+304, -12.74, -12.74, -12.74};
+    /* a = pi m, e = 0.119, states ~1e140: J ~ 9e307, the |T| integral overflows (fuzz_eo-5e44a90e1f) */
+    const double b0[6] = {-3.24e140, -3.24e140, -3.24e140, -3.24e137, 1.36e138, -3.24e137};
+    const double bf[6] = {-3.24e140, 1.36e141, -3.24e140, -3.23e137, 1.36e138, -3.24e137};
+    /* a = pi m, e = 0.947, subnormal states: the quadratic form of J comes out negative far beyond
+       the rounding of its terms (fuzz_eo-d4196c28c1: was FF_OK with J = -3e-300) */
+    const double c0[6] = {1.63e-308, 1.47e-308, 1.47e-308, -2.64e-208, 1.49e-157, 1.47e-311};
+    const double cf[6] = {-0.0, 1.47e-308, -2.66e-205, -1.65e-311, 1.47e-311, 1.47e-311};
+
+    FF_CHECK_STATUS(ff_orbit_init(&o, pi, 1.4e-312, FF_MU_EARTH_M3S2), FF_OK);
+    FF_CHECK_STATUS(ff_eo_plan(&o, 10.0, 47.699111843077517, a0, af, 16, &p, &work), FF_OK);
+    for (k = 0; k <= 400; ++k) {
+        const double th = 10.0 + (47.699111843077517 - 10.0) * ((double)k / 400.0);
+        FfStatus s = ff_eo_state(&p, th, st);
+        if (s == FF_ERR_NOT_FINITE) {
+            bad++;
+            for (i = 0; i < 6; ++i) FF_CHECK(st[i] == 0.0);
+        } else {
+            FF_CHECK_STATUS(s, FF_OK);
+            for (i = 0; i < 6; ++i) FF_CHECK(isfinite(st[i]));
+        }
+    }
+    printf("extreme inputs: ff_eo_state FF_ERR_NOT_FINITE at %d of 401 angles (finite elsewhere)\n", bad);
+    FF_CHECK(bad > 0);
+
+    FF_CHECK_STATUS(ff_orbit_init(&o, pi, 0.119, FF_MU_EARTH_M3S2), FF_OK);
+    FF_CHECK_STATUS(ff_eo_plan(&o, -7.4950789654383154, -2.7734131786834473, b0, bf, 16, &p, &work), FF_OK);
+    FF_CHECK(isfinite(p.cost_j) && p.cost_j > 1e307);
+    FF_CHECK_STATUS(ff_eo_delta_v(&p, 64, &dv), FF_ERR_NOT_FINITE);
+    FF_CHECK(dv == 0.0);
+
+    FF_CHECK_STATUS(ff_orbit_init(&o, pi, 0.94682536049439225, FF_MU_EARTH_M3S2), FF_OK);
+    memset(&p, 0x55, sizeof p);
+    FF_CHECK_STATUS(ff_eo_plan(&o, 0.99320973525597012, 6.0197588476663064, c0, cf, 32, &p, &work),
+                    FF_ERR_ILL_CONDITIONED);
+    FF_CHECK(p.valid_marker == 0u && p.cost_j == 0.0 && p.cond_estimate > 1.0);
+}
+
 int main(void)
 {
     test_paper_case();
@@ -781,6 +835,7 @@ int main(void)
     test_element_basis();
     test_g_constant();
     test_envelope_limits();
+    test_extreme_outputs();
     test_bad_inputs();
     FF_TEST_END();
 }

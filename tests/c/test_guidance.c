@@ -264,6 +264,21 @@ static void test_warm_start(void)
            auto_later_steps, auto_min_w);
     FF_CHECK(auto_first_reached == 1);
     FF_CHECK(auto_min_w >= auto_first_w);
+    /* a forced replan earlier than the stored plan's start cannot reuse its reference: cold
+       (ff_guidance.h: "at or after the stored plan's start") */
+    {
+        double st_dt[FF_MAX_SPACECRAFT * 6] = {0};
+        const double t_late = g.config.t1_s + 3000.0, t_early = g.config.t1_s + 1000.0;
+        for (i = 0; i < 2; ++i) {
+            for (j = 0; j < 6; ++j) st_dt[6 * i + j] = (i == 0 ? 1.0 : -1.0) * a1[j];
+        }
+        /* the stored plan starts 50 s before t2: t_early is before it (cold), then t_late is
+           after t_early's plan (warm) */
+        FF_CHECK_STATUS(ff_guidance_replan_lvlhd_dt(&g, t_early, st_dt), FF_OK);
+        FF_CHECK(g.last_replan_warm == 0);
+        FF_CHECK_STATUS(ff_guidance_replan_lvlhd_dt(&g, t_late, st_dt), FF_OK);
+        FF_CHECK(g.last_replan_warm == 1);
+    }
     /* at most one iteration per warm replan on average: measured 37 with the linear resampling;
        a nearest-node resampling (first-order error in theta, tried while writing this test)
        took 142, no resampling does not compile */
