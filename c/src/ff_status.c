@@ -27,11 +27,11 @@ static const char ff_status_messages[][FF_STATUS_MSG_LEN] = {
     [FF_ERR_NULL_POINTER] = "null pointer argument",
     [FF_ERR_NOT_FINITE] = "non-finite value (nan or inf) in input or result",
     [FF_ERR_SMA_RANGE] = "semi-major axis out of range: need a > 0",
-    [FF_ERR_ECC_RANGE] = "eccentricity out of range: need 0 <= e < 1",
+    [FF_ERR_ECC_RANGE] = "eccentricity out of range: need 0 <= e < 1 (ff_eo_plan: e <= 0.99)",
     [FF_ERR_MU_RANGE] = "gravitational parameter out of range: need mu > 0",
     [FF_ERR_ANGLE_ORDER] = "true anomalies out of order: need final > initial",
-    [FF_ERR_SPAN_RANGE] = "manoeuvre too long: need at most " FF_STATUS_STR(FF_MAX_SPAN_REV)
-                          " revolutions",
+    [FF_ERR_SPAN_RANGE] = "span out of range: at most " FF_STATUS_STR(FF_MAX_SPAN_REV)
+                          " rev (ff_eo_plan: at least 0.01 rad)",
     [FF_ERR_NODES_RANGE] = "quadrature node count out of range: need at most "
                            FF_STATUS_STR(FF_MAX_NODES),
     [FF_ERR_DIM_RANGE] = "matrix dimension out of range: need 1 <= n <= "
