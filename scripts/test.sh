@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # Run every ffcore test: set-up (idempotent), the C suite under gcc and clang with
 # warnings as errors (ctest, including the installed-package consumer test), the C suite
-# on two emulated Linux targets (one big-endian) and the Cortex-M firmware comparison
-# (docs/targets.md), a short run of every fuzz harness (tests/fuzz/README.md), then the Python
+# under ASan+UBSan and under valgrind memcheck, a short run of every fuzz harness
+# (tests/fuzz/README.md), the C suite on two emulated Linux targets (one big-endian) and the
+# Cortex-M firmware comparison (docs/targets.md), the flight evidence report, then the Python
 # suite (pytest). Extra arguments go to pytest (e.g. --runslow).
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -19,8 +20,8 @@ for compiler in gcc clang; do
   ctest --test-dir "$build" --output-on-failure -j "$jobs"
 done
 
-echo "== C tests under AddressSanitizer + UndefinedBehaviorSanitizer (clang) =="
-bash scripts/sanitize.sh asan
+echo "== C tests under AddressSanitizer + UndefinedBehaviorSanitizer (clang) and valgrind memcheck (gcc) =="
+bash scripts/sanitize.sh all
 
 echo "== Fuzzing: a short run of every libFuzzer harness (tests/fuzz, 45 s each) =="
 # Fails when the fuzzer runtime is missing (no silent skip) and on any failure except the
