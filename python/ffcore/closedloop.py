@@ -166,9 +166,7 @@ class _PythonGuidance:
         self.replans += 1
         later = self.instants[self.instants > t]
         self.next_replan = float(later[0]) if later.size else self.t2
-        self.last_plan_info = {"steps": n, "cost": self.plan.cost,
-                               "closest": None if report is None else report.closest,
-                               "converged": None if report is None else report.converged}
+        self.last_plan_info = _plan_info(n, self.plan.cost, report, warm if self.avoider is not None else None)
 
     def command(self, t: float) -> np.ndarray:
         if t >= self.t2:
@@ -191,6 +189,18 @@ def guidance_config(sc: _scn.Scenario, avoidance: bool) -> core.GuidanceConfig:
         final_window=g.final_window, min_replan_window=MIN_REPLAN_WINDOW)
 
 
+def _plan_info(steps: int, cost: float, report, warm) -> dict:
+    """What a replan reports (ClosedLoopResult.plan_info): steps, energy cost, and with avoidance
+    the report's closest approach, convergence, iterations and auto_reached (None without a
+    report) and whether the replan was warm-started (None without avoidance)."""
+    return {"steps": steps, "cost": cost,
+            "closest": None if report is None else report.closest,
+            "converged": None if report is None else report.converged,
+            "iterations": None if report is None else report.iterations,
+            "auto_reached": None if report is None else report.auto_reached,
+            "warm": None if warm is None else bool(warm)}
+
+
 class _CGuidance:
     """The on-board guidance object of ff_guidance.h through :class:`ffcore.core.Guidance`: the C
     code decides when to replan and what to command. It is given the navigation estimate at every
@@ -204,6 +214,7 @@ class _CGuidance:
                  avoidance: bool, factory: Optional[Callable] = None) -> None:
         make = core.Guidance if factory is None else factory
         self.guidance = make(orbit, guidance_config(sc, avoidance))
+        self.avoidance = avoidance
         self.last_plan_info: dict = {}
 
     @property
@@ -217,9 +228,9 @@ class _CGuidance:
     def step(self, t: float, states_paper_dt: np.ndarray) -> Tuple[np.ndarray, bool]:
         cmd, replanned = self.guidance.step(t, states_paper_dt)
         if replanned:
-            rep = self.guidance.report
-            self.last_plan_info = {"steps": self.guidance.plan_steps, "cost": self.guidance.plan_cost,
-                                   "closest": rep.closest, "converged": rep.converged}
+            self.last_plan_info = _plan_info(self.guidance.plan_steps, self.guidance.plan_cost,
+                                             self.guidance.report,
+                                             self.guidance.last_replan_warm if self.avoidance else None)
         return cmd, replanned
 
 

@@ -124,6 +124,9 @@ def test_gto_navigation_error_with_avoidance(gto):
     assert np.all(r.final_velocity_error < 1e-2)
     assert r.min_distance >= 0.85 * gto.avoidance.rho_min
     assert r.unconverged_avoidance_replans == 0
+    # every replan after the first is warm-started (ff_guidance.h); plan_info says so per replan
+    assert [p["warm"] for p in r.plan_info] == [False] + [True] * 57
+    assert all(isinstance(p["iterations"], int) for p in r.plan_info)
 
 
 @pytest.mark.parametrize("weight", [4.33e-12, 1.3e-11, 2.17e-11])
