@@ -280,8 +280,8 @@ static void test_warm_start(void)
         FF_CHECK(g.last_replan_warm == 1);
     }
     /* at most one iteration per warm replan on average: measured 37 with the linear resampling;
-       a nearest-node resampling (first-order error in theta, tried while writing this test)
-       took 142, no resampling does not compile */
+       a nearest-node resampling (first-order error in theta,
+       benchmarks/experiments/nearest_node_resampling.patch) took 142 */
     FF_CHECK(warm_its <= 57);
     FF_CHECK(2 * its[0] < its[1]);
     /* the switch is validated */
