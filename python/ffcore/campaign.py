@@ -78,6 +78,7 @@ from typing import Any, Callable, Dict, List, Optional, Sequence, Tuple
 
 import numpy as np
 
+from . import _argtypes
 from . import scenario as _scn
 
 __all__ = [
@@ -996,34 +997,9 @@ def run_campaign(spec: CampaignSpec, runs: int, out_dir, workers: Optional[int] 
 
 
 # =========================================================================== CLI
-def _positive_int(text: str) -> int:
-    try:
-        v = int(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError("invalid integer: %r" % text) from None
-    if v < 1:
-        raise argparse.ArgumentTypeError("must be >= 1, got %d" % v)
-    return v
-
-
-def _nonneg_int(text: str) -> int:
-    try:
-        v = int(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError("invalid integer: %r" % text) from None
-    if v < 0:
-        raise argparse.ArgumentTypeError("must be >= 0, got %d" % v)
-    return v
-
-
-def _pos_real(text: str) -> float:
-    try:
-        v = float(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError("invalid number: %r" % text) from None
-    if not (math.isfinite(v) and v > 0):
-        raise argparse.ArgumentTypeError("must be a finite number > 0, got %r" % text)
-    return v
+_positive_int = _argtypes.int_at_least(1)
+_nonneg_int = _argtypes.int_at_least(0)
+_pos_real = _argtypes.positive_real
 
 
 def add_campaign_parser(subparsers) -> argparse.ArgumentParser:

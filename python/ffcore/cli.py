@@ -43,6 +43,8 @@ from typing import Callable, Dict, List, Optional, Sequence
 
 import numpy as np
 
+from ffcore import _argtypes
+
 MU_EARTH_M3S2 = 3.986004418e14  # same value as FF_MU_EARTH_M3S2 (checked in the tests)
 DEFAULT_SAMPLES = 5
 MAX_SAMPLES = 100000  # thrust samples of ``plan`` (one C call and one output line each)
@@ -179,10 +181,7 @@ def _state_vector(text: str) -> List[float]:
 
 
 def _samples(text: str) -> int:
-    try:
-        value = int(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError("invalid integer: %r" % text) from None
+    value = _integer(text)
     if value < 2:
         raise argparse.ArgumentTypeError("must be at least 2 (theta0 and thetaf), got %d" % value)
     if value > MAX_SAMPLES:
@@ -190,25 +189,9 @@ def _samples(text: str) -> int:
     return value
 
 
-def _real(text: str) -> float:
-    try:
-        return float(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError("invalid number: %r" % text) from None
-
-
-def _positive_real(text: str) -> float:
-    value = _real(text)
-    if not (math.isfinite(value) and value > 0.0):
-        raise argparse.ArgumentTypeError("must be a finite number > 0, got %r" % text)
-    return value
-
-
-def _integer(text: str) -> int:
-    try:
-        return int(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError("invalid integer: %r" % text) from None
+_real = _argtypes.real
+_positive_real = _argtypes.positive_real
+_integer = _argtypes.integer
 
 
 def build_parser() -> argparse.ArgumentParser:
