@@ -1500,9 +1500,9 @@ class PmpAvoider:
         named = self._named
         if not isinstance(warm_start, bool):
             raise TypeError("warm_start must be a bool, got %s" % type(warm_start).__name__)
-        if warm_start:
-            avoid = ffi.new("FfPmpAvoidance *", avoid[0])
-            avoid.warm_start = 1
+        if warm_start or reference is not None:
+            avoid = ffi.new("FfPmpAvoidance *", avoid[0])  # this call's settings; self's stay as set
+            avoid.warm_start = 1 if warm_start else 0
         if reference is not None:
             ref = np.ascontiguousarray(_reals(reference, "reference"))
             n_sc = _states(initial_lvlh_dtheta, "initial_lvlh_dtheta").shape[0]
@@ -1513,7 +1513,6 @@ class PmpAvoider:
                 raise error_for_status(lib.FF_ERR_STEPS_RANGE, "argument steps: reference longer than "
                                        "FF_PMP_REF_MAX_LEN = %d reals" % int(lib.FF_PMP_REF_MAX_LEN), "steps")
             np.frombuffer(ffi.buffer(work.ref_pos_lvlhd_m), dtype=np.float64)[:ref.size] = ref.ravel()
-            avoid = ffi.new("FfPmpAvoidance *", avoid[0])
             if not warm_start:
                 avoid.mode = lib.FF_PMP_AVOID_REFERENCE
             named = named + (("reference", ref),)
