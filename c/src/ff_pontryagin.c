@@ -54,6 +54,7 @@ typedef struct {
     FfLvlhAnomaly ref;          /* anomalies at theta1: origin of Omega (exact) */
     ff_real sin_k;              /* exact: sin(theta_k) */
     ff_real cos_k;              /* exact: cos(theta_k) */
+    ff_real om_k;               /* exact: Omega(theta_k; theta1) */
     ff_real gl_off[FF_PMP_GL_NODES];  /* node offsets from theta_k [rad] */
     ff_real gl_cos[FF_PMP_GL_NODES];  /* their cosines (angle addition: one sin/cos per step) */
     ff_real gl_sin[FF_PMP_GL_NODES];  /* their sines */
@@ -105,6 +106,7 @@ static void ff_pmp_stepper_init(FfPmpStepper *st, const FfOrbit *orbit, FfPmpDis
     ff_lvlh_kern_anomaly(st->ecc, st->eta, theta1, &st->ref);
     st->sin_k = st->ref.sin_th;
     st->cos_k = st->ref.cos_th;
+    st->om_k = FF_R(0.0);
     st->cos_step = FF_COS(st->dtheta);
     st->sin_step = FF_SIN(st->dtheta);
     for (j = 0; j < FF_PMP_GL_NODES; ++j) {
@@ -133,55 +135,77 @@ static void ff_pmp_transpose4(const ff_real a[FF_MAT4_LEN], ff_real out[FF_MAT4_
     }
 }
 
-/** Exact step: closed-form transition, input integral by Gauss-Legendre, Cbar(k-1) = Abar(k)^-T. */
-static void ff_pmp_step_exact(FfPmpStepper *st, int k, FfPmpStep *out)
+/**
+ * Omega(phi; theta1) for phi within a step or a few of theta_k, from sin, cos of phi:
+ * Omega(theta_k) + (M(phi) - M(theta_k)) / eta^3, the mean-anomaly increment
+ * dE - e (sin E(phi) - sin E(theta_k)) from the eccentric anomalies' sines and cosines
+ * (sin E = eta sin / rho, cos E = (e + cos) / rho), no atan2 of the full angle:
+ * dE = asin(sin dE) by its odd series through the 11th power when cos dE > 0 and
+ * |sin dE| <= 2^-5 (truncation below 2^-60 |dE|), libm's atan2 otherwise (few steps
+ * over a long span).
+ */
+static inline ff_real ff_pmp_omega_near(const FfPmpStepper *st, ff_real se_k, ff_real ce_k,
+                                        ff_real sp, ff_real cp)
 {
-    const ff_real th0 = ff_pmp_theta(st, k);
-    const ff_real th1 = ff_pmp_theta(st, k + 1);
-    FfLvlhAnomaly an;
+    const ff_real inv_rho = FF_R(1.0) / (FF_R(1.0) + (st->ecc * cp));
+    const ff_real se_p = st->eta * sp * inv_rho;
+    const ff_real ce_p = (st->ecc + cp) * inv_rho;
+    const ff_real sd = (se_p * ce_k) - (ce_p * se_k); /* sin(E(phi) - E(theta_k)) */
+    const ff_real cd = (ce_p * ce_k) + (se_p * se_k); /* cos(E(phi) - E(theta_k)) */
+    ff_real de;
+    if ((cd > FF_R(0.0)) && (FF_FABS(sd) <= FF_R(0.03125))) {
+        const ff_real x2 = sd * sd;
+        /* asin x = x (1 + x^2/6 + 3 x^4/40 + 5 x^6/112 + 35 x^8/1152 + 63 x^10/2816) */
+        de = sd * (FF_R(1.0) +
+                   (x2 * ((FF_R(1.0) / FF_R(6.0)) +
+                          (x2 * ((FF_R(3.0) / FF_R(40.0)) +
+                                 (x2 * ((FF_R(5.0) / FF_R(112.0)) +
+                                        (x2 * ((FF_R(35.0) / FF_R(1152.0)) +
+                                               (x2 * (FF_R(63.0) / FF_R(2816.0))))))))))));
+    } else {
+        de = FF_ATAN2(sd, cd);
+    }
+    return st->om_k + ((de - (st->ecc * (se_p - se_k))) * st->inv_eta3);
+}
+
+/**
+ * Exact mode, step k: the input integral H(k) = integral over [theta_k, theta_k+1] of
+ * F(phi)^-1 E rho(phi)^-4 dphi (Gauss-Legendre; sin and cos of the nodes by angle
+ * addition from those of theta_k, Omega by increments), and the stepper moved to
+ * theta_k+1 (sin, cos, Omega): by rotation and increment, or by a direct evaluation
+ * at the anchors ((k + 1) a multiple of FF_PMP_TRIG_ANCHOR, and k + 1 = n), so the
+ * rounding drift stays below ~FF_PMP_TRIG_ANCHOR ulps.
+ */
+static void ff_pmp_exact_input(FfPmpStepper *st, int k, ff_real h_xz[8], ff_real h_y[2])
+{
+    const ff_real rho_k = FF_R(1.0) + (st->ecc * st->cos_k);
+    const ff_real se_k = (st->eta * st->sin_k) / rho_k; /* sin E(theta_k) */
+    const ff_real ce_k = (st->ecc + st->cos_k) / rho_k; /* cos E(theta_k) */
     FfLvlhAnomaly an1;
-    ff_real f1_xz[FF_MAT4_LEN];
-    ff_real f1_y[FF_MAT2_LEN];
-    ff_real fi1_xz[FF_MAT4_LEN];
-    ff_real fi1_y[FF_MAT2_LEN];
-    ff_real ainv_xz[FF_MAT4_LEN];
-    ff_real ainv_y[FF_MAT2_LEN];
-    ff_real h_xz[8];
-    ff_real h_y[2];
     ff_real gv_xz[8];
     ff_real gv_y[2];
-    ff_real om;
+    ff_real om1;
     int i;
     int j;
 
     if ((((k + 1) % FF_PMP_TRIG_ANCHOR) == 0) || ((k + 1) >= st->steps)) {
-        ff_lvlh_kern_anomaly(st->ecc, st->eta, th1, &an1);
+        ff_lvlh_kern_anomaly(st->ecc, st->eta, ff_pmp_theta(st, k + 1), &an1);
+        om1 = ff_lvlh_kern_omega(st->inv_eta3, &an1, &st->ref);
     } else {
-        /* sin, cos of theta_k+1 by rotation from theta_k; re-anchored on a direct
-         * evaluation every FF_PMP_TRIG_ANCHOR steps, so the rounding drift stays
-         * below ~FF_PMP_TRIG_ANCHOR ulps */
-        ff_lvlh_kern_anomaly_sc(st->ecc, st->eta, th1,
-                                (st->sin_k * st->cos_step) + (st->cos_k * st->sin_step),
-                                (st->cos_k * st->cos_step) - (st->sin_k * st->sin_step), &an1);
+        an1.sin_th = (st->sin_k * st->cos_step) + (st->cos_k * st->sin_step);
+        an1.cos_th = (st->cos_k * st->cos_step) - (st->sin_k * st->sin_step);
+        om1 = ff_pmp_omega_near(st, se_k, ce_k, an1.sin_th, an1.cos_th);
     }
-    om = ff_lvlh_kern_omega(st->inv_eta3, &an1, &st->ref);
-    ff_lvlh_kern_fund(st->ecc, an1.sin_th, an1.cos_th, om, f1_xz, f1_y);
-    ff_lvlh_kern_fund_inv(st->ecc, an1.sin_th, an1.cos_th, om, fi1_xz, fi1_y);
-
-    /* H = integral over the step of F(phi)^-1 E rho(phi)^-4 dphi; sin and cos of the
-     * nodes phi = theta_k + offset by angle addition from those of theta_k */
     for (i = 0; i < 8; ++i) {
         h_xz[i] = FF_R(0.0);
     }
     h_y[0] = FF_R(0.0);
     h_y[1] = FF_R(0.0);
     for (j = 0; j < FF_PMP_GL_NODES; ++j) {
-        ff_real phi = th0 + st->gl_off[j];
         ff_real sp = (st->sin_k * st->gl_cos[j]) + (st->cos_k * st->gl_sin[j]);
         ff_real cp = (st->cos_k * st->gl_cos[j]) - (st->sin_k * st->gl_sin[j]);
         ff_real w = st->gl_wt[j];
-        ff_lvlh_kern_anomaly_sc(st->ecc, st->eta, phi, sp, cp, &an);
-        om = ff_lvlh_kern_omega(st->inv_eta3, &an, &st->ref);
+        ff_real om = ff_pmp_omega_near(st, se_k, ce_k, sp, cp);
         ff_lvlh_kern_fund_inv_vel(st->ecc, sp, cp, om, gv_xz, gv_y);
         for (i = 0; i < 8; ++i) {
             h_xz[i] += w * gv_xz[i];
@@ -191,6 +215,26 @@ static void ff_pmp_step_exact(FfPmpStepper *st, int k, FfPmpStep *out)
     }
     st->sin_k = an1.sin_th;
     st->cos_k = an1.cos_th;
+    st->om_k = om1;
+}
+
+/** Exact step: closed-form transition, input integral by Gauss-Legendre, Cbar(k-1) = Abar(k)^-T. */
+static void ff_pmp_step_exact(FfPmpStepper *st, int k, FfPmpStep *out)
+{
+    ff_real f1_xz[FF_MAT4_LEN];
+    ff_real f1_y[FF_MAT2_LEN];
+    ff_real fi1_xz[FF_MAT4_LEN];
+    ff_real fi1_y[FF_MAT2_LEN];
+    ff_real ainv_xz[FF_MAT4_LEN];
+    ff_real ainv_y[FF_MAT2_LEN];
+    ff_real h_xz[8];
+    ff_real h_y[2];
+    int i;
+    int j;
+
+    ff_pmp_exact_input(st, k, h_xz, h_y);
+    ff_lvlh_kern_fund(st->ecc, st->sin_k, st->cos_k, st->om_k, f1_xz, f1_y);
+    ff_lvlh_kern_fund_inv(st->ecc, st->sin_k, st->cos_k, st->om_k, fi1_xz, fi1_y);
 
     /* Abar = F(k+1) F(k)^-1 ; Abar^-1 = F(k) F(k+1)^-1 ; G = F(k+1) H */
     ff_lvlh_mul4(f1_xz, st->fi_xz, out->abar_xz);
