@@ -35,6 +35,7 @@ static int cmp_double(const void *a, const void *b)
 static FfPmpWork work;
 static FfPmpAvoidWork avoid_work;
 static double traj[FF_PMP_TRAJ_MAX_LEN];
+static double last_min_s; /* minimum of the last time_plan / time_dense repeats [s] */
 static double u[FF_PMP_CONTROL_MAX_LEN];
 
 /** Problem on the GTO window with N spacecraft spread over a few km. */
@@ -90,6 +91,7 @@ static double time_plan(int n_sc, int steps, FfPmpDiscretization mode, int with_
         }
     }
     qsort(t, (size_t)reps, sizeof(double), cmp_double);
+    last_min_s = t[0];
     return t[reps / 2];
 }
 
@@ -150,6 +152,7 @@ static double time_dense(int n_sc, int steps, int reps)
         t[r] = now_s() - t0;
     }
     qsort(t, (size_t)reps, sizeof(double), cmp_double);
+    last_min_s = t[0];
     return t[reps / 2] + 0.0 * q[0];
 }
 
@@ -281,9 +284,13 @@ int main(int argc, char **argv)
     }
     for (n_sc = 1; n_sc <= FF_MAX_SPACECRAFT; n_sc += (n_sc < 3) ? 2 : 5) {
         double td = time_dense(n_sc, 2000, quick ? 3 : 7);
+        double td_min = last_min_s;
         double te = time_plan(n_sc, 2000, FF_PMP_EXACT, 0, reps);
-        printf("N = %d  n = 2000  dense (6N)^3 recurrences only %9.3f ms  structured plan %7.3f ms  ratio %6.1f\n",
-               n_sc, 1e3 * td, 1e3 * te, td / te);
+        double te_min = last_min_s;
+        /* the ratio of the minima is the more robust to a burst of load on a shared machine */
+        printf("N = %d  n = 2000  dense (6N)^3 recurrences only %9.3f ms  structured plan %7.3f ms  ratio %6.1f"
+               "  (minima %.3f / %.3f ms, ratio %.1f)\n",
+               n_sc, 1e3 * td, 1e3 * te, td / te, 1e3 * td_min, 1e3 * te_min, td_min / te_min);
     }
     {
         FfPmpAvoidReport rep;
