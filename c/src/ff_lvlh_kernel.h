@@ -129,12 +129,15 @@ static inline void ff_lvlh_kern_a(ff_real ecc, ff_real sin_th, ff_real cos_th, f
     a_y[3] = es2;
 }
 
-/** The four in-plane rows of Phi~ (eq. 16) over constants (1, 2, 4, 5): x~, y~, x~', y~'. */
-static inline void ff_lvlh_pseudo_rows(ff_real ecc, ff_real sin_th, ff_real cos_th, ff_real omega,
-                                ff_real px[4], ff_real py[4], ff_real pxp[4], ff_real pyp[4])
+/**
+ * The four in-plane rows of Phi~ (eq. 16) over constants (1, 2, 4, 5): x~, y~, x~', y~',
+ * with r = 1 / (1 + e cos theta) given by the caller.
+ */
+static inline void ff_lvlh_pseudo_rows_r(ff_real ecc, ff_real sin_th, ff_real cos_th, ff_real omega,
+                                         ff_real r, ff_real px[4], ff_real py[4], ff_real pxp[4],
+                                         ff_real pyp[4])
 {
     ff_real rho = FF_R(1.0) + (ecc * cos_th);
-    ff_real r = FF_R(1.0) / rho;
     ff_real s = rho * sin_th;
     ff_real c = rho * cos_th;
     ff_real cp = -sin_th * (FF_R(1.0) + (FF_R(2.0) * ecc * cos_th));
@@ -157,6 +160,14 @@ static inline void ff_lvlh_pseudo_rows(ff_real ecc, ff_real sin_th, ff_real cos_
     pyp[1] = (FF_R(2.0) * c) - ecc;
     pyp[2] = FF_R(2.0) * s;
     pyp[3] = FF_R(3.0) * (FF_R(1.0) - (FF_R(2.0) * es_om));
+}
+
+/** The same rows, r computed here. */
+static inline void ff_lvlh_pseudo_rows(ff_real ecc, ff_real sin_th, ff_real cos_th, ff_real omega,
+                                ff_real px[4], ff_real py[4], ff_real pxp[4], ff_real pyp[4])
+{
+    ff_lvlh_pseudo_rows_r(ecc, sin_th, cos_th, omega, FF_R(1.0) / (FF_R(1.0) + (ecc * cos_th)), px,
+                          py, pxp, pyp);
 }
 
 /** Gamma-free fundamental matrix F(theta): 4x4 in-plane and 2x2 out-of-plane blocks. */
@@ -256,10 +267,11 @@ static inline void ff_lvlh_kern_fund_inv(ff_real ecc, ff_real sin_th, ff_real co
 
 /**
  * Velocity columns of F(theta)^-1 scaled by rho^-4: F^-1 E / rho^4, where E puts
- * (u_x, u_z) on (x', z') in-plane (g_xz 4x2) and u_y on y' (g_y 2x1).
+ * (u_x, u_z) on (x', z') in-plane (g_xz 4x2) and u_y on y' (g_y 2x1). The caller gives
+ * d = 1 / ((1 - e)(1 + e)) and r = 1 / (1 + e cos theta) (one division per node in a loop).
  */
-static inline void ff_lvlh_kern_fund_inv_vel(ff_real ecc, ff_real sin_th, ff_real cos_th, ff_real omega,
-                               ff_real g_xz[8], ff_real g_y[2])
+static inline void ff_lvlh_kern_fund_inv_vel(ff_real ecc, ff_real d, ff_real sin_th, ff_real cos_th,
+                               ff_real omega, ff_real r, ff_real g_xz[8], ff_real g_y[2])
 {
     ff_real px[4];
     ff_real py[4];
@@ -267,12 +279,10 @@ static inline void ff_lvlh_kern_fund_inv_vel(ff_real ecc, ff_real sin_th, ff_rea
     ff_real pyp[4];
     ff_real cxp[4];
     ff_real cyp[4];
-    ff_real rho = FF_R(1.0) + (ecc * cos_th);
-    ff_real r3 = FF_R(1.0) / (rho * rho * rho);
-    ff_real d = FF_R(1.0) / ((FF_R(1.0) - ecc) * (FF_R(1.0) + ecc));
+    ff_real r3 = r * r * r;
     int i;
 
-    ff_lvlh_pseudo_rows(ecc, sin_th, cos_th, omega, px, py, pxp, pyp);
+    ff_lvlh_pseudo_rows_r(ecc, sin_th, cos_th, omega, r, px, py, pxp, pyp);
     ff_lvlh_cinv_col(ecc, d, px, cxp);
     ff_lvlh_cinv_col(ecc, d, py, cyp);
     /* columns x_D' and z_D' of F^-1 (rho cyp, -rho cxp) times rho^-4 */

@@ -16,6 +16,9 @@
  * The eq. (13) control is v(k) = -G(k)^T Lambda(k) / (2 dtheta) and
  * Bbar(k) = -G(k) G(k)^T / (2 dtheta); for ::FF_PMP_EULER, G = dtheta rho_k^-4 E
  * turns these into the paper's Bbar = dtheta B^Lambda and U = -1/2 theta_dot^-2 I* Lambda.
+ * ::FF_PMP_EXACT runs the same sums in blocks of FF_PMP_TRIG_ANCHOR steps, in the frame of
+ * each block's start, in both passes (ff_pmp_pass_pq_exact, FfPmpFrame): no transition
+ * matrix per step, and both passes use the same operators to the last bit.
  */
 #include <stddef.h>
 
@@ -50,6 +53,7 @@ typedef struct {
     ff_real theta2;
     ff_real dtheta;
     ff_real inv_eta3;           /* 1 / (1 - e^2)^(3/2) */
+    ff_real inv_1me2;           /* 1 / ((1 - e)(1 + e)) */
     int steps;
     FfLvlhAnomaly ref;          /* anomalies at theta1: origin of Omega (exact) */
     ff_real sin_k;              /* exact: sin(theta_k) */
@@ -91,6 +95,18 @@ static ff_real ff_pmp_theta(const FfPmpStepper *st, int k)
     return th;
 }
 
+/** Exact mode: theta_k+1 is an anchor (direct evaluation) and ends a block of the passes. */
+static int ff_pmp_is_anchor(const FfPmpStepper *st, int k)
+{
+    int anchor = 0;
+    if ((((k + 1) % FF_PMP_TRIG_ANCHOR) == 0) || ((k + 1) >= st->steps)) {
+        anchor = 1;
+    } else {
+        /* between anchors */
+    }
+    return anchor;
+}
+
 static void ff_pmp_stepper_init(FfPmpStepper *st, const FfOrbit *orbit, FfPmpDiscretization mode,
                                 ff_real theta1, ff_real theta2, int steps)
 {
@@ -103,6 +119,7 @@ static void ff_pmp_stepper_init(FfPmpStepper *st, const FfOrbit *orbit, FfPmpDis
     st->steps = steps;
     st->dtheta = (theta2 - theta1) / (ff_real)steps;
     st->inv_eta3 = FF_R(1.0) / (st->eta * st->eta * st->eta);
+    st->inv_1me2 = FF_R(1.0) / ((FF_R(1.0) - st->ecc) * (FF_R(1.0) + st->ecc));
     ff_lvlh_kern_anomaly(st->ecc, st->eta, theta1, &st->ref);
     st->sin_k = st->ref.sin_th;
     st->cos_k = st->ref.cos_th;
@@ -135,6 +152,28 @@ static void ff_pmp_transpose4(const ff_real a[FF_MAT4_LEN], ff_real out[FF_MAT4_
     }
 }
 
+/** m = identity (4x4 and 2x2). */
+static void ff_pmp_identity(ff_real m_xz[FF_MAT4_LEN], ff_real m_y[FF_MAT2_LEN])
+{
+    int i;
+    for (i = 0; i < FF_MAT4_LEN; ++i) {
+        m_xz[i] = ((i % 5) == 0) ? FF_R(1.0) : FF_R(0.0);
+    }
+    for (i = 0; i < FF_MAT2_LEN; ++i) {
+        m_y[i] = ((i % 3) == 0) ? FF_R(1.0) : FF_R(0.0);
+    }
+}
+
+/** Values of theta_k shared by the nodes of a step (locals: no reload through st). */
+typedef struct {
+    ff_real ecc;
+    ff_real eta;
+    ff_real inv_eta3;
+    ff_real om_k;   /* Omega(theta_k) */
+    ff_real se_k;   /* sin E(theta_k) */
+    ff_real ce_k;   /* cos E(theta_k) */
+} FfPmpNodeConst;
+
 /**
  * Omega(phi; theta1) for phi within a step or a few of theta_k, from sin, cos of phi:
  * Omega(theta_k) + (M(phi) - M(theta_k)) / eta^3, the mean-anomaly increment
@@ -144,14 +183,13 @@ static void ff_pmp_transpose4(const ff_real a[FF_MAT4_LEN], ff_real out[FF_MAT4_
  * |sin dE| <= 2^-5 (truncation below 2^-60 |dE|), libm's atan2 otherwise (few steps
  * over a long span).
  */
-static inline ff_real ff_pmp_omega_near(const FfPmpStepper *st, ff_real se_k, ff_real ce_k,
-                                        ff_real sp, ff_real cp)
+static inline ff_real ff_pmp_omega_near(const FfPmpNodeConst *nc, ff_real sp, ff_real cp,
+                                        ff_real inv_rho)
 {
-    const ff_real inv_rho = FF_R(1.0) / (FF_R(1.0) + (st->ecc * cp));
-    const ff_real se_p = st->eta * sp * inv_rho;
-    const ff_real ce_p = (st->ecc + cp) * inv_rho;
-    const ff_real sd = (se_p * ce_k) - (ce_p * se_k); /* sin(E(phi) - E(theta_k)) */
-    const ff_real cd = (ce_p * ce_k) + (se_p * se_k); /* cos(E(phi) - E(theta_k)) */
+    const ff_real se_p = nc->eta * sp * inv_rho;
+    const ff_real ce_p = (nc->ecc + cp) * inv_rho;
+    const ff_real sd = (se_p * nc->ce_k) - (ce_p * nc->se_k); /* sin(E(phi) - E(theta_k)) */
+    const ff_real cd = (ce_p * nc->ce_k) + (se_p * nc->se_k); /* cos(E(phi) - E(theta_k)) */
     ff_real de;
     if ((cd > FF_R(0.0)) && (FF_FABS(sd) <= FF_R(0.03125))) {
         const ff_real x2 = sd * sd;
@@ -165,7 +203,7 @@ static inline ff_real ff_pmp_omega_near(const FfPmpStepper *st, ff_real se_k, ff
     } else {
         de = FF_ATAN2(sd, cd);
     }
-    return st->om_k + ((de - (st->ecc * (se_p - se_k))) * st->inv_eta3);
+    return nc->om_k + ((de - (nc->ecc * (se_p - nc->se_k))) * nc->inv_eta3);
 }
 
 /**
@@ -178,92 +216,61 @@ static inline ff_real ff_pmp_omega_near(const FfPmpStepper *st, ff_real se_k, ff
  */
 static void ff_pmp_exact_input(FfPmpStepper *st, int k, ff_real h_xz[8], ff_real h_y[2])
 {
-    const ff_real rho_k = FF_R(1.0) + (st->ecc * st->cos_k);
-    const ff_real se_k = (st->eta * st->sin_k) / rho_k; /* sin E(theta_k) */
-    const ff_real ce_k = (st->ecc + st->cos_k) / rho_k; /* cos E(theta_k) */
+    const ff_real sin_k = st->sin_k;
+    const ff_real cos_k = st->cos_k;
+    const ff_real inv_rho_k = FF_R(1.0) / (FF_R(1.0) + (st->ecc * cos_k));
+    const ff_real d = st->inv_1me2;
+    FfPmpNodeConst nc;
     FfLvlhAnomaly an1;
+    ff_real acc_xz[8];
+    ff_real acc_y[2];
     ff_real gv_xz[8];
     ff_real gv_y[2];
     ff_real om1;
     int i;
     int j;
 
-    if ((((k + 1) % FF_PMP_TRIG_ANCHOR) == 0) || ((k + 1) >= st->steps)) {
+    nc.ecc = st->ecc;
+    nc.eta = st->eta;
+    nc.inv_eta3 = st->inv_eta3;
+    nc.om_k = st->om_k;
+    nc.se_k = st->eta * sin_k * inv_rho_k;
+    nc.ce_k = (st->ecc + cos_k) * inv_rho_k;
+    if (ff_pmp_is_anchor(st, k) != 0) {
         ff_lvlh_kern_anomaly(st->ecc, st->eta, ff_pmp_theta(st, k + 1), &an1);
         om1 = ff_lvlh_kern_omega(st->inv_eta3, &an1, &st->ref);
     } else {
-        an1.sin_th = (st->sin_k * st->cos_step) + (st->cos_k * st->sin_step);
-        an1.cos_th = (st->cos_k * st->cos_step) - (st->sin_k * st->sin_step);
-        om1 = ff_pmp_omega_near(st, se_k, ce_k, an1.sin_th, an1.cos_th);
+        an1.sin_th = (sin_k * st->cos_step) + (cos_k * st->sin_step);
+        an1.cos_th = (cos_k * st->cos_step) - (sin_k * st->sin_step);
+        om1 = ff_pmp_omega_near(&nc, an1.sin_th, an1.cos_th,
+                                FF_R(1.0) / (FF_R(1.0) + (nc.ecc * an1.cos_th)));
     }
     for (i = 0; i < 8; ++i) {
-        h_xz[i] = FF_R(0.0);
+        acc_xz[i] = FF_R(0.0);
     }
-    h_y[0] = FF_R(0.0);
-    h_y[1] = FF_R(0.0);
+    acc_y[0] = FF_R(0.0);
+    acc_y[1] = FF_R(0.0);
     for (j = 0; j < FF_PMP_GL_NODES; ++j) {
-        ff_real sp = (st->sin_k * st->gl_cos[j]) + (st->cos_k * st->gl_sin[j]);
-        ff_real cp = (st->cos_k * st->gl_cos[j]) - (st->sin_k * st->gl_sin[j]);
-        ff_real w = st->gl_wt[j];
-        ff_real om = ff_pmp_omega_near(st, se_k, ce_k, sp, cp);
-        ff_lvlh_kern_fund_inv_vel(st->ecc, sp, cp, om, gv_xz, gv_y);
+        const ff_real sp = (sin_k * st->gl_cos[j]) + (cos_k * st->gl_sin[j]);
+        const ff_real cp = (cos_k * st->gl_cos[j]) - (sin_k * st->gl_sin[j]);
+        const ff_real w = st->gl_wt[j];
+        const ff_real inv_rho = FF_R(1.0) / (FF_R(1.0) + (nc.ecc * cp));
+        const ff_real om = ff_pmp_omega_near(&nc, sp, cp, inv_rho);
+        ff_lvlh_kern_fund_inv_vel(nc.ecc, d, sp, cp, om, inv_rho, gv_xz, gv_y);
         for (i = 0; i < 8; ++i) {
-            h_xz[i] += w * gv_xz[i];
+            acc_xz[i] += w * gv_xz[i];
         }
-        h_y[0] += w * gv_y[0];
-        h_y[1] += w * gv_y[1];
+        acc_y[0] += w * gv_y[0];
+        acc_y[1] += w * gv_y[1];
     }
+    for (i = 0; i < 8; ++i) {
+        h_xz[i] = acc_xz[i];
+    }
+    h_y[0] = acc_y[0];
+    h_y[1] = acc_y[1];
     st->sin_k = an1.sin_th;
     st->cos_k = an1.cos_th;
     st->om_k = om1;
-}
-
-/** Exact step: closed-form transition, input integral by Gauss-Legendre, Cbar(k-1) = Abar(k)^-T. */
-static void ff_pmp_step_exact(FfPmpStepper *st, int k, FfPmpStep *out)
-{
-    ff_real f1_xz[FF_MAT4_LEN];
-    ff_real f1_y[FF_MAT2_LEN];
-    ff_real fi1_xz[FF_MAT4_LEN];
-    ff_real fi1_y[FF_MAT2_LEN];
-    ff_real ainv_xz[FF_MAT4_LEN];
-    ff_real ainv_y[FF_MAT2_LEN];
-    ff_real h_xz[8];
-    ff_real h_y[2];
-    int i;
-    int j;
-
-    ff_pmp_exact_input(st, k, h_xz, h_y);
-    ff_lvlh_kern_fund(st->ecc, st->sin_k, st->cos_k, st->om_k, f1_xz, f1_y);
-    ff_lvlh_kern_fund_inv(st->ecc, st->sin_k, st->cos_k, st->om_k, fi1_xz, fi1_y);
-
-    /* Abar = F(k+1) F(k)^-1 ; Abar^-1 = F(k) F(k+1)^-1 ; G = F(k+1) H */
-    ff_lvlh_mul4(f1_xz, st->fi_xz, out->abar_xz);
-    ff_lvlh_mul2(f1_y, st->fi_y, out->abar_y);
-    ff_lvlh_mul4(st->f_xz, fi1_xz, ainv_xz);
-    ff_lvlh_mul2(st->f_y, fi1_y, ainv_y);
-    ff_pmp_transpose4(ainv_xz, out->cbar_xz);
-    out->cbar_y[0] = ainv_y[0];
-    out->cbar_y[1] = ainv_y[2];
-    out->cbar_y[2] = ainv_y[1];
-    out->cbar_y[3] = ainv_y[3];
-    for (i = 0; i < 4; ++i) {
-        for (j = 0; j < 2; ++j) {
-            out->g_xz[(i * 2) + j] = (f1_xz[i * 4] * h_xz[j]) + (f1_xz[(i * 4) + 1] * h_xz[2 + j]) +
-                                     (f1_xz[(i * 4) + 2] * h_xz[4 + j]) +
-                                     (f1_xz[(i * 4) + 3] * h_xz[6 + j]);
-        }
-    }
-    out->g_y[0] = (f1_y[0] * h_y[0]) + (f1_y[1] * h_y[1]);
-    out->g_y[1] = (f1_y[2] * h_y[0]) + (f1_y[3] * h_y[1]);
-
-    for (i = 0; i < FF_MAT4_LEN; ++i) {
-        st->f_xz[i] = f1_xz[i];
-        st->fi_xz[i] = fi1_xz[i];
-    }
-    for (i = 0; i < FF_MAT2_LEN; ++i) {
-        st->f_y[i] = f1_y[i];
-        st->fi_y[i] = fi1_y[i];
-    }
 }
 
 /** Euler step (sec. 3.5): Abar = I + dth A(k), G = dth rho_k^-4 E, Cbar(k-1) = I - dth A(k-1)^T. */
@@ -308,16 +315,6 @@ static void ff_pmp_step_euler(FfPmpStepper *st, int k, FfPmpStep *out)
     }
     for (i = 0; i < FF_MAT2_LEN; ++i) {
         st->a_y[i] = a_y[i];
-    }
-}
-
-/** The step of the selected discretization (one code path for both). */
-static void ff_pmp_step(FfPmpStepper *st, int k, FfPmpStep *out)
-{
-    if (st->mode == FF_PMP_EULER) {
-        ff_pmp_step_euler(st, k, out);
-    } else {
-        ff_pmp_step_exact(st, k, out);
     }
 }
 
@@ -551,6 +548,189 @@ FfStatus ff_pmp_problem_init(FfPmpProblem *problem)
     return status;
 }
 
+/** m <- a m for the in-plane (4x4) and out-of-plane (2x2) blocks. */
+static void ff_pmp_left_mul(const ff_real a_xz[FF_MAT4_LEN], const ff_real a_y[FF_MAT2_LEN],
+                            ff_real m_xz[FF_MAT4_LEN], ff_real m_y[FF_MAT2_LEN])
+{
+    ff_real t_xz[FF_MAT4_LEN];
+    ff_real t_y[FF_MAT2_LEN];
+    int i;
+    ff_lvlh_mul4(a_xz, m_xz, t_xz);
+    ff_lvlh_mul2(a_y, m_y, t_y);
+    for (i = 0; i < FF_MAT4_LEN; ++i) {
+        m_xz[i] = t_xz[i];
+    }
+    for (i = 0; i < FF_MAT2_LEN; ++i) {
+        m_y[i] = t_y[i];
+    }
+}
+
+/** F(s) H(k): the input integral of a step in the frame of its block's start (st->f_*). */
+static void ff_pmp_block_input(const FfPmpStepper *st, const ff_real h_xz[8], const ff_real h_y[2],
+                               ff_real hb_xz[8], ff_real hb_y[2])
+{
+    int i;
+    int j;
+    for (i = 0; i < 4; ++i) {
+        for (j = 0; j < 2; ++j) {
+            hb_xz[(i * 2) + j] =
+                (st->f_xz[i * 4] * h_xz[j]) + (st->f_xz[(i * 4) + 1] * h_xz[2 + j]) +
+                (st->f_xz[(i * 4) + 2] * h_xz[4 + j]) + (st->f_xz[(i * 4) + 3] * h_xz[6 + j]);
+        }
+    }
+    hb_y[0] = (st->f_y[0] * h_y[0]) + (st->f_y[1] * h_y[1]);
+    hb_y[1] = (st->f_y[2] * h_y[0]) + (st->f_y[3] * h_y[1]);
+}
+
+/** T = F(theta) F(s)^-1, theta the stepper's current node, s its block's start. */
+static void ff_pmp_transition(const FfPmpStepper *st, ff_real t_xz[FF_MAT4_LEN],
+                              ff_real t_y[FF_MAT2_LEN])
+{
+    ff_real f1_xz[FF_MAT4_LEN];
+    ff_real f1_y[FF_MAT2_LEN];
+    ff_lvlh_kern_fund(st->ecc, st->sin_k, st->cos_k, st->om_k, f1_xz, f1_y);
+    ff_lvlh_mul4(f1_xz, st->fi_xz, t_xz);
+    ff_lvlh_mul2(f1_y, st->fi_y, t_y);
+}
+
+/**
+ * End of a block at the stepper's current node e (an anchor): A_b = F(e) F(s)^-1 (the same
+ * operations as ff_pmp_transition), A_b^-T = (F(s) F(e)^-1)^T, and the block start moved to e.
+ */
+static void ff_pmp_block_end(FfPmpStepper *st, ff_real ab_xz[FF_MAT4_LEN], ff_real ab_y[FF_MAT2_LEN],
+                             ff_real ait_xz[FF_MAT4_LEN], ff_real ait_y[FF_MAT2_LEN])
+{
+    ff_real f1_xz[FF_MAT4_LEN];
+    ff_real f1_y[FF_MAT2_LEN];
+    ff_real fi1_xz[FF_MAT4_LEN];
+    ff_real fi1_y[FF_MAT2_LEN];
+    ff_real ai_xz[FF_MAT4_LEN];
+    ff_real ai_y[FF_MAT2_LEN];
+    int i;
+    ff_lvlh_kern_fund(st->ecc, st->sin_k, st->cos_k, st->om_k, f1_xz, f1_y);
+    ff_lvlh_kern_fund_inv(st->ecc, st->sin_k, st->cos_k, st->om_k, fi1_xz, fi1_y);
+    ff_lvlh_mul4(f1_xz, st->fi_xz, ab_xz);
+    ff_lvlh_mul2(f1_y, st->fi_y, ab_y);
+    ff_lvlh_mul4(st->f_xz, fi1_xz, ai_xz);
+    ff_lvlh_mul2(st->f_y, fi1_y, ai_y);
+    ff_pmp_transpose4(ai_xz, ait_xz);
+    ait_y[0] = ai_y[0];
+    ait_y[1] = ai_y[2];
+    ait_y[2] = ai_y[1];
+    ait_y[3] = ai_y[3];
+    for (i = 0; i < FF_MAT4_LEN; ++i) {
+        st->f_xz[i] = f1_xz[i];
+        st->fi_xz[i] = fi1_xz[i];
+    }
+    for (i = 0; i < FF_MAT2_LEN; ++i) {
+        st->f_y[i] = f1_y[i];
+        st->fi_y[i] = fi1_y[i];
+    }
+}
+
+/**
+ * First pass, exact mode: P(n-1), Q(n-1) in blocks of steps ending at the stepper's
+ * anchors (FF_PMP_TRIG_ANCHOR steps, the last one shorter). With F(k) = F(theta_k),
+ * Abar(k) = F(k+1) F(k)^-1 and G(k) = F(k+1) H(k), the per-step recurrences of
+ * ff_pmp_pass_pq collapse over a block [s, e) to
+ *   Q(e-1) = A_b (Q(s-1) + bscale W_b M(s)),  P(e-1) = A_b P(s-1),
+ *   M(e) = A_b^-T M(s),  A_b = F(e) F(s)^-1,  M(s) = F(s)^-T F(1)^T,
+ *   W_b = sum over the block of (F(s) H(k)) (F(s) H(k))^T,
+ * the same sums in exact arithmetic, with the input terms summed in the block's own
+ * frame (F(s) F(phi)^-1 stays within a block of the identity, so nothing large
+ * cancels; summing them in the frame of theta1 over the whole window did lose ~300x in
+ * planned-miss accuracy, benchmarks/experiments/). No transition matrix per step: per
+ * step, H(k) and two small products; per block, two closed-form F evaluations and
+ * six 4x4 products. The stepper goes through the same sin, cos and Omega sequence
+ * as ff_pmp_step_exact, so the second pass sees the same nodes.
+ */
+static void ff_pmp_pass_pq_exact(FfPmpStepper *st, ff_real p_xz[FF_MAT4_LEN],
+                                 ff_real p_y[FF_MAT2_LEN], ff_real q_xz[FF_MAT4_LEN],
+                                 ff_real q_y[FF_MAT2_LEN])
+{
+    const ff_real bscale = FF_R(-0.5) / st->dtheta;
+    ff_real w_xz[FF_MAT4_LEN];  /* W_b, in-plane */
+    ff_real w_y[FF_MAT2_LEN];   /* W_b, out-of-plane */
+    ff_real n_xz[FF_MAT4_LEN];  /* M(s) = F(s)^-T F(1)^T (= N(s-2) of ff_pmp_pass_pq) */
+    ff_real n_y[FF_MAT2_LEN];
+    ff_real ab_xz[FF_MAT4_LEN]; /* A_b, then A_b^-T */
+    ff_real ab_y[FF_MAT2_LEN];
+    ff_real ai_xz[FF_MAT4_LEN];
+    ff_real ai_y[FF_MAT2_LEN];
+    ff_real t_xz[FF_MAT4_LEN];
+    ff_real t_y[FF_MAT2_LEN];
+    ff_real h_xz[8];
+    ff_real h_y[2];
+    ff_real hb_xz[8];           /* F(s) H(k) */
+    ff_real hb_y[2];
+    int i;
+    int j;
+    int k;
+
+    ff_pmp_identity(p_xz, p_y);
+    ff_pmp_identity(n_xz, n_y); /* replaced by M(0) at k = 0 */
+    for (i = 0; i < FF_MAT4_LEN; ++i) {
+        q_xz[i] = FF_R(0.0);
+        w_xz[i] = FF_R(0.0);
+    }
+    for (i = 0; i < FF_MAT2_LEN; ++i) {
+        q_y[i] = FF_R(0.0);
+        w_y[i] = FF_R(0.0);
+    }
+    for (k = 0; (k < FF_MAX_STEPS) && (k < st->steps); ++k) {
+        ff_pmp_exact_input(st, k, h_xz, h_y);
+        if (k == 0) {
+            /* M(0) = F(0)^-T F(1)^T = Abar(0)^T */
+            ff_pmp_transition(st, t_xz, t_y);
+            ff_pmp_transpose4(t_xz, n_xz);
+            n_y[0] = t_y[0];
+            n_y[1] = t_y[2];
+            n_y[2] = t_y[1];
+            n_y[3] = t_y[3];
+        } else {
+            /* M(s) carried from the previous block */
+        }
+        ff_pmp_block_input(st, h_xz, h_y, hb_xz, hb_y);
+        for (i = 0; i < 4; ++i) {
+            for (j = 0; j < 4; ++j) {
+                w_xz[(i * 4) + j] += (hb_xz[i * 2] * hb_xz[j * 2]) +
+                                     (hb_xz[(i * 2) + 1] * hb_xz[(j * 2) + 1]);
+            }
+        }
+        for (i = 0; i < 2; ++i) {
+            for (j = 0; j < 2; ++j) {
+                w_y[(i * 2) + j] += hb_y[i] * hb_y[j];
+            }
+        }
+        if (ff_pmp_is_anchor(st, k) != 0) {
+            /* block end e = k + 1 (an anchor: sin, cos, Omega evaluated directly) */
+            ff_pmp_block_end(st, ab_xz, ab_y, ai_xz, ai_y);
+            /* Q = A_b (Q + bscale W_b M) */
+            ff_lvlh_mul4(w_xz, n_xz, t_xz);
+            ff_lvlh_mul2(w_y, n_y, t_y);
+            for (i = 0; i < FF_MAT4_LEN; ++i) {
+                t_xz[i] = q_xz[i] + (bscale * t_xz[i]);
+            }
+            for (i = 0; i < FF_MAT2_LEN; ++i) {
+                t_y[i] = q_y[i] + (bscale * t_y[i]);
+            }
+            ff_lvlh_mul4(ab_xz, t_xz, q_xz);
+            ff_lvlh_mul2(ab_y, t_y, q_y);
+            /* P = A_b P ; M = A_b^-T M */
+            ff_pmp_left_mul(ab_xz, ab_y, p_xz, p_y);
+            ff_pmp_left_mul(ai_xz, ai_y, n_xz, n_y);
+            for (i = 0; i < FF_MAT4_LEN; ++i) {
+                w_xz[i] = FF_R(0.0);
+            }
+            for (i = 0; i < FF_MAT2_LEN; ++i) {
+                w_y[i] = FF_R(0.0);
+            }
+        } else {
+            /* inside a block */
+        }
+    }
+}
+
 /** First pass: P(n-1), Q(n-1) of the in-plane and out-of-plane blocks (eqs. 15-18). */
 static void ff_pmp_pass_pq(FfPmpStepper *st, ff_real p_xz[FF_MAT4_LEN], ff_real p_y[FF_MAT2_LEN],
                            ff_real q_xz[FF_MAT4_LEN], ff_real q_y[FF_MAT2_LEN])
@@ -564,51 +744,41 @@ static void ff_pmp_pass_pq(FfPmpStepper *st, ff_real p_xz[FF_MAT4_LEN], ff_real 
     int i;
     int k;
 
-    /* k = 0: P(0) = Abar(0), Q(0) = Bbar(0), N(-1) = I */
-    ff_pmp_step(st, 0, &step);
-    for (i = 0; i < FF_MAT4_LEN; ++i) {
-        p_xz[i] = step.abar_xz[i];
-        q_xz[i] = FF_R(0.0);
-        n_xz[i] = ((i % 5) == 0) ? FF_R(1.0) : FF_R(0.0);
-    }
-    for (i = 0; i < FF_MAT2_LEN; ++i) {
-        p_y[i] = step.abar_y[i];
-        q_y[i] = FF_R(0.0);
-        n_y[i] = ((i % 3) == 0) ? FF_R(1.0) : FF_R(0.0);
-    }
-    ff_pmp_add_bbar_m4(step.g_xz, n_xz, bscale, q_xz);
-    ff_pmp_add_bbar_m2(step.g_y, n_y, bscale, q_y);
+    if (st->mode != FF_PMP_EULER) {
+        ff_pmp_pass_pq_exact(st, p_xz, p_y, q_xz, q_y);
+    } else {
+        /* euler, per step. k = 0: P(0) = Abar(0), Q(0) = Bbar(0), N(-1) = I */
+        ff_pmp_step_euler(st, 0, &step);
+        for (i = 0; i < FF_MAT4_LEN; ++i) {
+            p_xz[i] = step.abar_xz[i];
+            q_xz[i] = FF_R(0.0);
+            n_xz[i] = ((i % 5) == 0) ? FF_R(1.0) : FF_R(0.0);
+        }
+        for (i = 0; i < FF_MAT2_LEN; ++i) {
+            p_y[i] = step.abar_y[i];
+            q_y[i] = FF_R(0.0);
+            n_y[i] = ((i % 3) == 0) ? FF_R(1.0) : FF_R(0.0);
+        }
+        ff_pmp_add_bbar_m4(step.g_xz, n_xz, bscale, q_xz);
+        ff_pmp_add_bbar_m2(step.g_y, n_y, bscale, q_y);
 
-    for (k = 1; (k < FF_MAX_STEPS) && (k < st->steps); ++k) {
-        ff_pmp_step(st, k, &step);
-        /* N(k-1) = Cbar(k-1) N(k-2) */
-        ff_lvlh_mul4(step.cbar_xz, n_xz, t_xz);
-        ff_lvlh_mul2(step.cbar_y, n_y, t_y);
-        for (i = 0; i < FF_MAT4_LEN; ++i) {
-            n_xz[i] = t_xz[i];
-        }
-        for (i = 0; i < FF_MAT2_LEN; ++i) {
-            n_y[i] = t_y[i];
-        }
-        /* P(k) = Abar(k) P(k-1) */
-        ff_lvlh_mul4(step.abar_xz, p_xz, t_xz);
-        ff_lvlh_mul2(step.abar_y, p_y, t_y);
-        for (i = 0; i < FF_MAT4_LEN; ++i) {
-            p_xz[i] = t_xz[i];
-        }
-        for (i = 0; i < FF_MAT2_LEN; ++i) {
-            p_y[i] = t_y[i];
-        }
-        /* Q(k) = Abar(k) Q(k-1) + Bbar(k) N(k-1) */
-        ff_lvlh_mul4(step.abar_xz, q_xz, t_xz);
-        ff_lvlh_mul2(step.abar_y, q_y, t_y);
-        ff_pmp_add_bbar_m4(step.g_xz, n_xz, bscale, t_xz);
-        ff_pmp_add_bbar_m2(step.g_y, n_y, bscale, t_y);
-        for (i = 0; i < FF_MAT4_LEN; ++i) {
-            q_xz[i] = t_xz[i];
-        }
-        for (i = 0; i < FF_MAT2_LEN; ++i) {
-            q_y[i] = t_y[i];
+        for (k = 1; (k < FF_MAX_STEPS) && (k < st->steps); ++k) {
+            ff_pmp_step_euler(st, k, &step);
+            /* N(k-1) = Cbar(k-1) N(k-2) */
+            ff_pmp_left_mul(step.cbar_xz, step.cbar_y, n_xz, n_y);
+            /* P(k) = Abar(k) P(k-1) */
+            ff_pmp_left_mul(step.abar_xz, step.abar_y, p_xz, p_y);
+            /* Q(k) = Abar(k) Q(k-1) + Bbar(k) N(k-1) */
+            ff_lvlh_mul4(step.abar_xz, q_xz, t_xz);
+            ff_lvlh_mul2(step.abar_y, q_y, t_y);
+            ff_pmp_add_bbar_m4(step.g_xz, n_xz, bscale, t_xz);
+            ff_pmp_add_bbar_m2(step.g_y, n_y, bscale, t_y);
+            for (i = 0; i < FF_MAT4_LEN; ++i) {
+                q_xz[i] = t_xz[i];
+            }
+            for (i = 0; i < FF_MAT2_LEN; ++i) {
+                q_y[i] = t_y[i];
+            }
         }
     }
 }
@@ -827,44 +997,182 @@ static void ff_pmp_avoid_node(FfPmpAvoidCtx *av, const ff_real *x, int k, int st
 }
 
 /**
- * Costate step with the avoidance term for k >= 1: exact: lam = Cbar (lam + dth D(k));
- * euler: lam = Cbar lam + dth D(k-1) (eq. 16, Dbar = dtheta D).
+ * One step's operators for the second pass. euler: the step's matrices Abar(k), G(k),
+ * Cbar(k-1). exact: the block frame of ff_pmp_pass_pq_exact, so that both passes use the
+ * same operators to the last bit: in a block [s, e), the state is carried as
+ * Y(k) = F(s) c(k) with X(k) = T(k, s) Y(k), T(k, s) = F(k) F(s)^-1, and
+ * Y(k+1) = Y(k) + F(s) H(k) v(k) (exact transition of a control held over the step);
+ * the costate as nu(k) = F(s)^-T F(k+1)^T Lambda(k), so that v(k) = bscale (F(s) H(k))^T nu(k)
+ * (= bscale G(k)^T Lambda(k)), constant without avoidance and moved by
+ * nu += dtheta T(k, s)^T D(k) with it (Lambda(k) = Cbar(k-1) (Lambda(k-1) + dtheta D(k)));
+ * at a block end Y = X(e) and nu = A_b^-T nu, nu(0) = Abar(0)^T Lambda(0).
  */
-static void ff_pmp_avoid_costate(FfPmpDiscretization mode, const FfPmpStep *step, ff_real dth,
-                                 const ff_real d_k[FF_STATE_DIM], const ff_real d_km1[FF_STATE_DIM],
-                                 ff_real lam[FF_STATE_DIM])
+typedef struct {
+    FfPmpStep step;              /* euler: Abar(k), G(k), Cbar(k-1); exact: abar = T(k+1, s)
+                                  * (= A_b at a block end), g = F(s) H(k), cbar (block end
+                                  * only) = A_b^-T = (F(s) F(e)^-1)^T */
+    ff_real t0_xz[FF_MAT4_LEN];  /* exact: T(k, s) (identity at k = s) */
+    ff_real t0_y[FF_MAT2_LEN];
+    int block_end;               /* exact: theta_k+1 ends a block (an anchor, or theta2) */
+    int need_x;                  /* exact: X(k+1) wanted at every step (outputs, avoidance);
+                                  * else only at block ends (T(k+1, s) skipped in between) */
+} FfPmpFrame;
+
+/** Start of the second pass: T(1, 0) of the first step will follow T(0, 0) = I. */
+static void ff_pmp_frame_init(FfPmpFrame *fr, int need_x)
 {
-    int j;
-    if (mode == FF_PMP_EULER) {
-        ff_pmp_apply(step->cbar_xz, step->cbar_y, lam);
-        for (j = 0; j < FF_STATE_DIM; ++j) {
-            lam[j] += dth * d_km1[j];
-        }
+    int i;
+    for (i = 0; i < FF_MAT4_LEN; ++i) {
+        fr->step.abar_xz[i] = ((i % 5) == 0) ? FF_R(1.0) : FF_R(0.0);
+        fr->step.cbar_xz[i] = fr->step.abar_xz[i];
+        fr->t0_xz[i] = fr->step.abar_xz[i];
+    }
+    for (i = 0; i < FF_MAT2_LEN; ++i) {
+        fr->step.abar_y[i] = ((i % 3) == 0) ? FF_R(1.0) : FF_R(0.0);
+        fr->step.cbar_y[i] = fr->step.abar_y[i];
+        fr->t0_y[i] = fr->step.abar_y[i];
+    }
+    for (i = 0; i < 8; ++i) {
+        fr->step.g_xz[i] = FF_R(0.0);
+    }
+    fr->step.g_y[0] = FF_R(0.0);
+    fr->step.g_y[1] = FF_R(0.0);
+    fr->block_end = 1;
+    fr->need_x = need_x;
+}
+
+/** Operators of step k (stepper at theta_k; moved to theta_k+1). */
+static void ff_pmp_frame_step(FfPmpStepper *st, int k, FfPmpFrame *fr)
+{
+    ff_real h_xz[8];
+    ff_real h_y[2];
+    int i;
+
+    if (st->mode == FF_PMP_EULER) {
+        ff_pmp_step_euler(st, k, &fr->step);
     } else {
-        for (j = 0; j < FF_STATE_DIM; ++j) {
-            lam[j] += dth * d_k[j];
+        /* T(k, s): identity at a block start, else the previous step's T(k, s) */
+        if (fr->block_end != 0) {
+            ff_pmp_identity(fr->t0_xz, fr->t0_y);
+        } else {
+            for (i = 0; i < FF_MAT4_LEN; ++i) {
+                fr->t0_xz[i] = fr->step.abar_xz[i];
+            }
+            for (i = 0; i < FF_MAT2_LEN; ++i) {
+                fr->t0_y[i] = fr->step.abar_y[i];
+            }
         }
-        ff_pmp_apply(step->cbar_xz, step->cbar_y, lam);
+        ff_pmp_exact_input(st, k, h_xz, h_y);
+        ff_pmp_block_input(st, h_xz, h_y, fr->step.g_xz, fr->step.g_y);
+        fr->block_end = ff_pmp_is_anchor(st, k);
+        if (fr->block_end != 0) {
+            ff_pmp_block_end(st, fr->step.abar_xz, fr->step.abar_y, fr->step.cbar_xz,
+                             fr->step.cbar_y);
+        } else if ((fr->need_x != 0) || (k == 0)) {
+            /* T(k+1, s); at k = 0 also for nu(0) = Abar(0)^T Lambda(0) */
+            ff_pmp_transition(st, fr->step.abar_xz, fr->step.abar_y);
+        } else {
+            /* X(k+1) not wanted between block ends */
+        }
     }
 }
 
-/** v = -G^T Lambda / (2 dtheta) and X(k+1) = Abar X(k) + G v for one spacecraft. */
-static void ff_pmp_advance(const FfPmpStep *step, ff_real bscale, const ff_real lam[FF_STATE_DIM],
-                           ff_real x[FF_STATE_DIM], ff_real v[3])
+/** out = m^T s for the in-plane and out-of-plane parts of a state. */
+static void ff_pmp_apply_t(const ff_real *m_xz, const ff_real *m_y, const ff_real s[FF_STATE_DIM],
+                           ff_real out[FF_STATE_DIM])
 {
+    int i;
+    for (i = 0; i < 4; ++i) {
+        out[i] = (m_xz[i] * s[0]) + (m_xz[4 + i] * s[1]) + (m_xz[8 + i] * s[2]) +
+                 (m_xz[12 + i] * s[3]);
+    }
+    out[4] = (m_y[0] * s[4]) + (m_y[2] * s[5]);
+    out[5] = (m_y[1] * s[4]) + (m_y[3] * s[5]);
+}
+
+/**
+ * Costate of step k (eq. 16, Dbar = dtheta D; d_k, d_km1 NULL without the avoidance term).
+ * euler, k >= 1: Lambda = Cbar Lambda + dth D(k-1). exact: k = 0, nu(0) = Abar(0)^T Lambda(0);
+ * k >= 1, nu += dth T(k, s)^T D(k).
+ */
+static void ff_pmp_costate(FfPmpDiscretization mode, const FfPmpFrame *fr, int k, ff_real dth,
+                           const ff_real *d_k, const ff_real *d_km1, ff_real lam[FF_STATE_DIM])
+{
+    ff_real t[FF_STATE_DIM];
+    int j;
+    if (mode == FF_PMP_EULER) {
+        if (k > 0) {
+            ff_pmp_apply(fr->step.cbar_xz, fr->step.cbar_y, lam);
+        } else {
+            /* Lambda(0) from eq. (19) */
+        }
+        if ((k > 0) && (d_km1 != NULL)) {
+            for (j = 0; j < FF_STATE_DIM; ++j) {
+                lam[j] += dth * d_km1[j];
+            }
+        } else {
+            /* no avoidance term */
+        }
+    } else if (k == 0) {
+        ff_pmp_apply_t(fr->step.abar_xz, fr->step.abar_y, lam, t);
+        for (j = 0; j < FF_STATE_DIM; ++j) {
+            lam[j] = t[j];
+        }
+    } else if (d_k != NULL) {
+        ff_pmp_apply_t(fr->t0_xz, fr->t0_y, d_k, t);
+        for (j = 0; j < FF_STATE_DIM; ++j) {
+            lam[j] += dth * t[j];
+        }
+    } else {
+        /* exact without the avoidance term: nu constant within a block */
+    }
+}
+
+/**
+ * Control and state of step k for one spacecraft: v = bscale G^T Lambda (eq. 13, internal
+ * scaling) and X(k+1). euler: X = Abar X + G v. exact: Y += F(s) H v, X = T(k+1, s) Y, and
+ * at a block end Y = X, nu = A_b^-T nu (y unused in euler).
+ */
+static void ff_pmp_advance(FfPmpDiscretization mode, const FfPmpFrame *fr, ff_real bscale,
+                           ff_real lam[FF_STATE_DIM], ff_real x[FF_STATE_DIM],
+                           ff_real y[FF_STATE_DIM], ff_real v[3])
+{
+    const ff_real *g_xz = fr->step.g_xz;
+    const ff_real *g_y = fr->step.g_y;
+    ff_real *acc = (mode == FF_PMP_EULER) ? x : y;
     int j;
     /* (v_x, v_z) in-plane, v_y out-of-plane */
-    v[0] = bscale * ((step->g_xz[0] * lam[0]) + (step->g_xz[2] * lam[1]) +
-                     (step->g_xz[4] * lam[2]) + (step->g_xz[6] * lam[3]));
-    v[1] = bscale * ((step->g_xz[1] * lam[0]) + (step->g_xz[3] * lam[1]) +
-                     (step->g_xz[5] * lam[2]) + (step->g_xz[7] * lam[3]));
-    v[2] = bscale * ((step->g_y[0] * lam[4]) + (step->g_y[1] * lam[5]));
-    ff_pmp_apply(step->abar_xz, step->abar_y, x);
-    for (j = 0; j < 4; ++j) {
-        x[j] += (step->g_xz[j * 2] * v[0]) + (step->g_xz[(j * 2) + 1] * v[1]);
+    v[0] = bscale * ((g_xz[0] * lam[0]) + (g_xz[2] * lam[1]) + (g_xz[4] * lam[2]) +
+                     (g_xz[6] * lam[3]));
+    v[1] = bscale * ((g_xz[1] * lam[0]) + (g_xz[3] * lam[1]) + (g_xz[5] * lam[2]) +
+                     (g_xz[7] * lam[3]));
+    v[2] = bscale * ((g_y[0] * lam[4]) + (g_y[1] * lam[5]));
+    if (mode == FF_PMP_EULER) {
+        ff_pmp_apply(fr->step.abar_xz, fr->step.abar_y, x);
+    } else {
+        /* Y accumulates the inputs */
     }
-    x[4] += step->g_y[0] * v[2];
-    x[5] += step->g_y[1] * v[2];
+    for (j = 0; j < 4; ++j) {
+        acc[j] += (g_xz[j * 2] * v[0]) + (g_xz[(j * 2) + 1] * v[1]);
+    }
+    acc[4] += g_y[0] * v[2];
+    acc[5] += g_y[1] * v[2];
+    if ((mode != FF_PMP_EULER) && ((fr->need_x != 0) || (fr->block_end != 0))) {
+        for (j = 0; j < FF_STATE_DIM; ++j) {
+            x[j] = y[j];
+        }
+        ff_pmp_apply(fr->step.abar_xz, fr->step.abar_y, x);
+        if (fr->block_end != 0) {
+            for (j = 0; j < FF_STATE_DIM; ++j) {
+                y[j] = x[j];
+            }
+            ff_pmp_apply(fr->step.cbar_xz, fr->step.cbar_y, lam);
+        } else {
+            /* inside a block */
+        }
+    } else {
+        /* euler: X advanced in place; exact: X(k+1) not wanted between block ends */
+    }
 }
 
 /**
@@ -878,7 +1186,7 @@ static FfStatus ff_pmp_pass_controls(FfPmpStepper *st, const FfPmpProblem *pb, f
                                      FfPmpAvoidCtx *av, int do_plan)
 {
     FfStatus status = FF_OK;
-    FfPmpStep step;
+    FfPmpFrame fr;
     const int n_sc = pb->num_spacecraft;
     const int n = pb->steps;
     const ff_real bscale = FF_R(-0.5) / st->dtheta;
@@ -887,6 +1195,8 @@ static FfStatus ff_pmp_pass_controls(FfPmpStepper *st, const FfPmpProblem *pb, f
     ff_real *uc_out = ((outputs != NULL) && (do_plan != 0)) ? outputs->u_clamped_lvlhd_mps2 : NULL;
     ff_real dp[FF_MAX_SPACECRAFT * FF_STATE_DIM];
     ff_real dn[FF_MAX_SPACECRAFT * FF_STATE_DIM];
+    ff_real yv[FF_MAX_SPACECRAFT * FF_STATE_DIM]; /* exact: Y(k) of the plan, block frame */
+    int need_x;
     ff_real cost = FF_R(0.0);
     ff_real umax = FF_R(0.0);
     int clamped = 0;
@@ -921,8 +1231,18 @@ static FfStatus ff_pmp_pass_controls(FfPmpStepper *st, const FfPmpProblem *pb, f
     } else {
         /* energy-only plan */
     }
+    for (i = 0; i < (FF_MAX_SPACECRAFT * FF_STATE_DIM); ++i) {
+        yv[i] = sw->x[i]; /* Y(0) = X(0) */
+    }
+    /* X(k) at every node for the trajectory output and the avoidance term, else at block ends */
+    if ((traj != NULL) || (av != NULL)) {
+        need_x = 1;
+    } else {
+        need_x = 0;
+    }
+    ff_pmp_frame_init(&fr, need_x);
     for (k = 0; (k < FF_MAX_STEPS) && (k < n); ++k) {
-        ff_pmp_step(st, k, &step);
+        ff_pmp_frame_step(st, k, &fr);
         if (av != NULL) {
             ff_pmp_avoid_node(av, (do_plan != 0) ? sw->x : NULL, k, n, dp, dn);
         } else {
@@ -936,16 +1256,17 @@ static FfStatus ff_pmp_pass_controls(FfPmpStepper *st, const FfPmpProblem *pb, f
             ff_real f[3];
             ff_real fc[3];
             ff_real inv_m = FF_R(1.0) / pb->mass_kg[i];
+            const ff_real *d_k = NULL;
+            const ff_real *d_km1 = NULL;
             FfStatus cs;
-            if ((k > 0) && (av != NULL) && (av->forcing != 0)) {
-                ff_pmp_avoid_costate(st->mode, &step, st->dtheta, &dp[i * FF_STATE_DIM],
-                                     &av->dp_prev[i * FF_STATE_DIM], lam);
-            } else if (k > 0) {
-                ff_pmp_apply(step.cbar_xz, step.cbar_y, lam); /* Lambda(k) = Cbar(k-1) Lambda(k-1) */
+            if ((av != NULL) && (av->forcing != 0)) {
+                d_k = &dp[i * FF_STATE_DIM];
+                d_km1 = &av->dp_prev[i * FF_STATE_DIM];
             } else {
-                /* Lambda(0) from eq. (19) */
+                /* no avoidance term in the plan's costate */
             }
-            ff_pmp_advance(&step, bscale, lam, x, v);
+            ff_pmp_costate(st->mode, &fr, k, st->dtheta, d_k, d_km1, lam);
+            ff_pmp_advance(st->mode, &fr, bscale, lam, x, &yv[i * FF_STATE_DIM], v);
             /* physical U in LVLH_D (x, y, z) [m/s^2] */
             u[0] = v[0] / gamma4;
             u[1] = v[2] / gamma4;
@@ -1007,13 +1328,13 @@ static FfStatus ff_pmp_pass_controls(FfPmpStepper *st, const FfPmpProblem *pb, f
             /* S(k) = Abar S(k-1) + Bbar V(k-1), V(k-1) = Cbar V(k-2) + Dbar: zero start */
             for (i = 0; (i < FF_MAX_SPACECRAFT) && (i < n_sc); ++i) {
                 ff_real v[3];
-                if (k > 0) {
-                    ff_pmp_avoid_costate(st->mode, &step, st->dtheta, &dn[i * FF_STATE_DIM],
-                                         &av->dn_prev[i * FF_STATE_DIM], &av->w[i * FF_STATE_DIM]);
-                } else {
-                    /* V(-1) = 0 */
-                }
-                ff_pmp_advance(&step, bscale, &av->w[i * FF_STATE_DIM], &av->s[i * FF_STATE_DIM], v);
+                ff_real xs[FF_STATE_DIM]; /* exact: X of S(k); av->s holds Y, X at block ends */
+                ff_real *xp = (st->mode == FF_PMP_EULER) ? &av->s[i * FF_STATE_DIM] : xs;
+                /* V(-1) = 0: the k = 0 step leaves it zero */
+                ff_pmp_costate(st->mode, &fr, k, st->dtheta, &dn[i * FF_STATE_DIM],
+                               &av->dn_prev[i * FF_STATE_DIM], &av->w[i * FF_STATE_DIM]);
+                ff_pmp_advance(st->mode, &fr, bscale, &av->w[i * FF_STATE_DIM], xp,
+                               &av->s[i * FF_STATE_DIM], v);
             }
         } else {
             /* no next S/V */

@@ -259,15 +259,16 @@ static void test_avoid_early_exits(void)
     FF_CHECK_REL(rep.delta0_used, unit * pow(1.0001, (double)(FF_PMP_AUTO_MAX_STEPS - 1)), 1e-12);
     FF_CHECK(plan.valid_marker == FF_PMP_PLAN_VALID_MARKER);
 
-    /* FIXED with an absurd weight, delta0 = 1e9 unit weights (test_pontryagin.c uses 30): the
+    /* FIXED with an absurd weight, delta0 = 1e10 unit weights (test_pontryagin.c uses 30): the
        penalty's forcing term dwarfs the manoeuvre and the first damped plan misses its target
        velocity by more than FF_PMP_MISS_REL S + FF_PMP_MISS_ABS_M; ff_pontryagin.h (finding 7
        of docs/errors.md): such a plan is refused with FF_ERR_ILL_CONDITIONED, plan zeroed.
-       (1e8 .. 8e8 unit weights still return FF_OK here, unconverged after 64 iterations.) */
+       (up to 2e9 unit weights still return FF_OK here, unconverged after 64 iterations; 1e9
+       was refused before the exact mode's block-frame passes made the plans more accurate.) */
     FF_CHECK_STATUS(ff_pmp_avoidance_init(&av), FF_OK);
     av.mode = FF_PMP_AVOID_FIXED;
     av.rho_min_m = 400.0;
-    av.delta0 = 1e9 * unit;
+    av.delta0 = 1e10 * unit;
     FF_CHECK_STATUS(ff_pmp_plan_avoid(&o, &pb, &av, &pwork, &awork, &plan, &rep, NULL),
                     FF_ERR_ILL_CONDITIONED);
     FF_CHECK(plan.valid_marker == 0u && plan.cost_energy == 0.0);

@@ -42,11 +42,12 @@ _E[3, 2] = 1.0
 _E[5, 1] = 1.0
 
 
-def a_matrix(theta, ecc):
-    """A(theta) of one spacecraft, eqs. (4) and (5) (errata), paper order."""
+def a_matrix(theta, ecc, dtype=float):
+    """A(theta) of one spacecraft, eqs. (4) and (5) (errata), paper order (dtype: e.g.
+    np.longdouble with theta and ecc of that type, for a truth propagation)."""
     rho = 1.0 + ecc * np.cos(theta)
     es = ecc * np.sin(theta)
-    a = np.zeros((6, 6))
+    a = np.zeros((6, 6), dtype=dtype)
     a[0, 1] = 1.0
     a[1] = [ecc * np.cos(theta) / rho, 2.0 * es / rho, -2.0 * es / rho, 2.0, 0.0, 0.0]
     a[2, 3] = 1.0

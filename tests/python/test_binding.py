@@ -845,11 +845,59 @@ def _gto_full_window_problem():
     return sc, orb, a, b
 
 
+def test_exact_plan_flown_in_long_double_meets_target():
+    """The exact gto plan (N = 3, n = 2000) against a truth a thousand times finer than double
+    round-off: classical RK4, 20 substeps per step, in numpy long double (x86-64: 64-bit
+    mantissa) on the LVLH_D model written separately (_pmp_dense.a_matrix / input_scale,
+    eqs. 2-5 with the errata), the plan's piecewise-constant controls. Measured at the block-frame
+    passes (docs/pontryagin.md "Complexity"): 1.5e-10 m, 3.0e-10 m/rad (the per-step passes they
+    replaced: 1.8e-9 m, 3.0e-9 m/rad; a blocked first pass with a per-step second pass: 2.6e-9 m,
+    1.5e-8 m/rad). Bounds 1e-9 m and 1.5e-9 m/rad: ~5x the measured figures, below both of those.
+    The RK4 truncation error (h = 2.5e-5 rad) is far below them: 10 substeps give the same miss
+    to 1e-12 m (checked when the test was written)."""
+    ld = np.longdouble
+    if np.finfo(ld).eps > 1e-18:
+        pytest.skip("numpy long double is not wider than double on this platform")
+    sc, orb, a, b = _gto_full_window_problem()
+    p = core.pmp_plan(orb, sc.theta1, sc.theta2, a, b, sc.masses, steps=2000)
+    ecc = ld(sc.orbit.ecc)
+    n_mm = ld(math.sqrt(sc.mu / sc.orbit.sma ** 3))
+    x = np.array(a, dtype=ld)
+    m = 20
+
+    def rhs(t, s, u):
+        d = s @ _pmp_dense.a_matrix(t, ecc, dtype=ld).T
+        g = _pmp_dense.input_scale(t, ecc, n_mm)
+        d[:, 1] += g * u[:, 0]  # x'' += g u_x
+        d[:, 5] += g * u[:, 1]  # y'' += g u_y
+        d[:, 3] += g * u[:, 2]  # z'' += g u_z
+        return d
+
+    for k in range(p.steps):
+        u = np.array(p.controls[k], dtype=ld)
+        t0 = ld(p.thetas[k])
+        h = (ld(p.thetas[k + 1]) - t0) / m
+        for j in range(m):
+            t = t0 + j * h
+            k1 = rhs(t, x, u)
+            k2 = rhs(t + h / 2, x + h / 2 * k1, u)
+            k3 = rhs(t + h / 2, x + h / 2 * k2, u)
+            k4 = rhs(t + h, x + h * k3, u)
+            x = x + h / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
+    err = (x - np.array(b, dtype=ld)).astype(float)
+    miss_p = np.max(np.linalg.norm(err[:, [0, 2, 4]], axis=1))
+    miss_v = np.max(np.linalg.norm(err[:, [1, 3, 5]], axis=1))
+    print("\nexact gto plan flown by long-double RK4: miss %.2e m, %.2e m/rad (planned %.2e m)"
+          % (miss_p, miss_v, p.miss_position))
+    assert miss_p <= 1e-9
+    assert miss_v <= 1.5e-9
+
+
 def test_pmp_matches_dense_oracle_at_default_steps():
     """The gto problem (N = 3) at the default n = 2000, exact: the C planner against the dense
     (6N)^3 numpy recurrences (tests/python/_pmp_dense.py, no shared code) to <= 1e-9 relative,
     as test_pmp_matches_dense_oracle does at n = 60 (measured: controls 2.1e-12, trajectory
-    6.8e-13, Lambda(0) 8.9e-13, cost 3.4e-14; the dense oracle takes ~5 s here)."""
+    8.9e-13, Lambda(0) 9.7e-13, cost 1.5e-13; the dense oracle takes ~5 s here)."""
     sc, orb, a, b = _gto_full_window_problem()
     c = core.pmp_plan(orb, sc.theta1, sc.theta2, a, b, sc.masses, steps=2000)
     d = _pmp_dense.plan(sc.orbit.sma, sc.orbit.ecc, sc.mu, sc.theta1, sc.theta2, a, b, 2000, "exact")
@@ -864,7 +912,8 @@ def test_exact_plan_flown_by_dop853_meets_target():
     piecewise-constant controls, meets its target to <= 1e-6 m and 1e-9 m/s. The solver is
     scipy's DOP853 (rtol 1e-13, atol 1e-9 m), step by step over the plan's 2000 steps, on the
     LVLH_D model written separately in numpy (_pmp_dense.a_matrix / input_scale, eqs. 2-5 with
-    the errata); the C test does the same with a fixed-step RK4. Measured: 1.8e-9 m, 1.2e-13 m/s."""
+    the errata); the C test does the same with a fixed-step RK4. Measured: 1.5e-10 m, 1.2e-14 m/s
+    (1.8e-9 m, 1.2e-13 m/s before the block-frame passes)."""
     from scipy.integrate import solve_ivp
     sc, orb, a, b = _gto_full_window_problem()
     p = core.pmp_plan(orb, sc.theta1, sc.theta2, a, b, sc.masses, steps=2000)
