@@ -45,12 +45,17 @@ static double mat_rel_diff(const ff_real *a, const ff_real *b)
  * (Python, the same double arithmetic: k = floor((theta + pi) / 2 pi), p = theta - 2 pi k):
  *  - 78.53981633974483 (25 pi rounded): p = pi - 3.6e-15 > 0 but sin(theta) = -4.9e-16 < 0,
  *    so atan2 puts E at -pi: the "theta > 0, E < -pi/2" correction; K = 24 pi;
- *  - -1256633.9198432637: p = -pi - 1.1e-10 < -pi: the second reduction step; K = -4e5 pi.
+ *  - -1256633.9198432637: p = -pi - 1.1e-10 < -pi: the second reduction step; K = -4e5 pi;
+ *  - 3.141592653589793 (pi rounded): p = -pi < 0 but sin(theta) = +1.2e-16, so atan2 puts E
+ *    at +pi: the "theta < 0, E > pi/2" correction (reached before only through the planner's
+ *    quadrature nodes, which no longer evaluate the full anomaly); K = 2 pi, theta - K = -pi
+ *    rounded, sin < 0, no correction.
  */
 static void test_lvlh_stm_reduction(void)
 {
-    const double thetas[2] = {78.53981633974483, -1256633.9198432637};
-    const double shifts[2] = {24.0 * 3.141592653589793, -400000.0 * 3.141592653589793};
+    const double thetas[3] = {78.53981633974483, -1256633.9198432637, 3.141592653589793};
+    const double shifts[3] = {24.0 * 3.141592653589793, -400000.0 * 3.141592653589793,
+                              2.0 * 3.141592653589793};
     const double eccs[2] = {0.0, 0.3};
     FfOrbit o;
     ff_real s0[FF_MAT6_LEN];
@@ -59,7 +64,7 @@ static void test_lvlh_stm_reduction(void)
     int j;
     for (j = 0; j < 2; ++j) {
         FF_CHECK_STATUS(ff_orbit_init(&o, 7.0e6, eccs[j], 3.986004418e14), FF_OK);
-        for (i = 0; i < 2; ++i) {
+        for (i = 0; i < 3; ++i) {
             const double th = thetas[i];
             const double th_s = th - shifts[i];
             /* theta at the end of the interval, and at its start */
@@ -259,16 +264,18 @@ static void test_avoid_early_exits(void)
     FF_CHECK_REL(rep.delta0_used, unit * pow(1.0001, (double)(FF_PMP_AUTO_MAX_STEPS - 1)), 1e-12);
     FF_CHECK(plan.valid_marker == FF_PMP_PLAN_VALID_MARKER);
 
-    /* FIXED with an absurd weight, delta0 = 1e10 unit weights (test_pontryagin.c uses 30): the
+    /* FIXED with an absurd weight, delta0 = 4e9 unit weights (test_pontryagin.c uses 30): the
        penalty's forcing term dwarfs the manoeuvre and the first damped plan misses its target
        velocity by more than FF_PMP_MISS_REL S + FF_PMP_MISS_ABS_M; ff_pontryagin.h (finding 7
        of docs/errors.md): such a plan is refused with FF_ERR_ILL_CONDITIONED, plan zeroed.
-       (up to 2e9 unit weights still return FF_OK here, unconverged after 64 iterations; 1e9
-       was refused before the exact mode's block-frame passes made the plans more accurate.) */
+       Measured: velocity miss 6.4e-3 m/rad against the bound 3e-3 while the position miss,
+       1.7e-3 m, is within it, so this is the velocity-only refusal. (Up to 2e9 unit weights
+       still return FF_OK here, unconverged after 64 iterations; 1e9 was refused before the exact
+       mode's block-frame passes made the plans more accurate.) */
     FF_CHECK_STATUS(ff_pmp_avoidance_init(&av), FF_OK);
     av.mode = FF_PMP_AVOID_FIXED;
     av.rho_min_m = 400.0;
-    av.delta0 = 1e10 * unit;
+    av.delta0 = 4e9 * unit;
     FF_CHECK_STATUS(ff_pmp_plan_avoid(&o, &pb, &av, &pwork, &awork, &plan, &rep, NULL),
                     FF_ERR_ILL_CONDITIONED);
     FF_CHECK(plan.valid_marker == 0u && plan.cost_energy == 0.0);

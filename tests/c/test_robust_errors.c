@@ -559,6 +559,12 @@ static void pmp_rows(void)
     pb.steps = FF_MAX_STEPS;
     FF_CHECK_STATUS(ff_pmp_plan(&orb, &pb, &pw, &pp, NULL), FF_OK);
     FF_CHECK(pp.miss_pos_m < 1e-6);
+    /* and in euler mode, whose first pass has its own loop (first order: the planned miss is
+       the linear model's round-off, not the discretization error) */
+    pb.discretization = FF_PMP_EULER;
+    FF_CHECK_STATUS(ff_pmp_plan(&orb, &pb, &pw, &pp, NULL), FF_OK);
+    FF_CHECK(pp.miss_pos_m < 1e-6);
+    pb.discretization = FF_PMP_EXACT;
 
 #define PA(input, want, setup)                                                                        \
     ROW("ff_pmp_plan_avoid", input, want, "plan and report zeroed, traj buffer zeroed",             \
