@@ -152,6 +152,17 @@ static void ff_pmp_transpose4(const ff_real a[FF_MAT4_LEN], ff_real out[FF_MAT4_
     }
 }
 
+/** out = transpose of the in-plane (4x4) and out-of-plane (2x2) blocks. */
+static void ff_pmp_transpose_blocks(const ff_real a_xz[FF_MAT4_LEN], const ff_real a_y[FF_MAT2_LEN],
+                                    ff_real out_xz[FF_MAT4_LEN], ff_real out_y[FF_MAT2_LEN])
+{
+    ff_pmp_transpose4(a_xz, out_xz);
+    out_y[0] = a_y[0];
+    out_y[1] = a_y[2];
+    out_y[2] = a_y[1];
+    out_y[3] = a_y[3];
+}
+
 /** m = identity (4x4 and 2x2). */
 static void ff_pmp_identity(ff_real m_xz[FF_MAT4_LEN], ff_real m_y[FF_MAT2_LEN])
 {
@@ -582,20 +593,22 @@ static void ff_pmp_block_input(const FfPmpStepper *st, const ff_real h_xz[8], co
     hb_y[1] = (st->f_y[2] * h_y[0]) + (st->f_y[3] * h_y[1]);
 }
 
-/** T = F(theta) F(s)^-1, theta the stepper's current node, s its block's start. */
-static void ff_pmp_transition(const FfPmpStepper *st, ff_real t_xz[FF_MAT4_LEN],
+/**
+ * T = F(theta) F(s)^-1, theta the stepper's current node, s its block's start; F(theta) in
+ * f1 (the one computation of T, so that both passes and every block end get the same bits).
+ */
+static void ff_pmp_transition(const FfPmpStepper *st, ff_real f1_xz[FF_MAT4_LEN],
+                              ff_real f1_y[FF_MAT2_LEN], ff_real t_xz[FF_MAT4_LEN],
                               ff_real t_y[FF_MAT2_LEN])
 {
-    ff_real f1_xz[FF_MAT4_LEN];
-    ff_real f1_y[FF_MAT2_LEN];
     ff_lvlh_kern_fund(st->ecc, st->sin_k, st->cos_k, st->om_k, f1_xz, f1_y);
     ff_lvlh_mul4(f1_xz, st->fi_xz, t_xz);
     ff_lvlh_mul2(f1_y, st->fi_y, t_y);
 }
 
 /**
- * End of a block at the stepper's current node e (an anchor): A_b = F(e) F(s)^-1 (the same
- * operations as ff_pmp_transition), A_b^-T = (F(s) F(e)^-1)^T, and the block start moved to e.
+ * End of a block at the stepper's current node e (an anchor): A_b = F(e) F(s)^-1 (by
+ * ff_pmp_transition), A_b^-T = (F(s) F(e)^-1)^T, and the block start moved to e.
  */
 static void ff_pmp_block_end(FfPmpStepper *st, ff_real ab_xz[FF_MAT4_LEN], ff_real ab_y[FF_MAT2_LEN],
                              ff_real ait_xz[FF_MAT4_LEN], ff_real ait_y[FF_MAT2_LEN])
@@ -607,17 +620,11 @@ static void ff_pmp_block_end(FfPmpStepper *st, ff_real ab_xz[FF_MAT4_LEN], ff_re
     ff_real ai_xz[FF_MAT4_LEN];
     ff_real ai_y[FF_MAT2_LEN];
     int i;
-    ff_lvlh_kern_fund(st->ecc, st->sin_k, st->cos_k, st->om_k, f1_xz, f1_y);
+    ff_pmp_transition(st, f1_xz, f1_y, ab_xz, ab_y);
     ff_lvlh_kern_fund_inv(st->ecc, st->sin_k, st->cos_k, st->om_k, fi1_xz, fi1_y);
-    ff_lvlh_mul4(f1_xz, st->fi_xz, ab_xz);
-    ff_lvlh_mul2(f1_y, st->fi_y, ab_y);
     ff_lvlh_mul4(st->f_xz, fi1_xz, ai_xz);
     ff_lvlh_mul2(st->f_y, fi1_y, ai_y);
-    ff_pmp_transpose4(ai_xz, ait_xz);
-    ait_y[0] = ai_y[0];
-    ait_y[1] = ai_y[2];
-    ait_y[2] = ai_y[1];
-    ait_y[3] = ai_y[3];
+    ff_pmp_transpose_blocks(ai_xz, ai_y, ait_xz, ait_y);
     for (i = 0; i < FF_MAT4_LEN; ++i) {
         st->f_xz[i] = f1_xz[i];
         st->fi_xz[i] = fi1_xz[i];
@@ -637,12 +644,11 @@ static void ff_pmp_block_end(FfPmpStepper *st, ff_real ab_xz[FF_MAT4_LEN], ff_re
  *   M(e) = A_b^-T M(s),  A_b = F(e) F(s)^-1,  M(s) = F(s)^-T F(1)^T,
  *   W_b = sum over the block of (F(s) H(k)) (F(s) H(k))^T,
  * the same sums in exact arithmetic, with the input terms summed in the block's own
- * frame (F(s) F(phi)^-1 stays within a block of the identity, so nothing large
- * cancels; summing them in the frame of theta1 over the whole window did lose ~300x in
- * planned-miss accuracy, benchmarks/experiments/). No transition matrix per step: per
- * step, H(k) and two small products; per block, two closed-form F evaluations and
- * six 4x4 products. The stepper goes through the same sin, cos and Omega sequence
- * as ff_pmp_step_exact, so the second pass sees the same nodes.
+ * frame. No transition matrix per step: per step, H(k) and two small products; per
+ * block, two closed-form F evaluations and six 4x4 products. The second pass
+ * (FfPmpFrame) walks the same stepper sequence and uses the same A_b, F(s) H(k) and
+ * M(0): a first pass whose operators differ from the second's by rounding gave a
+ * planned miss of 7e-9 m instead of 2e-11 (benchmarks/experiments/).
  */
 static void ff_pmp_pass_pq_exact(FfPmpStepper *st, ff_real p_xz[FF_MAT4_LEN],
                                  ff_real p_y[FF_MAT2_LEN], ff_real q_xz[FF_MAT4_LEN],
@@ -680,13 +686,9 @@ static void ff_pmp_pass_pq_exact(FfPmpStepper *st, ff_real p_xz[FF_MAT4_LEN],
     for (k = 0; (k < FF_MAX_STEPS) && (k < st->steps); ++k) {
         ff_pmp_exact_input(st, k, h_xz, h_y);
         if (k == 0) {
-            /* M(0) = F(0)^-T F(1)^T = Abar(0)^T */
-            ff_pmp_transition(st, t_xz, t_y);
-            ff_pmp_transpose4(t_xz, n_xz);
-            n_y[0] = t_y[0];
-            n_y[1] = t_y[2];
-            n_y[2] = t_y[1];
-            n_y[3] = t_y[3];
+            /* M(0) = F(0)^-T F(1)^T = Abar(0)^T (ab as scratch for F(1)) */
+            ff_pmp_transition(st, ab_xz, ab_y, t_xz, t_y);
+            ff_pmp_transpose_blocks(t_xz, t_y, n_xz, n_y);
         } else {
             /* M(s) carried from the previous block */
         }
@@ -749,15 +751,14 @@ static void ff_pmp_pass_pq(FfPmpStepper *st, ff_real p_xz[FF_MAT4_LEN], ff_real 
     } else {
         /* euler, per step. k = 0: P(0) = Abar(0), Q(0) = Bbar(0), N(-1) = I */
         ff_pmp_step_euler(st, 0, &step);
+        ff_pmp_identity(n_xz, n_y);
         for (i = 0; i < FF_MAT4_LEN; ++i) {
             p_xz[i] = step.abar_xz[i];
             q_xz[i] = FF_R(0.0);
-            n_xz[i] = ((i % 5) == 0) ? FF_R(1.0) : FF_R(0.0);
         }
         for (i = 0; i < FF_MAT2_LEN; ++i) {
             p_y[i] = step.abar_y[i];
             q_y[i] = FF_R(0.0);
-            n_y[i] = ((i % 3) == 0) ? FF_R(1.0) : FF_R(0.0);
         }
         ff_pmp_add_bbar_m4(step.g_xz, n_xz, bscale, q_xz);
         ff_pmp_add_bbar_m2(step.g_y, n_y, bscale, q_y);
@@ -1046,6 +1047,8 @@ static void ff_pmp_frame_step(FfPmpStepper *st, int k, FfPmpFrame *fr)
 {
     ff_real h_xz[8];
     ff_real h_y[2];
+    ff_real f1_xz[FF_MAT4_LEN]; /* F(theta_k+1), not kept */
+    ff_real f1_y[FF_MAT2_LEN];
     int i;
 
     if (st->mode == FF_PMP_EULER) {
@@ -1070,7 +1073,7 @@ static void ff_pmp_frame_step(FfPmpStepper *st, int k, FfPmpFrame *fr)
                              fr->step.cbar_y);
         } else if ((fr->need_x != 0) || (k == 0)) {
             /* T(k+1, s); at k = 0 also for nu(0) = Abar(0)^T Lambda(0) */
-            ff_pmp_transition(st, fr->step.abar_xz, fr->step.abar_y);
+            ff_pmp_transition(st, f1_xz, f1_y, fr->step.abar_xz, fr->step.abar_y);
         } else {
             /* X(k+1) not wanted between block ends */
         }
