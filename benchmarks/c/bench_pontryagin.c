@@ -8,7 +8,9 @@
  *        converged reference, and the worst case (warm start, all FF_PMP_AVOID_MAX_ITER iterations). Prints one line per figure (median of repeats); never
  *        fails on speed. Target: N = 3, n = 2000 in <= 1 ms.
  *
- * Usage: bench_pontryagin [--quick]
+ * Usage: bench_pontryagin [--quick | --loop K]
+ *   --loop K: only K plans of the target problem (N = 3, n = 2000, exact, no outputs), one
+ *             timing line, for a profiler: perf record bench_pontryagin --loop 1000
  */
 #include <stdio.h>
 #include <stdlib.h>
@@ -265,6 +267,25 @@ int main(int argc, char **argv)
     int reps = quick ? 5 : 31;
     int i, n_sc;
     double t_target;
+
+    if ((argc > 2) && (strcmp(argv[1], "--loop") == 0)) {
+        FfOrbit o;
+        FfPmpProblem pb;
+        FfPmpPlan plan;
+        int k, loops = atoi(argv[2]);
+        double t0;
+        setup(&o, &pb, 3, 2000, FF_PMP_EXACT);
+        t0 = now_s();
+        for (k = 0; k < loops; ++k) {
+            if (ff_pmp_plan(&o, &pb, &work, &plan, NULL) != FF_OK) {
+                printf("plan failed\n");
+                return 1;
+            }
+        }
+        printf("%d plans (N = 3, n = 2000, exact): %.3f ms each\n", loops,
+               1e3 * (now_s() - t0) / (loops > 0 ? loops : 1));
+        return 0;
+    }
 
     printf("# ff_pmp_plan on the GTO window (e = 0.7304), median of %d runs\n", reps);
     printf("# plan = both passes (Lambda(0) solve, controls, clamp, cost); +out = also writing trajectory and controls\n");

@@ -853,8 +853,8 @@ def test_exact_plan_flown_in_long_double_meets_target():
     passes (docs/pontryagin.md "Complexity"): 1.5e-10 m, 3.0e-10 m/rad (the per-step passes they
     replaced: 1.8e-9 m, 3.0e-9 m/rad; a blocked first pass with a per-step second pass: 2.6e-9 m,
     1.5e-8 m/rad). Bounds 1e-9 m and 1.5e-9 m/rad: ~5x the measured figures, below both of those.
-    The RK4 truncation error (h = 2.5e-5 rad) is far below them: 10 substeps give the same miss
-    to 1e-12 m (checked when the test was written)."""
+    The RK4 truncation error (h = 2.5e-5 rad) is far below them: the truth is flown with 10 and
+    20 substeps per step and the two final states must agree to 1e-12 m and 1e-12 m/rad."""
     ld = np.longdouble
     if np.finfo(ld).eps > 1e-18:
         pytest.skip("numpy long double is not wider than double on this platform")
@@ -862,9 +862,6 @@ def test_exact_plan_flown_in_long_double_meets_target():
     p = core.pmp_plan(orb, sc.theta1, sc.theta2, a, b, sc.masses, steps=2000)
     ecc = ld(sc.orbit.ecc)
     n_mm = ld(math.sqrt(sc.mu / sc.orbit.sma ** 3))
-    x = np.array(a, dtype=ld)
-    m = 20
-
     def rhs(t, s, u):
         d = s @ _pmp_dense.a_matrix(t, ecc, dtype=ld).T
         g = _pmp_dense.input_scale(t, ecc, n_mm)
@@ -873,17 +870,26 @@ def test_exact_plan_flown_in_long_double_meets_target():
         d[:, 3] += g * u[:, 2]  # z'' += g u_z
         return d
 
-    for k in range(p.steps):
-        u = np.array(p.controls[k], dtype=ld)
-        t0 = ld(p.thetas[k])
-        h = (ld(p.thetas[k + 1]) - t0) / m
-        for j in range(m):
-            t = t0 + j * h
-            k1 = rhs(t, x, u)
-            k2 = rhs(t + h / 2, x + h / 2 * k1, u)
-            k3 = rhs(t + h / 2, x + h / 2 * k2, u)
-            k4 = rhs(t + h, x + h * k3, u)
-            x = x + h / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
+    def fly(m):
+        """Final states after the plan's steps, m RK4 substeps per step."""
+        x = np.array(a, dtype=ld)
+        for k in range(p.steps):
+            u = np.array(p.controls[k], dtype=ld)
+            t0 = ld(p.thetas[k])
+            h = (ld(p.thetas[k + 1]) - t0) / m
+            for j in range(m):
+                t = t0 + j * h
+                k1 = rhs(t, x, u)
+                k2 = rhs(t + h / 2, x + h / 2 * k1, u)
+                k3 = rhs(t + h / 2, x + h / 2 * k2, u)
+                k4 = rhs(t + h, x + h * k3, u)
+                x = x + h / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
+        return x
+
+    x = fly(20)
+    conv = np.abs((x - fly(10)).astype(float))
+    print("\nRK4 10 vs 20 substeps: %.1e m, %.1e m/rad" % (conv[:, [0, 2, 4]].max(), conv[:, [1, 3, 5]].max()))
+    assert conv[:, [0, 2, 4]].max() <= 1e-12 and conv[:, [1, 3, 5]].max() <= 1e-12
     err = (x - np.array(b, dtype=ld)).astype(float)
     miss_p = np.max(np.linalg.norm(err[:, [0, 2, 4]], axis=1))
     miss_v = np.max(np.linalg.norm(err[:, [1, 3, 5]], axis=1))
