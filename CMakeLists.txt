@@ -68,6 +68,12 @@ endif()
 if(FF_WERROR)
   list(APPEND FF_WARNINGS -Werror)
 endif()
+# Floating-point contraction off on every compiler and target: a fused multiply-add rounds
+# once where the source rounds twice, so with contraction the same source gives other bits
+# on targets with FMA (aarch64, powerpc, Cortex-M7) than on the host. gcc already defaults to
+# off in ISO C mode and clang to "on" (within one expression); saying it here makes every
+# build of the library, the tests and the firmware compute what the source says.
+set(FF_FP_FLAGS -ffp-contract=off)
 
 file(GLOB FF_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/c/src/*.c")
 add_library(ffcore STATIC ${FF_SOURCES})
@@ -79,7 +85,7 @@ target_include_directories(ffcore
     $<INSTALL_INTERFACE:include>
   PRIVATE
     "${CMAKE_CURRENT_SOURCE_DIR}/c/src")
-target_compile_options(ffcore PRIVATE ${FF_WARNINGS})
+target_compile_options(ffcore PRIVATE ${FF_WARNINGS} ${FF_FP_FLAGS})
 # libm only: the one library the core may use.
 # Linked by name (not by absolute path) so the exported target stays relocatable.
 find_library(FF_LIBM m)

@@ -20,7 +20,7 @@ if(CMAKE_SYSTEM_NAME STREQUAL "Generic")
   add_executable(${_image} main.c startup_cortexm.c)
   set_target_properties(${_image} PROPERTIES SUFFIX ".elf" LINK_DEPENDS "${_ld}")
   target_link_libraries(${_image} PRIVATE ffcore::ffcore)
-  target_compile_options(${_image} PRIVATE ${FF_WARNINGS})
+  target_compile_options(${_image} PRIVATE ${FF_WARNINGS} ${FF_FP_FLAGS})
   # Own start-up code (no crt0), newlib with the semihosting (rdimon) system calls.
   target_link_options(${_image} PRIVATE --specs=rdimon.specs -nostartfiles "-T${_ld}"
                       "LINKER:-Map=${CMAKE_CURRENT_BINARY_DIR}/${_image}.map"
@@ -30,7 +30,7 @@ if(CMAKE_SYSTEM_NAME STREQUAL "Generic")
 else()
   add_executable(ff_validation_dump main.c)
   target_link_libraries(ff_validation_dump PRIVATE ffcore::ffcore)
-  target_compile_options(ff_validation_dump PRIVATE ${FF_WARNINGS})
+  target_compile_options(ff_validation_dump PRIVATE ${FF_WARNINGS} ${FF_FP_FLAGS})
   if(FF_BUILD_TESTS)
     # Runs the dump (exit status 0 = every call returned FF_OK); the comparison with
     # another platform's dump is scripts/cross_test.sh's job.

@@ -52,7 +52,7 @@ if [ "${#harnesses[@]}" -eq 0 ]; then
 fi
 for h in "${harnesses[@]}"; do
   # shellcheck disable=SC2086
-  clang -std=c99 -O1 -g -fsanitize=fuzzer $san $warn -Ic/include -I"$build/lib/generated/include" \
+  clang -std=c99 -O1 -g -ffp-contract=off -fsanitize=fuzzer $san $warn -Ic/include -I"$build/lib/generated/include" \
         "tests/fuzz/$h.c" "$build/lib/libffcore.a" -lm -o "$build/$h"
 done
 [ "$seconds" = "0" ] && { echo "fuzz.sh: built ${harnesses[*]} in $build"; exit 0; }

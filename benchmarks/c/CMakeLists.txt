@@ -4,7 +4,7 @@
 foreach(_bench bench_eo quad_convergence)
   add_executable(${_bench} ${_bench}.c)
   target_link_libraries(${_bench} PRIVATE ffcore::ffcore)
-  target_compile_options(${_bench} PRIVATE ${FF_WARNINGS})
+  target_compile_options(${_bench} PRIVATE ${FF_WARNINGS} ${FF_FP_FLAGS})
   # clock_gettime / CLOCK_MONOTONIC need POSIX on top of strict C99
   target_compile_definitions(${_bench} PRIVATE _POSIX_C_SOURCE=199309L)
 endforeach()
@@ -18,5 +18,5 @@ endif()
 # bench_pontryagin - ff_pmp_plan time against n (250..8000) and N (1..8), and the dense recurrences
 add_executable(bench_pontryagin bench_pontryagin.c)
 target_link_libraries(bench_pontryagin PRIVATE ffcore::ffcore)
-target_compile_options(bench_pontryagin PRIVATE ${FF_WARNINGS})
+target_compile_options(bench_pontryagin PRIVATE ${FF_WARNINGS} ${FF_FP_FLAGS})
 target_compile_definitions(bench_pontryagin PRIVATE _POSIX_C_SOURCE=199309L)

@@ -473,7 +473,8 @@ def full_cdef():
             parts.append(text)
     return "".join(parts)
 
-COMPILE_ARGS = ["-std=c99", "-O2"]
+# -ffp-contract=off: the same roundings as the CMake builds (CMakeLists.txt, FF_FP_FLAGS).
+COMPILE_ARGS = ["-std=c99", "-O2", "-ffp-contract=off"]
 
 
 def _source_paths(relative=True):

@@ -52,7 +52,7 @@ foreach(_src ${FF_TEST_SOURCES})
   target_link_libraries(${_name} PRIVATE ffcore::ffcore)
   target_include_directories(${_name} PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}"
                                               "${PROJECT_SOURCE_DIR}/c/src")
-  target_compile_options(${_name} PRIVATE ${FF_WARNINGS})
+  target_compile_options(${_name} PRIVATE ${FF_WARNINGS} ${FF_FP_FLAGS})
   add_test(NAME ${_name} COMMAND ${_name})
   if(FF_TEST_ENVIRONMENT)
     set_tests_properties(${_name} PROPERTIES ENVIRONMENT "${FF_TEST_ENVIRONMENT}")
