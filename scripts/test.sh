@@ -1,21 +1,30 @@
 #!/usr/bin/env bash
 # Run every ffcore test: set-up (idempotent), the C suite under gcc and clang with
-# warnings as errors (ctest, including the installed-package consumer test), the C suite
-# under ASan+UBSan and under valgrind memcheck, a short run of every fuzz harness
-# (tests/fuzz/README.md), the C suite on two emulated Linux targets (one big-endian) and the
-# Cortex-M firmware comparison (docs/targets.md), the flight evidence report, then the Python
-# suite (pytest). Extra arguments go to pytest (e.g. --runslow).
+# warnings as errors and under gcc with FF_REAL=float (ctest, including the installed-package
+# consumer test and the golden replay, which compares every status and output of the fuzz
+# corpus, the long planner cases and the validation dump bit for bit with the build's baseline
+# in tests/golden/baseline/), the C suite under ASan+UBSan and under valgrind memcheck, a short
+# run of every fuzz harness (tests/fuzz/README.md), the C suite on two emulated Linux targets
+# (one big-endian) and the Cortex-M firmware comparison (docs/targets.md; golden baselines
+# there too), the flight evidence report, then the Python suite (pytest). Extra arguments go to
+# pytest (e.g. --runslow).
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$here"
 bash scripts/setup.sh
 
 jobs="$(nproc 2>/dev/null || echo 2)"
-for compiler in gcc clang; do
-  build="build/test-$compiler"
-  echo "== C tests ($compiler) =="
+# FF_REAL=float: the tests written for both precisions, the validation dump and the golden
+# replay (tests/c/CMakeLists.txt FF_FLOAT_TESTS); the benchmarks are double-only.
+for run in gcc clang gcc-float; do
+  compiler="${run%-float}"
+  real=double
+  bench=ON
+  if [ "$compiler" != "$run" ]; then real=float; bench=OFF; fi
+  build="build/test-$run"
+  echo "== C tests ($compiler, FF_REAL=$real) =="
   cmake -S . -B "$build" -G Ninja -DCMAKE_TOOLCHAIN_FILE="toolchains/host-$compiler.cmake" \
-        -DCMAKE_BUILD_TYPE=Release -DFF_BUILD_TESTS=ON -DFF_BUILD_BENCH=ON >/dev/null
+        -DCMAKE_BUILD_TYPE=Release -DFF_REAL="$real" -DFF_BUILD_TESTS=ON -DFF_BUILD_BENCH="$bench" >/dev/null
   cmake --build "$build" -j "$jobs"
   ctest --test-dir "$build" --output-on-failure -j "$jobs"
 done

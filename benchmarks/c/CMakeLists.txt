@@ -18,5 +18,6 @@ endif()
 # bench_pontryagin - ff_pmp_plan time against n (250..8000) and N (1..8), and the dense recurrences
 add_executable(bench_pontryagin bench_pontryagin.c)
 target_link_libraries(bench_pontryagin PRIVATE ffcore::ffcore)
+target_include_directories(bench_pontryagin PRIVATE "${PROJECT_SOURCE_DIR}/tests/c") # gto_scenario.h
 target_compile_options(bench_pontryagin PRIVATE ${FF_WARNINGS} ${FF_FP_FLAGS})
 target_compile_definitions(bench_pontryagin PRIVATE _POSIX_C_SOURCE=199309L)

@@ -18,6 +18,7 @@
 #include <time.h>
 
 #include "ffcore/ffcore.h"
+#include "gto_scenario.h"
 
 #define DMAX (6 * FF_MAX_SPACECRAFT)
 
@@ -191,35 +192,20 @@ static double time_avoid(double rho_min, double weight_units, double tol_rel, in
     return t[reps / 2];
 }
 
-/**
- * The built-in gto scenario (python/ffcore/scenario.py, docs/scenario.md): its three
- * spacecraft at t1 and targets at t2, LVLH_D d/dt in paper order [x, x', z, z', y, y'] (m, m/s),
- * as printed by core.lvlh_xyz_to_paper_order(scenario.gto().initial_states("lvlh")); masses
- * 150 kg, rho_min 100 m, delta0 2.155e-11 1/s^4. Its free plans bring SC1-SC2 to 51 m.
- */
+/** The built-in gto scenario (tests/c/gto_scenario.h) on the GTO window, N = 3, n = 2000, exact. */
 static void setup_gto(FfOrbit *o, FfPmpProblem *pb, FfPmpAvoidance *av)
 {
-    static const double a_dt[3][6] = {
-        {-2788.3129796938997, 0.03660092460559433, -661.1056062863224, 0.007085310616461005,
-         -723.4199684345914, 0.002216183042718936},
-        {2996.28, -0.041224, -866.78, -0.040108, 296.12, -0.040155},
-        {17.49539960173777, -0.018301021486995445, 518.5509718524515, 0.08688380335829834,
-         -2711.112152339467, 0.031450193002961035}};
-    static const double b_dt[3][6] = {
-        {0.0, 0.0, 0.0, 0.0, 0.0, 0.0},
-        {-242.1, 0.01199846770182634, 62.35, 0.007468198521793775, 0.0, 0.0},
-        {67.05331607404018, -0.03113023241983426, -240.8397502562126, -0.01937637050983727, 0.0, 0.0}};
     int i;
     setup(o, pb, 3, 2000, FF_PMP_EXACT);
     for (i = 0; i < 3; ++i) {
-        (void)ff_lvlh_state_dt_to_dth(o, pb->theta1_rad, a_dt[i], &pb->initial_lvlhd_dth[6 * i]);
-        (void)ff_lvlh_state_dt_to_dth(o, pb->theta2_rad, b_dt[i], &pb->target_lvlhd_dth[6 * i]);
-        pb->mass_kg[i] = 150.0;
+        (void)ff_lvlh_state_dt_to_dth(o, pb->theta1_rad, gto_initial_lvlhd_dt[i], &pb->initial_lvlhd_dth[6 * i]);
+        (void)ff_lvlh_state_dt_to_dth(o, pb->theta2_rad, gto_target_lvlhd_dt[i], &pb->target_lvlhd_dth[6 * i]);
+        pb->mass_kg[i] = GTO_MASS_KG;
     }
     (void)ff_pmp_avoidance_init(av);
     av->mode = FF_PMP_AVOID_FIXED;
-    av->rho_min_m = 100.0;
-    av->delta0 = 2.155e-11;
+    av->rho_min_m = GTO_RHO_MIN_M;
+    av->delta0 = GTO_DELTA0;
 }
 
 /** Median and minimum time [s] of ff_pmp_plan_avoid on the gto problem; warm: from the

@@ -40,6 +40,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         fz_print_reals("u_out", out, 3u);
     }
     fz_check_outputs("ff_clamp_thrust", st, out, 3u);
+    fz_emit_int("ff_clamp_thrust clamped", (long)clamped);
     if (st != FF_OK) {
         if (clamped != 0) {
             FZ_FAIL("ff_clamp_thrust error %d: clamped %d", (int)st, clamped);

@@ -12,7 +12,12 @@
  * Input exhausted: bytes read as 0 (plausible value lo), so every input decodes.
  *
  * A failed invariant prints what failed and calls abort(): libFuzzer records the input
- * as a crash (tests/fuzz/crashes/, scripts/fuzz.sh).
+ * as a crash (tests/fuzz/crashes/, scripts/fuzz.sh), and the golden replay fails.
+ *
+ * Golden replay (tests/golden/README.md): built with FZ_GOLDEN, fz_check_status and
+ * fz_check_outputs also print the status and the outputs they check, and the harnesses print
+ * every other output through the hooks of fuzz_emit.h (which compile to nothing otherwise).
+ * A failed invariant aborts the replay too, except in an FF_REAL=float build (see FZ_FAIL).
  */
 #ifndef FFCORE_TESTS_FUZZ_COMMON_H
 #define FFCORE_TESTS_FUZZ_COMMON_H
@@ -26,6 +31,7 @@
 #include <string.h>
 
 #include "ffcore/ffcore.h"
+#include "fuzz_emit.h"
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
 
@@ -108,7 +114,11 @@ static inline FfStatus fz_orbit(FzCursor *c, FfOrbit *orbit)
         e = fz_real(c, 0.0, 0.95);
         mu = FF_MU_EARTH_M3S2;
     }
-    return ff_orbit_init(orbit, (ff_real)a, (ff_real)e, (ff_real)mu);
+    {
+        const FfStatus st = ff_orbit_init(orbit, (ff_real)a, (ff_real)e, (ff_real)mu);
+        fz_emit_orbit("ff_orbit_init", orbit);
+        return st;
+    }
 }
 
 /** FZ_VERBOSE=1 in the environment: harnesses print their decoded arguments (reproducer reports). */
@@ -127,6 +137,17 @@ static inline void fz_print_reals(const char *name, const ff_real *x, size_t n)
     (void)fprintf(stderr, "\n");
 }
 
+#if defined(FZ_GOLDEN) && FF_REAL_IS_FLOAT
+/* Golden replay of an FF_REAL=float build: the invariants' tolerances are double-precision ones
+ * (as for the tests of tests/c outside FF_FLOAT_TESTS), so a failure is one more output line of
+ * the replay (compared with the baseline like any other) and the harness goes on. */
+#define FZ_FAIL(...)                                                            \
+    do {                                                                        \
+        (void)printf("double-precision invariant not met: ");                  \
+        (void)printf(__VA_ARGS__);                                              \
+        (void)printf("\n");                                                     \
+    } while (0)
+#else
 #define FZ_FAIL(...)                                                            \
     do {                                                                        \
         (void)fprintf(stderr, "FUZZ INVARIANT FAILED %s:%d: ", __FILE__, __LINE__); \
@@ -134,10 +155,12 @@ static inline void fz_print_reals(const char *name, const ff_real *x, size_t n)
         (void)fprintf(stderr, "\n");                                            \
         abort();                                                                \
     } while (0)
+#endif
 
-/** Status within [0, FF_STATUS_COUNT). */
+/** Status within [0, FF_STATUS_COUNT) (and emitted). */
 static inline void fz_check_status(const char *what, FfStatus st)
 {
+    fz_emit_status(what, st);
     if (((int)st < 0) || ((int)st >= (int)FF_STATUS_COUNT)) {
         FZ_FAIL("%s returned status %d outside [0, %d)", what, (int)st, (int)FF_STATUS_COUNT);
     }
@@ -164,10 +187,11 @@ static inline void fz_check_zero(const char *what, FfStatus st, const ff_real *x
     }
 }
 
-/** FF_OK: outputs finite; an error: outputs zeroed (the contract of ff_types.h). */
+/** FF_OK: outputs finite; an error: outputs zeroed (the contract of ff_types.h). Status and outputs emitted. */
 static inline void fz_check_outputs(const char *what, FfStatus st, const ff_real *x, size_t n)
 {
     fz_check_status(what, st);
+    fz_emit_reals(what, x, n);
     if (st == FF_OK) {
         fz_check_finite(what, x, n);
     } else {

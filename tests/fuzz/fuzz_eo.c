@@ -112,6 +112,8 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     /* never planned (zeroed) plan */
     (void)memset(&plan, 0, sizeof plan);
     st = ff_eo_thrust(&plan, (ff_real)th0, t3);
+    fz_emit_status("ff_eo_thrust (zeroed plan)", st);
+    fz_emit_reals("ff_eo_thrust (zeroed plan)", t3, 3u);
     if (st != FF_ERR_NOT_INITIALISED) {
         FZ_FAIL("ff_eo_thrust on a zeroed plan returned %d", (int)st);
     }
@@ -128,6 +130,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         fz_print_reals("mu_local", plan.mu_local, FF_STATE_DIM);
     }
     fz_check_status("ff_eo_plan", st);
+    fz_emit_eo_plan("ff_eo_plan", &plan);
     if (st != FF_OK) {
         if (plan.valid_marker != 0u) {
             FZ_FAIL("ff_eo_plan error %d left valid_marker set", (int)st);
@@ -198,9 +201,14 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
                     th_hi = (ff_real)nextafter((double)th_hi, (double)INFINITY);
                 }
             }
+            fz_emit_real("split theta_lo", th_lo);
+            fz_emit_real("split theta_hi", th_hi);
             have_split = ((ff_eo_state(&plan, th_lo, s) == FF_OK) && (ff_eo_state(&plan, th_hi, s2) == FF_OK)) ? 1 : 0;
+            fz_emit_int("ff_eo_state at the split: both FF_OK", (long)have_split);
         }
         if (have_split != 0) {
+            fz_emit_reals("ff_eo_state(theta_lo)", s, FF_STATE_DIM);
+            fz_emit_reals("ff_eo_state(theta_hi)", s2, FF_STATE_DIM);
             fz_check_finite("ff_eo_state split", s, FF_STATE_DIM);
             fz_check_finite("ff_eo_state split", s2, FF_STATE_DIM);
         }

@@ -86,6 +86,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         fz_print_reals("mass", cfg.mass_kg, FF_MAX_SPACECRAFT);
     }
     fz_check_status("ff_guidance_init", st);
+    fz_emit_guidance("after init", &g);
     if (st != FF_OK) {
         if (g.valid_marker != 0u) {
             FZ_FAIL("ff_guidance_init error %d left valid_marker set", (int)st);
@@ -105,6 +106,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         if ((op % 4u) == 0u) {
             st = ff_guidance_replan_lvlhd_dt(&g, (ff_real)t, states);
             fz_check_status("ff_guidance_replan_lvlhd_dt", st);
+            fz_emit_guidance("after replan", &g);
         } else if ((op % 4u) == 1u) {
             st = ff_guidance_command_lvlhd(&g, (ff_real)t, cmd);
             check_cmd("ff_guidance_command_lvlhd", st, cmd, &cfg);
@@ -114,6 +116,8 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         } else {
             st = ff_guidance_step_lvlhd_dt(&g, (ff_real)t, states, cmd, &replanned);
             check_cmd("ff_guidance_step_lvlhd_dt", st, cmd, &cfg);
+            fz_emit_int("ff_guidance_step_lvlhd_dt replanned", (long)replanned);
+            fz_emit_guidance("after step", &g);
             if ((replanned != 0) && (replanned != 1)) {
                 FZ_FAIL("replanned = %d", replanned);
             }

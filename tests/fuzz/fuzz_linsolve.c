@@ -50,6 +50,8 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         fz_print_reals("x", x, (size_t)nn);
     }
     fz_check_status("ff_linsolve", st);
+    fz_emit_reals("ff_linsolve x", x, (size_t)nn);
+    fz_emit_real("ff_linsolve cond_estimate", cond);
     if (st == FF_OK) {
         double na = 0.0;
         double nx = fz_max_abs(x, (size_t)n);

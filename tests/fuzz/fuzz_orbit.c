@@ -37,6 +37,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 
     st = ff_status_message((FfStatus)fz_int(&c, -2, (int)FF_STATUS_COUNT + 2), &msg);
     fz_check_status("ff_status_message", st);
+    fz_emit_text("ff_status_message", msg);
     if (msg == NULL) {
         FZ_FAIL("ff_status_message left message NULL");
     }
@@ -83,12 +84,15 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     check_angle_fn("ff_true_to_mean", st, out);
     st = ff_mean_to_true((ff_real)ecc, (ff_real)ang, &out);
     fz_check_status("ff_mean_to_true", st);
+    fz_emit_real("ff_mean_to_true", out);
     if (st == FF_OK) {
         fz_check_finite("ff_mean_to_true", &out, 1u);
     }
 
     st = ff_mean_to_eccentric((ff_real)ecc, (ff_real)ang, &e_anom, &iters);
     fz_check_status("ff_mean_to_eccentric", st);
+    fz_emit_real("ff_mean_to_eccentric", e_anom);
+    fz_emit_int("ff_mean_to_eccentric iterations", (long)iters);
     if (st == FF_OK) {
         const double res = fabs(((double)e_anom - (ecc * sin((double)e_anom))) - ang);
         fz_check_finite("ff_mean_to_eccentric", &e_anom, 1u);
@@ -107,6 +111,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 
     st = ff_time_to_true(&orbit, (ff_real)t, &out);
     fz_check_status("ff_time_to_true", st);
+    fz_emit_real("ff_time_to_true", out);
     if (st == FF_OK) {
         ff_real t_back = (ff_real)0;
         fz_check_finite("ff_time_to_true", &out, 1u);

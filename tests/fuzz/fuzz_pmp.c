@@ -27,6 +27,15 @@ static ff_real traj[(FZ_MAX_STEPS_RUN + 1) * FF_MAX_SPACECRAFT * FF_STATE_DIM];
 static ff_real ubuf[FZ_MAX_STEPS_RUN * FF_MAX_SPACECRAFT * 3];
 static ff_real ucl[FZ_MAX_STEPS_RUN * FF_MAX_SPACECRAFT * 3];
 
+/** An optional output buffer, over its capacity (within the harness's array): written, zeroed or untouched. */
+static void fz_emit_buffer(const char *what, const ff_real *buf, int capacity, size_t size)
+{
+    if (buf != NULL) {
+        const size_t cap = (capacity < 0) ? 0u : (size_t)capacity;
+        fz_emit_reals(what, buf, (cap < size) ? cap : size);
+    }
+}
+
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 {
     FzCursor c = {data, size, 0u};
@@ -108,10 +117,20 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     if (use_avoid != 0) {
         st = ff_pmp_plan_avoid(&orbit, &pb, &av, &work, &avoid_work, &plan, &report, &out);
         fz_check_status("ff_pmp_plan_avoid", st);
+        fz_emit_avoid_report("ff_pmp_plan_avoid", &report);
+        if ((st == FF_OK) && (report.mode != FF_PMP_AVOID_OFF) && (plan.steps <= FZ_MAX_STEPS_RUN)) {
+            fz_emit_reals("ff_pmp_plan_avoid avoid_work ref_pos_lvlhd_m", avoid_work.ref_pos_lvlhd_m,
+                          (size_t)((plan.steps + 1) * plan.num_spacecraft * 3));
+        }
     } else {
         st = ff_pmp_plan(&orbit, &pb, &work, &plan, &out);
         fz_check_status("ff_pmp_plan", st);
     }
+    fz_emit_pmp_plan("ff_pmp", &plan);
+    fz_emit_buffer("traj_lvlhd_dth", out.traj_lvlhd_dth, out.traj_capacity, sizeof traj / sizeof traj[0]);
+    fz_emit_buffer("u_lvlhd_mps2", out.u_lvlhd_mps2, out.u_capacity, sizeof ubuf / sizeof ubuf[0]);
+    fz_emit_buffer("u_clamped_lvlhd_mps2", out.u_clamped_lvlhd_mps2, out.u_clamped_capacity,
+                   sizeof ucl / sizeof ucl[0]);
     if (fz_verbose() != 0) {
         (void)fprintf(stderr, "orbit a %.17g e %.17g mu %.17g (status %d); %s N %d steps %d disc %d theta %.17g..%.17g\n",
                       (double)orbit.sma_m, (double)orbit.ecc, (double)orbit.mu_m3s2, (int)ost,

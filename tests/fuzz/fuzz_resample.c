@@ -53,6 +53,8 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         }
         return 0;
     }
+    fz_emit_reals("ff_pmp_resample_reference ref_pos_lvlhd_m", work.ref_pos_lvlhd_m,
+                  (size_t)((steps_new + 1) * n_sc * 3));
     for (i = 0; i < n_sc * 3; i++) {
         double lo = DBL_MAX;
         double hi = -DBL_MAX;
