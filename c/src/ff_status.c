@@ -1,12 +1,13 @@
 /**
  * @file ff_status.c
- * @brief ff_status_message(): the message table of ::FfStatus.
+ * @brief ff_status_message() and ff_status_name(): the message and name
+ *        tables of ::FfStatus.
  *
- * The table is a 2-D char array (no pointers), so it lives entirely in
+ * Each table is a 2-D char array (no pointers), so it lives entirely in
  * read-only data even in position-independent code (an array of pointers
- * would need relocations and land in writable .data.rel.ro). Its length is
+ * would need relocations and land in writable .data.rel.ro). Each length is
  * checked against FF_STATUS_COUNT at compile time; the row width bounds
- * every message, and a message that does not fit fails the build.
+ * every string, and one that does not fit fails the build.
  */
 #include <stddef.h>
 
@@ -16,6 +17,9 @@
 
 /** Row width of the message table: longest message + NUL must fit. */
 #define FF_STATUS_MSG_LEN 72
+
+/** Row width of the name table: longest enumerator + NUL must fit. */
+#define FF_STATUS_NAME_LEN 32
 
 /* Stringify a configuration constant into a message. */
 #define FF_STATUS_STR2(x) #x
@@ -58,7 +62,43 @@ static const char ff_status_messages[][FF_STATUS_MSG_LEN] = {
     [FF_ERR_SCHEDULE_RANGE] = "guidance schedule invalid: need t2 > t1 and periods > 0",
 };
 
-/** Text for a value outside the enum. */
+/* One row of the name table: the enumerator at its own index, spelled by the
+ * preprocessor, so a name cannot differ from its identifier. */
+#define FF_STATUS_NAME_ROW(status) [status] = #status
+
+/** The enumerator's identifier per status, in enum order. */
+static const char ff_status_names[][FF_STATUS_NAME_LEN] = {
+    FF_STATUS_NAME_ROW(FF_OK),
+    FF_STATUS_NAME_ROW(FF_ERR_NULL_POINTER),
+    FF_STATUS_NAME_ROW(FF_ERR_NOT_FINITE),
+    FF_STATUS_NAME_ROW(FF_ERR_SMA_RANGE),
+    FF_STATUS_NAME_ROW(FF_ERR_ECC_RANGE),
+    FF_STATUS_NAME_ROW(FF_ERR_MU_RANGE),
+    FF_STATUS_NAME_ROW(FF_ERR_ANGLE_ORDER),
+    FF_STATUS_NAME_ROW(FF_ERR_SPAN_RANGE),
+    FF_STATUS_NAME_ROW(FF_ERR_NODES_RANGE),
+    FF_STATUS_NAME_ROW(FF_ERR_DIM_RANGE),
+    FF_STATUS_NAME_ROW(FF_ERR_SINGULAR),
+    FF_STATUS_NAME_ROW(FF_ERR_ILL_CONDITIONED),
+    FF_STATUS_NAME_ROW(FF_ERR_NO_CONVERGENCE),
+    FF_STATUS_NAME_ROW(FF_ERR_THRUST_LIMITS),
+    FF_STATUS_NAME_ROW(FF_ERR_NOT_INITIALISED),
+    FF_STATUS_NAME_ROW(FF_ERR_OUT_OF_RANGE),
+    FF_STATUS_NAME_ROW(FF_ERR_BAD_MODE),
+    FF_STATUS_NAME_ROW(FF_ERR_SPACECRAFT_RANGE),
+    FF_STATUS_NAME_ROW(FF_ERR_STEPS_RANGE),
+    FF_STATUS_NAME_ROW(FF_ERR_MASS_RANGE),
+    FF_STATUS_NAME_ROW(FF_ERR_BUFFER_SIZE),
+    FF_STATUS_NAME_ROW(FF_ERR_RHO_MIN_RANGE),
+    FF_STATUS_NAME_ROW(FF_ERR_WEIGHT_RANGE),
+    FF_STATUS_NAME_ROW(FF_ERR_RELAXATION_RANGE),
+    FF_STATUS_NAME_ROW(FF_ERR_ITERATIONS_RANGE),
+    FF_STATUS_NAME_ROW(FF_ERR_TOLERANCE_RANGE),
+    FF_STATUS_NAME_ROW(FF_ERR_CONTINUATION_RANGE),
+    FF_STATUS_NAME_ROW(FF_ERR_SCHEDULE_RANGE),
+};
+
+/** Text for a value outside the enum (message and name alike). */
 static const char ff_status_unknown[] = "unknown status";
 
 /*
@@ -71,19 +111,42 @@ typedef char ff_status_table_matches_enum
     [((sizeof(ff_status_messages) / sizeof(ff_status_messages[0])) ==
       (size_t)FF_STATUS_COUNT) ? 1 : -1];
 
-FfStatus ff_status_message(FfStatus status, const char **message)
+/* The same check for the name table. */
+typedef char ff_status_name_table_matches_enum
+    [((sizeof(ff_status_names) / sizeof(ff_status_names[0])) ==
+      (size_t)FF_STATUS_COUNT) ? 1 : -1];
+
+/*
+ * The one lookup behind both public functions: the name (@p want_name != 0)
+ * or the message of @p status into *text, "unknown status" outside the enum.
+ */
+static FfStatus ff_status_lookup(FfStatus status, int want_name, const char **text)
 {
     FfStatus result;
     int index = (int)status;
 
-    if (message == NULL) {
+    if (text == NULL) {
         result = FF_ERR_NULL_POINTER;
     } else if ((index >= 0) && (index < (int)FF_STATUS_COUNT)) {
-        *message = ff_status_messages[index];
+        if (want_name != 0) {
+            *text = ff_status_names[index];
+        } else {
+            *text = ff_status_messages[index];
+        }
         result = FF_OK;
     } else {
-        *message = ff_status_unknown;
+        *text = ff_status_unknown;
         result = FF_ERR_BAD_MODE;
     }
     return result;
+}
+
+FfStatus ff_status_message(FfStatus status, const char **message)
+{
+    return ff_status_lookup(status, 0, message);
+}
+
+FfStatus ff_status_name(FfStatus status, const char **name)
+{
+    return ff_status_lookup(status, 1, name);
 }

@@ -5,6 +5,8 @@ The declarations follow ``c/include/ffcore/*.h`` but leave every value the
 compiler knows to the compiler: enum values, integer constants (``#define X
 ...``), real constants (``static const double X;``), array lengths (``[...]``)
 and struct layouts (``...;``), so the binding cannot drift from the headers.
+The ``FfStatus`` enumerators are read from ``ff_types.h`` itself
+(:func:`status_enumerators`), not copied here.
 
 The extension compiles the C sources ``c/src/*.c`` itself (no separately
 installed library). ``ff_config.h`` is generated here from
@@ -108,41 +110,14 @@ CDEF = r"""
 #define FF_MAX_SPACECRAFT ...
 #define FF_MAX_STEPS ...
 
-/* ff_types.h */
+/* ff_types.h (the FfStatus enumerators are filled in by full_cdef()) */
 typedef float... ff_real;
 typedef enum {
-    FF_OK,
-    FF_ERR_NULL_POINTER,
-    FF_ERR_NOT_FINITE,
-    FF_ERR_SMA_RANGE,
-    FF_ERR_ECC_RANGE,
-    FF_ERR_MU_RANGE,
-    FF_ERR_ANGLE_ORDER,
-    FF_ERR_SPAN_RANGE,
-    FF_ERR_NODES_RANGE,
-    FF_ERR_DIM_RANGE,
-    FF_ERR_SINGULAR,
-    FF_ERR_ILL_CONDITIONED,
-    FF_ERR_NO_CONVERGENCE,
-    FF_ERR_THRUST_LIMITS,
-    FF_ERR_NOT_INITIALISED,
-    FF_ERR_OUT_OF_RANGE,
-    FF_ERR_BAD_MODE,
-    FF_ERR_SPACECRAFT_RANGE,
-    FF_ERR_STEPS_RANGE,
-    FF_ERR_MASS_RANGE,
-    FF_ERR_BUFFER_SIZE,
-    FF_ERR_RHO_MIN_RANGE,
-    FF_ERR_WEIGHT_RANGE,
-    FF_ERR_RELAXATION_RANGE,
-    FF_ERR_ITERATIONS_RANGE,
-    FF_ERR_TOLERANCE_RANGE,
-    FF_ERR_CONTINUATION_RANGE,
-    FF_ERR_SCHEDULE_RANGE,
-    FF_STATUS_COUNT,
+@FF_STATUS_ENUMERATORS@
     ...
 } FfStatus;
 FfStatus ff_status_message(FfStatus status, const char **message);
+FfStatus ff_status_name(FfStatus status, const char **name);
 
 /* ff_orbit.h */
 static const double FF_MU_EARTH_M3S2;
@@ -326,7 +301,7 @@ FfStatus ff_pmp_problem_init(FfPmpProblem *problem);
 FfStatus ff_pmp_plan(const FfOrbit *orbit, const FfPmpProblem *problem, FfPmpWork *work,
                      FfPmpPlan *plan, FfPmpOutputs *outputs);
 
-/* ff_pontryagin.h: collision avoidance (types; functions in CDEF_AVOID_FUNCTIONS) */
+/* ff_pontryagin.h: collision avoidance */
 #define FF_PMP_AVOID_MAX_ITER ...
 #define FF_PMP_AUTO_MAX_STEPS ...
 #define FF_PMP_REF_MAX_LEN ...
@@ -373,8 +348,17 @@ typedef struct {
     ff_real unprotected_closest_m;
     ...;
 } FfPmpAvoidReport;
+FfStatus ff_pmp_avoidance_init(FfPmpAvoidance *avoid);
+FfStatus ff_pmp_avoidance_unit_weight(const FfOrbit *orbit, ff_real *delta0);
+FfStatus ff_pmp_plan_avoid(const FfOrbit *orbit, const FfPmpProblem *problem,
+                           const FfPmpAvoidance *avoid, FfPmpWork *work,
+                           FfPmpAvoidWork *avoid_work, FfPmpPlan *plan, FfPmpAvoidReport *report,
+                           FfPmpOutputs *outputs);
+FfStatus ff_pmp_resample_reference(FfPmpAvoidWork *work, int num_spacecraft, ff_real theta_old_rad,
+                                   int steps_old, ff_real theta_new_rad, int steps_new,
+                                   ff_real theta2_rad);
 
-/* ff_guidance.h (types; functions in CDEF_GUIDANCE_FUNCTIONS) */
+/* ff_guidance.h */
 #define FF_GUIDANCE_MIN_STEPS ...
 #define FF_GUIDANCE_VALID_MARKER ...
 #define FF_GUIDANCE_CMD_LEN ...
@@ -418,30 +402,6 @@ typedef struct {
     ff_real u_clamped_lvlhd_mps2[...];
     ...;
 } FfGuidance;
-
-/* ffcore.h */
-#define FFCORE_VERSION_MAJOR ...
-#define FFCORE_VERSION_MINOR ...
-#define FFCORE_VERSION_PATCH ...
-"""
-
-# Functions declared in a committed header before their implementation lands in
-# c/src: a declaration without a definition would leave an undefined symbol in
-# the extension (ImportError), so each group is added to the cdef only when
-# c/src defines its marker function. The Python layer tests for them with
-# hasattr(lib, ...) (ffcore.closedloop.has_c_avoidance / has_c_guidance).
-CDEF_AVOID_FUNCTIONS = r"""
-FfStatus ff_pmp_avoidance_init(FfPmpAvoidance *avoid);
-FfStatus ff_pmp_avoidance_unit_weight(const FfOrbit *orbit, ff_real *delta0);
-FfStatus ff_pmp_plan_avoid(const FfOrbit *orbit, const FfPmpProblem *problem,
-                           const FfPmpAvoidance *avoid, FfPmpWork *work,
-                           FfPmpAvoidWork *avoid_work, FfPmpPlan *plan, FfPmpAvoidReport *report,
-                           FfPmpOutputs *outputs);
-FfStatus ff_pmp_resample_reference(FfPmpAvoidWork *work, int num_spacecraft, ff_real theta_old_rad,
-                                   int steps_old, ff_real theta_new_rad, int steps_new,
-                                   ff_real theta2_rad);
-"""
-CDEF_GUIDANCE_FUNCTIONS = r"""
 FfStatus ff_guidance_config_init(FfGuidanceConfig *config);
 FfStatus ff_guidance_init(FfGuidance *guidance, const FfOrbit *orbit, const FfGuidanceConfig *config);
 FfStatus ff_guidance_replan_lvlhd_dt(FfGuidance *guidance, ff_real t_s, const ff_real *states_lvlhd_dt);
@@ -449,29 +409,44 @@ FfStatus ff_guidance_step_lvlhd_dt(FfGuidance *guidance, ff_real t_s, const ff_r
                                    ff_real *cmd_lvlhd_mps2, int *replanned);
 FfStatus ff_guidance_command_lvlhd(const FfGuidance *guidance, ff_real t_s, ff_real *cmd_lvlhd_mps2);
 FfStatus ff_guidance_next_replan_s(const FfGuidance *guidance, ff_real t_s, ff_real *next_s);
+
+/* ffcore.h */
+#define FFCORE_VERSION_MAJOR ...
+#define FFCORE_VERSION_MINOR ...
+#define FFCORE_VERSION_PATCH ...
 """
-#: (marker function, cdef group): the group is bound when c/src/*.c defines the marker.
-OPTIONAL_CDEFS = (("ff_pmp_plan_avoid", CDEF_AVOID_FUNCTIONS),
-                  ("ff_guidance_init", CDEF_GUIDANCE_FUNCTIONS))
+
+#: The header that declares the FfStatus enum, the one list of status names.
+STATUS_HEADER = os.path.join(C_INCLUDE, "ffcore", "ff_types.h")
+_STATUS_ENUM_RE = re.compile(r"typedef\s+enum\s*\{(.*?)\}\s*FfStatus\s*;", re.S)
+_ENUMERATOR_RE = re.compile(r"(FF_[A-Z0-9_]+)(?:\s*=\s*0)?")
 
 
-def implemented_in_sources(function):
-    """True when some c/src/*.c defines ``function`` (a line starting ``FfStatus function(``)."""
-    pattern = re.compile(r"^FfStatus\s+%s\s*\(" % re.escape(function), re.M)
-    for path in sorted(glob.glob(os.path.join(C_SRC, "*.c"))):
-        with open(path, encoding="utf-8") as handle:
-            if pattern.search(handle.read()):
-                return True
-    return False
+def status_enumerators(header=STATUS_HEADER):
+    """The FfStatus enumerators of ff_types.h in declaration order (FF_OK .. FF_STATUS_COUNT).
+
+    The cdef lists them from here rather than from a copy; their values still come from the
+    compiler (``...``). RuntimeError if the enum is not found or does not run from FF_OK to
+    FF_STATUS_COUNT.
+    """
+    with open(header, encoding="utf-8") as handle:
+        match = _STATUS_ENUM_RE.search(handle.read())
+    if match is None:
+        raise RuntimeError("%s: typedef enum { ... } FfStatus; not found" % header)
+    items = [item.strip() for item in re.sub(r"/\*.*?\*/", "", match.group(1), flags=re.S).split(",")]
+    found = [_ENUMERATOR_RE.fullmatch(item) for item in items if item]
+    names = [m.group(1) if m else None for m in found]
+    if (None in names or len(names) < 2 or names[0] != "FF_OK" or names[-1] != "FF_STATUS_COUNT"
+            or any("=" in m.group(0) for m in found[1:])):
+        raise RuntimeError("%s: FfStatus must run from FF_OK to FF_STATUS_COUNT, got %r" % (header, names))
+    return names
 
 
 def full_cdef():
-    """CDEF plus the optional groups whose implementation is present."""
-    parts = [CDEF]
-    for marker, text in OPTIONAL_CDEFS:
-        if implemented_in_sources(marker):
-            parts.append(text)
-    return "".join(parts)
+    """CDEF with the FfStatus enumerators of ff_types.h filled in."""
+    lines = "".join("    %s,\n" % name for name in status_enumerators())
+    return CDEF.replace("@FF_STATUS_ENUMERATORS@\n", lines)
+
 
 # -ffp-contract=off: the same roundings as the CMake builds (CMakeLists.txt, FF_FP_FLAGS).
 COMPILE_ARGS = ["-std=c99", "-O2", "-ffp-contract=off"]

@@ -1,11 +1,11 @@
 /**
  * @file test_status.c
- * @brief Tests of the status enum and ff_status_message().
+ * @brief Tests of the status enum, ff_status_message() and ff_status_name().
  *
  * Expected values come from the contract in ff_types.h: contiguous codes
- * from FF_OK = 0, one distinct non-empty message per code, "unknown status"
- * with FF_ERR_BAD_MODE for any other value, FF_ERR_NULL_POINTER for a NULL
- * message pointer.
+ * from FF_OK = 0, one distinct non-empty message and one distinct identifier
+ * per code, "unknown status" with FF_ERR_BAD_MODE for any other value,
+ * FF_ERR_NULL_POINTER for a NULL output pointer.
  */
 #include <ctype.h>
 #include <stdio.h>
@@ -14,50 +14,65 @@
 #include "ff_test.h"
 #include "ffcore/ffcore.h"
 
-/* Every enumerator, written out in declaration order. If a code is added with
- * an explicit value, or reordered, the contiguity check below fails; if one is
- * added without being listed here, the count check fails. */
-static const FfStatus k_all[] = {
-    FF_OK,
-    FF_ERR_NULL_POINTER,
-    FF_ERR_NOT_FINITE,
-    FF_ERR_SMA_RANGE,
-    FF_ERR_ECC_RANGE,
-    FF_ERR_MU_RANGE,
-    FF_ERR_ANGLE_ORDER,
-    FF_ERR_SPAN_RANGE,
-    FF_ERR_NODES_RANGE,
-    FF_ERR_DIM_RANGE,
-    FF_ERR_SINGULAR,
-    FF_ERR_ILL_CONDITIONED,
-    FF_ERR_NO_CONVERGENCE,
-    FF_ERR_THRUST_LIMITS,
-    FF_ERR_NOT_INITIALISED,
-    FF_ERR_OUT_OF_RANGE,
-    FF_ERR_BAD_MODE,
-    FF_ERR_SPACECRAFT_RANGE,
-    FF_ERR_STEPS_RANGE,
-    FF_ERR_MASS_RANGE,
-    FF_ERR_BUFFER_SIZE,
-    FF_ERR_RHO_MIN_RANGE,
-    FF_ERR_WEIGHT_RANGE,
-    FF_ERR_RELAXATION_RANGE,
-    FF_ERR_ITERATIONS_RANGE,
-    FF_ERR_TOLERANCE_RANGE,
-    FF_ERR_CONTINUATION_RANGE,
-    FF_ERR_SCHEDULE_RANGE,
-};
-
-#define N_ALL ((int)(sizeof(k_all) / sizeof(k_all[0])))
-
+/* Contiguity and completeness come from the name table: a status appended
+ * without a name (or a message) fails the build (the tables' length checks in
+ * ff_status.c), and a code given an explicit value leaves a hole of empty
+ * rows, which the checks below find. */
 static void test_enum_contiguous(void)
 {
-    int i;
-    FF_CHECK(N_ALL == (int)FF_STATUS_COUNT);
+    const char *name = NULL;
     FF_CHECK((int)FF_OK == 0);
-    for (i = 0; i < N_ALL; i++) {
-        FF_CHECK((int)k_all[i] == i);
+    FF_CHECK((int)FF_STATUS_COUNT > 1);
+    FF_CHECK_STATUS(ff_status_name(FF_OK, &name), FF_OK);
+    FF_CHECK(name != NULL && strcmp(name, "FF_OK") == 0);
+}
+
+/* Every code has its own identifier: "FF_ERR_" then upper case, digits and
+ * underscores, distinct, fitting the 32-char row. */
+static void test_names_distinct_identifiers(void)
+{
+    const char *name[FF_STATUS_COUNT];
+    int i;
+    int j;
+    for (i = 0; i < (int)FF_STATUS_COUNT; i++) {
+        size_t k;
+        name[i] = NULL;
+        FF_CHECK_STATUS(ff_status_name((FfStatus)i, &name[i]), FF_OK);
+        FF_CHECK(name[i] != NULL);
+        if (name[i] == NULL) {
+            continue;
+        }
+        FF_CHECK(strlen(name[i]) < 32U);
+        FF_CHECK(strncmp(name[i], (i == 0) ? "FF_OK" : "FF_ERR_", (i == 0) ? 6U : 7U) == 0);
+        FF_CHECK(strlen(name[i]) > ((i == 0) ? 4U : 7U));
+        for (k = 0U; name[i][k] != '\0'; k++) {
+            const unsigned char c = (unsigned char)name[i][k];
+            FF_CHECK((isupper(c) != 0) || (isdigit(c) != 0) || (c == (unsigned char)'_'));
+        }
     }
+    for (i = 0; i < (int)FF_STATUS_COUNT; i++) {
+        for (j = i + 1; j < (int)FF_STATUS_COUNT; j++) {
+            if (name[i] != NULL && name[j] != NULL) {
+                FF_CHECK(strcmp(name[i], name[j]) != 0);
+            }
+        }
+    }
+}
+
+/* The name is the enumerator's own spelling (the table is not shifted). */
+static void test_name_content(void)
+{
+    const char *n = NULL;
+    FF_CHECK_STATUS(ff_status_name(FF_ERR_NULL_POINTER, &n), FF_OK);
+    FF_CHECK(n != NULL && strcmp(n, "FF_ERR_NULL_POINTER") == 0);
+    FF_CHECK_STATUS(ff_status_name(FF_ERR_NOT_FINITE, &n), FF_OK);
+    FF_CHECK(n != NULL && strcmp(n, "FF_ERR_NOT_FINITE") == 0);
+    FF_CHECK_STATUS(ff_status_name(FF_ERR_BAD_MODE, &n), FF_OK);
+    FF_CHECK(n != NULL && strcmp(n, "FF_ERR_BAD_MODE") == 0);
+    FF_CHECK_STATUS(ff_status_name(FF_ERR_SCHEDULE_RANGE, &n), FF_OK);
+    FF_CHECK(n != NULL && strcmp(n, "FF_ERR_SCHEDULE_RANGE") == 0);
+    FF_CHECK_STATUS(ff_status_name((FfStatus)((int)FF_STATUS_COUNT - 1), &n), FF_OK);
+    FF_CHECK(n != NULL && strncmp(n, "FF_ERR_", 7U) == 0);
 }
 
 static void test_messages_distinct_non_empty(void)
@@ -126,12 +141,21 @@ static void test_out_of_range(void)
     }
     FF_CHECK_STATUS(ff_status_message(FF_OK, NULL), FF_ERR_NULL_POINTER);
     FF_CHECK_STATUS(ff_status_message(FF_STATUS_COUNT, NULL), FF_ERR_NULL_POINTER);
+    for (i = 0; i < (int)(sizeof(bad) / sizeof(bad[0])); i++) {
+        const char *n = NULL;
+        FF_CHECK_STATUS(ff_status_name((FfStatus)bad[i], &n), FF_ERR_BAD_MODE);
+        FF_CHECK(n != NULL && strcmp(n, "unknown status") == 0);
+    }
+    FF_CHECK_STATUS(ff_status_name(FF_OK, NULL), FF_ERR_NULL_POINTER);
+    FF_CHECK_STATUS(ff_status_name(FF_STATUS_COUNT, NULL), FF_ERR_NULL_POINTER);
 }
 
 int main(void)
 {
     (void)ff_test_uniform; /* harness helper not needed here (silences -Wunused-function) */
     test_enum_contiguous();
+    test_names_distinct_identifiers();
+    test_name_content();
     test_messages_distinct_non_empty();
     test_message_content();
     test_out_of_range();

@@ -1,6 +1,6 @@
 /**
  * @file ff_types.h
- * @brief ffcore scalar type, status codes and their messages.
+ * @brief ffcore scalar type, status codes, their messages and names.
  *
  * Every public ffcore function returns an ::FfStatus. Results are written
  * through pointer arguments; on any status other than ::FF_OK each output is
@@ -69,6 +69,17 @@ typedef enum {
  *         ::FF_ERR_BAD_MODE if @p status is not a valid status (message set).
  */
 FfStatus ff_status_message(FfStatus status, const char **message);
+
+/**
+ * @brief Identifier of a status as written in this enum (e.g. "FF_ERR_NOT_FINITE"),
+ *        for logs and bindings that name statuses without copying the enum.
+ * @param[in]  status  any value, valid or not
+ * @param[out] name    set to a static NUL-terminated string; for a value
+ *                     outside the enum, to "unknown status"
+ * @return ::FF_OK, ::FF_ERR_NULL_POINTER if @p name is NULL, or
+ *         ::FF_ERR_BAD_MODE if @p status is not a valid status (name set).
+ */
+FfStatus ff_status_name(FfStatus status, const char **name);
 
 #ifdef __cplusplus
 }
