@@ -1,6 +1,7 @@
 """ffcore: spacecraft formation-flying guidance (Python binding of the C core).
 
-The public API lives in :mod:`ffcore.core` and is re-exported here (every name of
+The public API is gathered in :mod:`ffcore.core` (from one module per C header: orbit, th,
+linear, clamp, eo, lvlh, pmp, guidance) and re-exported here (every name of
 ``ffcore.core.__all__``):
 
 * ``Orbit``; Cho et al.'s energy-optimal ``plan``/``Plan``; the Tschauner-Hempel matrices
@@ -11,7 +12,8 @@ The public API lives in :mod:`ffcore.core` and is re-exported here (every name o
   ``pmp_plan``/``PmpPlan``, collision avoidance (``Avoidance``, ``pmp_plan_avoid``,
   ``PmpAvoider``, ``PmpAvoidReport``, ``avoidance_unit_weight``) and the on-board guidance
   object (``GuidanceConfig``, ``Guidance``);
-* the ``FfcoreError`` hierarchy, one class per C status.
+* the ``FfcoreError`` hierarchy, one class per C status (the names of
+  :mod:`ffcore._status_table`, checked against the compiled library's status list).
 
 SI units throughout (see :mod:`ffcore.core` for frames and orders).
 
@@ -21,20 +23,17 @@ so that ``import ffcore.reference`` (pure numpy/scipy) works without it.
 
 import importlib
 
+from ._status_table import CLASS_NAMES as _ERROR_CLASS_NAMES
+
 __version__ = "0.1.0"
 
 # Must equal ffcore.core.__all__ (tests/python/test_binding.py checks it); listed here so that
-# the extension is not imported before a name is used.
+# the extension is not imported before a name is used. The exception class names come from
+# _status_table (pure Python), the one table of them.
 _CORE_NAMES = (
     "MU_EARTH", "DEFAULT_NODES", "MAX_NODES", "GL_ORDER", "MAX_SPAN_REV", "MAX_SOLVE_DIM",
     "STATE_DIM", "DELTA_V_NODE_FACTOR", "PIVOT_REL_TOL", "COND_MAX", "VERSION",
-    "FfcoreError", "NullPointerError", "NotFiniteError", "SemiMajorAxisRangeError",
-    "EccentricityRangeError", "GravParameterRangeError", "AngleOrderError", "SpanRangeError",
-    "NodesRangeError", "DimensionRangeError", "SingularMatrixError", "IllConditionedError",
-    "NoConvergenceError", "ThrustLimitsError", "NotInitialisedError", "OutOfRangeError",
-    "BadModeError", "SpacecraftRangeError", "StepsRangeError", "MassRangeError", "BufferSizeError",
-    "RhoMinRangeError", "WeightRangeError", "RelaxationRangeError", "IterationsRangeError",
-    "ToleranceRangeError", "ContinuationRangeError", "ScheduleRangeError",
+    "FfcoreError") + _ERROR_CLASS_NAMES + (
     "error_for_status", "check_status", "status_message",
     "Orbit", "phi", "psi", "phi_inverse", "stm", "c_matrix", "c_inverse", "s_matrix",
     "physical_to_pseudo", "pseudo_to_physical", "linsolve", "clamp_thrust", "Plan", "plan",

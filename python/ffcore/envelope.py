@@ -40,6 +40,7 @@ import numpy as np
 
 from . import core
 from . import reference as ref
+from ._errors import STATUS_NAMES
 from ._ffcore_cffi import ffi, lib
 
 #: Eccentricities of the sweep (issue #5).
@@ -85,17 +86,8 @@ def miss_bound(cond: float) -> float:
     return FF_EO_MISS_REL + FF_EO_MISS_COND_FACTOR * max(1.0, cond) * EPS
 
 
-def _status_names() -> Dict[int, str]:
-    names = {}
-    for name in dir(lib):
-        if name.startswith("FF_OK") or name.startswith("FF_ERR_"):
-            val = getattr(lib, name)
-            if isinstance(val, int):
-                names[val] = name
-    return names
-
-
-_STATUS = _status_names()
+#: C status value -> its name (the compiled library's ff_status_name list).
+_STATUS: Dict[int, str] = dict(enumerate(STATUS_NAMES))
 
 
 def make_cases(quick: bool = False, seed: int = 5) -> List[dict]:

@@ -15,7 +15,7 @@ import numpy as np
 import pytest
 
 import ffcore
-from ffcore import core, reference
+from ffcore import _errors, core, pmp, reference
 from ffcore._ffcore_cffi import ffi, lib
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
@@ -74,22 +74,30 @@ def test_build_uses_cmake_defaults():
 
 
 def test_status_enum_is_contiguous_and_complete():
-    """The classes cover 1..K contiguously; statuses appended to the C enum after this binding
-    (K < code < FF_STATUS_COUNT) still raise the base class with their own C message."""
-    codes = sorted(int(getattr(lib, cls.status_name)) for cls in core._ERROR_CLASSES)
+    """One class per C status 1 .. FF_STATUS_COUNT - 1, in code order, each named after the
+    compiled library's own ff_status_name of its code (the list the classes are built from)."""
+    codes = [int(getattr(lib, cls.status_name)) for cls in _errors._ERROR_CLASSES]
     assert lib.FF_OK == 0
-    assert codes == list(range(1, len(codes) + 1))
-    assert len(codes) <= int(lib.FF_STATUS_COUNT) - 1
-    for code in range(len(codes) + 1, int(lib.FF_STATUS_COUNT)):
-        err = ffcore.error_for_status(code)
-        assert type(err) is ffcore.FfcoreError and err.code == code
-        out = ffi.new("const char **")
-        assert lib.ff_status_message(code, out) == lib.FF_OK
-        assert err.message == ffi.string(out[0]).decode() != "unknown status"
-    if len(codes) < int(lib.FF_STATUS_COUNT) - 1:
-        import warnings
-        warnings.warn("C statuses %d..%d have no exception class yet (base FfcoreError is raised)"
-                      % (len(codes) + 1, int(lib.FF_STATUS_COUNT) - 1))
+    assert codes == list(range(1, int(lib.FF_STATUS_COUNT)))
+    out = ffi.new("const char **")
+    for code, cls in enumerate(_errors._ERROR_CLASSES, start=1):
+        assert lib.ff_status_name(code, out) == lib.FF_OK
+        assert ffi.string(out[0]).decode() == cls.status_name == _errors.STATUS_NAMES[code]
+    assert lib.ff_status_name(lib.FF_OK, out) == lib.FF_OK and ffi.string(out[0]) == b"FF_OK"
+    for bad in (int(lib.FF_STATUS_COUNT), int(lib.FF_STATUS_COUNT) + 7):  # the enum is unsigned here
+        assert lib.ff_status_name(bad, out) == lib.FF_ERR_BAD_MODE and ffi.string(out[0]) == b"unknown status"
+
+
+def test_status_table_disagreeing_with_the_library_fails_loudly():
+    """A C status without a Python class, or a class for a status the library lacks, refuses
+    the import (ImportError naming it) instead of silently raising the base class."""
+    names = _errors.STATUS_NAMES
+    classes = _errors.build_error_classes(names)
+    assert [c.__name__ for c in classes] == [c.__name__ for c in _errors._ERROR_CLASSES]
+    with pytest.raises(ImportError, match="FF_ERR_SOMETHING_NEW"):
+        _errors.build_error_classes(names + ("FF_ERR_SOMETHING_NEW",))
+    with pytest.raises(ImportError, match="FF_ERR_SCHEDULE_RANGE"):
+        _errors.build_error_classes(tuple(n for n in names if n != "FF_ERR_SCHEDULE_RANGE"))
 
 
 def test_status_mapping_is_robust():
@@ -292,12 +300,12 @@ def _assert_error(excinfo, cls):
 
 
 def test_error_classes_not_named_after_builtins():
-    for cls in core._ERROR_CLASSES + (ffcore.FfcoreError,):
+    for cls in _errors._ERROR_CLASSES + (ffcore.FfcoreError,):
         assert not hasattr(builtins, cls.__name__), cls.__name__
         assert issubclass(cls, Exception)
 
 
-@pytest.mark.parametrize("cls", core._ERROR_CLASSES, ids=lambda c: c.__name__)
+@pytest.mark.parametrize("cls", _errors._ERROR_CLASSES, ids=lambda c: c.__name__)
 def test_every_status_maps_to_its_class(cls):
     code = getattr(lib, cls.status_name)
     err = ffcore.error_for_status(code, "ctx")
@@ -398,7 +406,7 @@ def _raises_from_api(cls):
         raise AssertionError(cls)
 
 
-@pytest.mark.parametrize("cls", core._ERROR_CLASSES, ids=lambda c: c.__name__)
+@pytest.mark.parametrize("cls", _errors._ERROR_CLASSES, ids=lambda c: c.__name__)
 def test_every_error_class_is_raised(cls):
     with pytest.raises(cls) as excinfo:
         _raises_from_api(cls)
@@ -680,7 +688,7 @@ def test_package_reexports_every_core_name():
     assert set(ffcore._CORE_NAMES) == set(core.__all__)
     for name in core.__all__:
         assert getattr(ffcore, name) is getattr(core, name), name
-    for cls in core._ERROR_CLASSES:
+    for cls in _errors._ERROR_CLASSES:
         assert cls.__name__ in ffcore.__all__
 
 
@@ -700,7 +708,7 @@ def test_avoidance_unit_weight_and_defaults():
     c = ffi.new("FfPmpAvoidance *")
     lib.ff_pmp_avoidance_init(c)
     filled = ffi.new("FfPmpAvoidance *")
-    core._fill_avoidance(filled, orb, ffcore.Avoidance(c.rho_min_m, 0.0))  # None keeps every C default
+    pmp._fill_avoidance(filled, orb, ffcore.Avoidance(c.rho_min_m, 0.0))  # None keeps every C default
     for name in ("relaxation", "adapt_relaxation", "max_iterations", "tol_rel", "auto_growth", "auto_fraction"):
         assert getattr(filled, name) == getattr(c, name), name
     assert filled.mode == lib.FF_PMP_AVOID_FIXED

@@ -37,14 +37,14 @@ import numpy as np
 import pytest
 
 import ffcore
-from ffcore import core
+from ffcore import _errors, core
 from ffcore._ffcore_cffi import ffi, lib
 
 ERRORS_MD = Path(__file__).resolve().parents[2] / "docs" / "errors.md"
 NAN, INF = float("nan"), float("inf")
 OOR_ANG = 7.0e6  # > FF_MAX_ABS_ANGLE_RAD = 2 pi 1e6 (test_robust_errors.c's OOR_ANG)
 TWO_PI = 2.0 * math.pi
-CLASS_OF = {cls.status_name: cls for cls in core._ERROR_CLASSES}
+CLASS_OF = {cls.status_name: cls for cls in _errors._ERROR_CLASSES}
 
 
 # ---------------------------------------------------------------------------
@@ -923,7 +923,7 @@ def test_docs_exception_table_matches_the_binding():
     text = ERRORS_MD.read_text()
     section = text[text.index("## Through Python and the CLI"):text.index("## The table")]
     pairs = re.findall(r"^\| `(FF_ERR_[A-Z_]+)` \| `(\w+)` \|$", section, flags=re.M)
-    assert pairs == [(cls.status_name, cls.__name__) for cls in core._ERROR_CLASSES]
+    assert pairs == [(cls.status_name, cls.__name__) for cls in _errors._ERROR_CLASSES]
     for status, name in pairs:
         assert getattr(ffcore, name) is CLASS_OF[status]
 
