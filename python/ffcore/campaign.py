@@ -80,11 +80,12 @@ import numpy as np
 
 from . import _argtypes
 from . import scenario as _scn
+from ._cmdline import check_writable_dir, preflight, run_handler, scenario_refused
 
 __all__ = [
     "CampaignError", "Dispersions", "DEFAULT_DISPERSIONS", "Draw", "STREAMS", "CampaignSpec",
     "parse_dispersions", "load_campaign", "draw", "run_one", "replay", "run_campaign",
-    "summarize", "read_table", "write_figures", "add_campaign_parser", "run_campaign_cli",
+    "summarize", "read_table", "write_figures", "add_campaign_parser", "campaign_command", "run_campaign_cli",
     "COLUMNS", "TARGET_POSITION_M", "TARGET_VELOCITY_MPS",
 ]
 
@@ -1038,8 +1039,31 @@ def add_campaign_parser(subparsers) -> argparse.ArgumentParser:
     p.add_argument("--plots", metavar="DIR", default=None,
                    help="with --replay: also draw the run's closed-loop figures (as ffcore gc --plots) into DIR")
     p.add_argument("--json", action="store_true", help="print the summary as JSON")
-    p.set_defaults(handler=run_campaign_cli)
+    p.set_defaults(handler=campaign_command)
     return p
+
+
+def campaign_command(args) -> int:
+    """The handler of ``ffcore campaign`` (and ``python -m ffcore.campaign``): the output
+    folders are checked and the nominal scenario is given to the C guidance object first
+    (UsageError: exit 2, nothing written, no cluster started), then :func:`run_campaign_cli`
+    runs (its own exit statuses)."""
+    from . import core
+
+    if args.replay is None:
+        check_writable_dir("--out", args.out)
+    if args.plots is not None:
+        check_writable_dir("--plots", args.plots)
+    try:
+        sc, _ = load_campaign(args.scenario, args.dispersions)
+    except _scn.ScenarioError:
+        sc = None  # reported by run_campaign_cli, with the field
+    if sc is not None:
+        try:
+            preflight(sc, sc.avoidance is not None and not args.no_avoidance)
+        except core.FfcoreError as err:
+            raise scenario_refused(err) from None
+    return int(run_campaign_cli(args))
 
 
 def _replay_cmd(args) -> str:
@@ -1078,7 +1102,7 @@ def run_campaign_cli(args) -> int:
             probe: dict = {}
             rows = run_one(spec, args.replay, probe)["rows"]
             if args.plots is not None and probe.get("result") is not None:
-                from .cli import write_gc_plots
+                from .closedloop import write_gc_plots
 
                 os.makedirs(args.plots, exist_ok=True)
                 for path in write_gc_plots(args.plots, probe["scenario"], probe["result"],
@@ -1126,7 +1150,7 @@ def main(argv: Optional[Sequence[str]] = None) -> int:
     sub = parser.add_subparsers(dest="command", required=True)
     add_campaign_parser(sub)
     args = parser.parse_args(["campaign"] + list(sys.argv[1:] if argv is None else argv))
-    return int(args.handler(args))
+    return run_handler(args.command, args.handler, args)
 
 
 if __name__ == "__main__":

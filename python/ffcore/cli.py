@@ -4,17 +4,23 @@ Subcommands:
 
 * ``plan``: one energy-optimal reconfiguration (Cho, Park & Choi 2008) from the
   command line, as a readable summary or one JSON object (``--json``).
-* ``validate``: the validation cases (the paper's worked example and
-  independent checks against the numpy/scipy reference, and the closed-loop
-  ``gto`` case of Dumitriu, Lima & Udrea 2005), as a table or JSON;
-  ``--plots DIR`` writes the paper-like figures.
+* ``validate``: the validation cases of :mod:`ffcore.validation` (the paper's
+  worked example and independent checks against the numpy/scipy reference, and
+  the closed-loop ``gto`` case of Dumitriu, Lima & Udrea 2005), as a table or
+  JSON; ``--plots DIR`` writes the paper-like figures.
 * ``gc``: the closed-loop guidance of a scenario (built-in ``gto`` or a JSON
   file) against the truth simulation, with a progress bar on stderr; a summary
   or one JSON object (``--json``); ``--plots DIR`` writes the paper's Figs. 2-4
   and the final-error history.
-* ``campaign``: Monte Carlo campaigns (:mod:`ffcore.campaign`); here the
-  ``--out``/``--plots`` folders are checked and the nominal scenario is given to
-  the C guidance object before any run starts.
+* ``campaign``: Monte Carlo campaigns (:mod:`ffcore.campaign`, which adds the
+  subcommand and its one handler).
+* ``envelope``: the numerical envelope of the energy-optimal planner
+  (:mod:`ffcore.envelope`).
+
+This module parses the command line and dispatches to the library; what every
+subcommand shares (usage errors, output folders, standard output, the scenario
+checks) is in :mod:`ffcore._cmdline`, and no module of the package imports this
+one.
 
 Exit status: 0 success; 1 a validation check failed (or, for ``campaign``, runs
 were lost or a replay differs); 2 a bad argument, with one line on stderr naming
@@ -33,134 +39,27 @@ from __future__ import annotations
 import argparse
 import json
 import math
-import os
-import re
-import shutil
 import sys
-import tempfile
-from dataclasses import dataclass, field
-from typing import Callable, Dict, List, Optional, Sequence
+from typing import Dict, List, Optional, Sequence
 
 import numpy as np
 
-from ffcore import _argtypes
+from . import _argtypes, validation
+# The pieces every subcommand shares and the validation cases live in their own modules (no
+# module of the package imports this one); their names stay importable from here.
+from ._cmdline import (Parser as _Parser, StagedDir, UsageError, check_writable_dir, emit, preflight,  # noqa: F401
+                       run_handler, scenario_field, scenario_refused as _scenario_refused, status_tag)
+from .validation import (CASES, CHO2008, DUMITRIU2005, CaseResult, Check, ValidationCase,  # noqa: F401
+                         run_cases)
+# Helpers cli.py defined before the split, under their old names (not API: kept importable).
+from ._cmdline import (_SCENARIO_FIELD_OF_ARGUMENT, _SCENARIO_FIELD_OF_ERROR, _silence_stdout)  # noqa: F401
+from .campaign import campaign_command as _cmd_campaign  # noqa: F401
+from .validation import (_propagate_uncontrolled, _run_cho2008, _run_gto,  # noqa: F401
+                         format_table as _format_table)
 
 MU_EARTH_M3S2 = 3.986004418e14  # same value as FF_MU_EARTH_M3S2 (checked in the tests)
 DEFAULT_SAMPLES = 5
 MAX_SAMPLES = 100000  # thrust samples of ``plan`` (one C call and one output line each)
-
-
-class UsageError(Exception):
-    """A bad command-line argument: exit status 2 with a one-line message naming it
-    (``argument`` None: a problem of no single argument, e.g. standard output)."""
-
-    def __init__(self, argument: Optional[str], message: str) -> None:
-        super().__init__(message if argument is None else "argument %s: %s" % (argument, message))
-        self.argument = argument
-
-
-# ---------------------------------------------------------------------------
-# Output: nothing half-written
-# ---------------------------------------------------------------------------
-def check_writable_dir(option: str, path: str) -> None:
-    """UsageError unless folder ``path`` exists or can be created, and can be written: checked
-    with a probe folder made and removed in it (or in its nearest existing ancestor), so the
-    folder's contents are unchanged."""
-    if not path:
-        raise UsageError(option, "empty path")
-    full = os.path.abspath(path)
-    if os.path.exists(full) and not os.path.isdir(full):
-        raise UsageError(option, "not a directory: %r" % path)
-    ancestor = full
-    while not os.path.exists(ancestor):
-        ancestor = os.path.dirname(ancestor)
-    if not os.path.isdir(ancestor):
-        raise UsageError(option, "cannot create %r: %r is not a directory" % (path, ancestor))
-    try:
-        os.rmdir(tempfile.mkdtemp(prefix=".ffcore-probe-", dir=ancestor))
-    except OSError as err:
-        raise UsageError(option, "cannot write into %r: %s" % (ancestor, err.strerror or err)) from None
-
-
-class StagedDir:
-    """Files meant for folder ``path`` (option ``option``), written first into a private
-    staging folder (``.dir``) and copied into ``path`` by :meth:`publish` only when the command
-    has succeeded; :meth:`discard` drops them. ``path`` is checked at construction
-    (:func:`check_writable_dir`), so a bad folder is refused before any work."""
-
-    def __init__(self, option: str, path: str) -> None:
-        check_writable_dir(option, path)
-        self.option, self.path = option, path
-        self.dir = tempfile.mkdtemp(prefix="ffcore-staging-")
-
-    def final_path(self, staged: str) -> str:
-        return os.path.join(self.path, os.path.relpath(staged, self.dir))
-
-    def publish(self, staged_files: Sequence[str]) -> List[str]:
-        """Copy ``staged_files`` into ``path`` (created if missing); their final paths. Each file
-        is copied under a hidden temporary name, then all are renamed: a failure removes every
-        temporary copy and every folder created here (``path`` as it was) and is a UsageError."""
-        to_make, d = [], os.path.abspath(self.path)
-        while not os.path.exists(d):
-            to_make.append(d)
-            d = os.path.dirname(d)
-        made: List[str] = []
-        parts: List[tuple] = []
-        try:
-            for d in reversed(to_make):
-                os.mkdir(d)
-                made.append(d)
-            for src in staged_files:
-                dst = self.final_path(src)
-                tmp = os.path.join(os.path.dirname(dst), ".%s.ffcore-part" % os.path.basename(dst))
-                parts.append((tmp, dst))
-                shutil.copyfile(src, tmp)
-            for tmp, dst in parts:
-                os.replace(tmp, dst)
-        except OSError as err:
-            for tmp, _ in parts:
-                if os.path.exists(tmp):
-                    os.unlink(tmp)
-            for d in reversed(made):
-                shutil.rmtree(d, ignore_errors=True)
-            raise UsageError(self.option, "cannot write %r: %s" % (err.filename or self.path,
-                                                                   err.strerror or err)) from None
-        finally:
-            self.discard()
-        return [dst for _, dst in parts]
-
-    def discard(self) -> None:
-        shutil.rmtree(self.dir, ignore_errors=True)
-
-
-def _silence_stdout() -> None:
-    """Point file descriptor 1 at /dev/null so that the interpreter's final flush of a broken
-    standard output does not print a second error (Python docs, "Note on SIGPIPE")."""
-    try:
-        devnull = os.open(os.devnull, os.O_WRONLY)
-        os.dup2(devnull, sys.stdout.fileno())
-        os.close(devnull)
-    except (OSError, ValueError, AttributeError):  # no real file descriptor (captured output)
-        pass
-
-
-def emit(text: str) -> None:
-    """Print ``text`` and a newline on standard output and flush it; an unwritable standard
-    output (full disk, closed pipe) is a UsageError (exit status 2, one line on stderr)."""
-    try:
-        sys.stdout.write(text + "\n")
-        sys.stdout.flush()
-    except OSError as err:
-        _silence_stdout()
-        raise UsageError(None, "cannot write standard output: %s" % (err.strerror or err)) from None
-
-
-class _Parser(argparse.ArgumentParser):
-    """ArgumentParser whose errors are one line on stderr (no usage block) and exit 2."""
-
-    def error(self, message: str) -> None:  # type: ignore[override]
-        one_line = " ".join(str(message).split())
-        self.exit(2, "%s: error: %s\n" % (self.prog, one_line))
 
 
 # ---------------------------------------------------------------------------
@@ -264,7 +163,7 @@ def build_parser() -> argparse.ArgumentParser:
     p_gc.set_defaults(handler=_cmd_gc)
 
     from ffcore.campaign import add_campaign_parser  # Monte Carlo campaigns on Dask (issue 6)
-    add_campaign_parser(sub).set_defaults(handler=_cmd_campaign)
+    add_campaign_parser(sub)
 
     from ffcore import envelope  # numerical envelope of ff_eo_plan (issue 5, docs/envelope.md)
     p_env = sub.add_parser("envelope", help="numerical envelope of the energy-optimal planner "
@@ -314,7 +213,7 @@ def _usage_from_core(err, stage_args: Sequence, mapping: Dict[type, str]) -> Usa
                                                   if isinstance(value, list) else repr(value))
     if isinstance(err, core.AngleOrderError) and "--theta0" in values:
         shown = ", got --thetaf %r <= --theta0 %r" % (values.get("--thetaf"), values["--theta0"])
-    return UsageError(name, "%s%s [%s]%s" % (err.message, note, err.status_name or "code %d" % err.code, shown))
+    return UsageError(name, "%s%s [%s]%s" % (err.message, note, status_tag(err), shown))
 
 
 def make_plan(args: argparse.Namespace):
@@ -400,365 +299,10 @@ def _cmd_plan(args: argparse.Namespace) -> int:
 # ---------------------------------------------------------------------------
 # validate: a list of cases, each a list of checks
 # ---------------------------------------------------------------------------
-@dataclass
-class Check:
-    """One validated quantity.
-
-    ``kind`` is "rel" (|computed - expected| / |expected|) or "abs"
-    (|computed - expected|, for quantities that are zero or whose scale is given
-    by ``scale``: |computed - expected| / scale when scale is set), or a bound:
-    "min" passes when computed >= expected, "max" when computed < expected
-    (difference = computed - expected; tolerance unused, 0).
-
-    ``pending`` (a reason) marks a check that cannot be evaluated yet (for
-    example, a capability the C core does not have): it never counts as passed,
-    is shown as PENDING in the table and JSON, and is counted separately.
-    """
-
-    quantity: str
-    source: str
-    expected: float
-    computed: float
-    tolerance: float
-    kind: str = "rel"
-    scale: Optional[float] = None
-    note: str = ""
-    pending: Optional[str] = None
-
-    @property
-    def difference(self) -> float:
-        if self.kind in ("min", "max"):
-            return self.computed - self.expected
-        diff = abs(self.computed - self.expected)
-        if self.kind == "rel":
-            return diff / abs(self.expected) if self.expected != 0.0 else math.inf
-        if self.scale is not None:
-            return diff / self.scale
-        return diff
-
-    @property
-    def passed(self) -> bool:
-        if self.pending is not None:
-            return False
-        if self.kind == "min":
-            return bool(np.isfinite(self.computed) and self.computed >= self.expected)
-        if self.kind == "max":
-            return bool(np.isfinite(self.computed) and self.computed < self.expected)
-        return bool(np.isfinite(self.difference) and self.difference <= self.tolerance)
-
-    def as_dict(self) -> dict:
-        """JSON-ready form; non-finite numbers become null (strict JSON)."""
-        def num(x: float) -> Optional[float]:
-            return float(x) if math.isfinite(x) else None
-
-        return {"quantity": self.quantity, "source": self.source, "expected": num(self.expected),
-                "computed": num(self.computed), "difference": num(self.difference), "kind": self.kind,
-                "scale": self.scale, "tolerance": self.tolerance, "passed": self.passed,
-                "pending": self.pending, "note": self.note}
-
-
-@dataclass
-class CaseResult:
-    name: str
-    title: str
-    checks: List[Check] = field(default_factory=list)
-    plots: List[str] = field(default_factory=list)
-    error: Optional[str] = None
-
-    @property
-    def passed(self) -> bool:
-        """No error and every check passed, pending checks apart (they are reported, see Check)."""
-        return self.error is None and bool(self.checks) and all(
-            c.passed for c in self.checks if c.pending is None)
-
-    @property
-    def pending(self) -> List[Check]:
-        return [c for c in self.checks if c.pending is not None]
-
-
-@dataclass
-class ValidationCase:
-    """A validation case: ``run(plots_dir) -> CaseResult`` (plots_dir None: no figures)."""
-
-    name: str
-    title: str
-    run: Callable[[Optional[str]], CaseResult]
-
-
-def _propagate_uncontrolled(core, orbit, theta0: float, state0, thetas) -> np.ndarray:
-    """RSW states along the uncontrolled relative orbit through state0 at theta0 (ffcore STM)."""
-    pseudo0 = core.physical_to_pseudo(orbit, theta0, state0)
-    return np.array([core.pseudo_to_physical(orbit, th, core.stm(orbit, th, theta0) @ pseudo0)
-                     for th in thetas])
-
-
-def _max_rel(a: np.ndarray, b: np.ndarray) -> float:
-    """max |a - b| / max |b| (0/0 -> 0)."""
-    scale = float(np.max(np.abs(b)))
-    diff = float(np.max(np.abs(np.asarray(a) - np.asarray(b))))
-    return diff / scale if scale > 0.0 else diff
-
-
-# Cho, Park & Choi (2008), section 3: worked example (eq. 34) and printed results.
-CHO2008 = {
-    "mu": 3.986004418e14, "sma": 7.78e6, "ecc": 0.1, "theta0": 0.0, "thetaf": 2.0 * math.pi,
-    "xi0": [250.0, 0.0, 500.0, 0.0, -0.539385, 0.0],
-    "xif": [500.0, 0.0, 1000.0, 0.0, -1.07876, 0.0],
-    "cost": 3.61816e-8,
-    "lambda0": [1.13538e-10, -5.72925e-14, 0.0, -3.84234e-10, -2.19623e-14, 4.13561e-9],
-}
-
-
-def _run_cho2008(plots_dir: Optional[str]) -> CaseResult:
-    import ffcore.core as core
-    from ffcore import reference
-
-    case = CHO2008
-    res = CaseResult("cho2008", "Cho, Park & Choi (2008) worked example: a = 7780 km, e = 0.1, one revolution")
-    orbit = core.Orbit(case["sma"], case["ecc"], case["mu"])
-    th0, thf = case["theta0"], case["thetaf"]
-    xi0, xif = np.array(case["xi0"]), np.array(case["xif"])
-    plan = core.plan(orbit, th0, thf, xi0, xif)
-    paper = "paper"
-
-    # 1. The paper's printed values. Printed to 6 digits: 1e-5 relative. lambda2
-    #    and lambda5 are small differences sensitive to the rounding of ydot0 in
-    #    eq. (34a) (papers/README.md): 1e-3. lambda3 is 0 (z decouples): checked
-    #    in absolute terms against 1e-12 max|lambda0|, i.e. zero to rounding.
-    res.checks.append(Check("J [m^2/s^4]", paper, case["cost"], plan.cost, 1e-5))
-    lam_scale = max(abs(v) for v in case["lambda0"])
-    lam_tol = [1e-5, 1e-3, 1e-12, 1e-5, 1e-3, 1e-5]
-    for i in range(6):
-        if case["lambda0"][i] == 0.0:
-            res.checks.append(Check("lambda~%d" % (i + 1), paper, 0.0, float(plan.lambda0[i]), lam_tol[i],
-                                    kind="abs", scale=lam_scale, note="|value| / max|lambda~0|"))
-        else:
-            res.checks.append(Check("lambda~%d" % (i + 1), paper, case["lambda0"][i],
-                                    float(plan.lambda0[i]), lam_tol[i]))
-
-    # 2. The paper's states are periodic relative orbits (README: ydot0 =
-    #    -x0 n (2+e)/sqrt((1+e)(1-e)^3) at perigee), printed to 6 digits. The
-    #    formula gives -0.5393848 and -1.0787696: the paper's -1.07876 is one
-    #    unit off in its last digit, hence 2 units of the 6th digit, 2e-5 relative.
-    ydot_factor = -orbit.n * (2.0 + orbit.ecc) / math.sqrt((1.0 + orbit.ecc) * (1.0 - orbit.ecc) ** 3)
-    res.checks.append(Check("periodic ydot0 [m/s]", "x0 n(2+e)/sqrt((1+e)(1-e)^3)", ydot_factor * xi0[0],
-                            xi0[4], 2e-5))
-    res.checks.append(Check("periodic ydotf [m/s]", "x0 n(2+e)/sqrt((1+e)(1-e)^3)", ydot_factor * xif[0],
-                            xif[4], 2e-5))
-    # The exactly periodic state returns to itself after one revolution under
-    # the ffcore STM: a closed form, so rounding level; 1e-10 relative to |x0|.
-    xi0_exact = xi0.copy()
-    xi0_exact[4] = ydot_factor * xi0[0]
-    back = _propagate_uncontrolled(core, orbit, th0, xi0_exact, [th0 + 2.0 * math.pi])[0]
-    res.checks.append(Check("STM one-rev return [m]", "periodic state", 0.0,
-                            float(np.max(np.abs(back[:3] - xi0_exact[:3]))), 1e-10, kind="abs",
-                            scale=float(np.linalg.norm(xi0_exact[:3])), note="/ |r0|"))
-
-    # 3. Boundary conditions met by the planned state (eq. 32): quadrature and
-    #    solve accuracy; 1e-9 relative to the state size.
-    for label, th, target in (("state(theta0)", th0, xi0), ("state(thetaf)", thf, xif)):
-        got = plan.state(th)
-        res.checks.append(Check(label + " position [m]", "boundary condition", 0.0,
-                                float(np.max(np.abs(got[:3] - target[:3]))), 1e-9, kind="abs",
-                                scale=float(np.max(np.abs(target[:3]))), note="/ max|r|"))
-        res.checks.append(Check(label + " velocity [m/s]", "boundary condition", 0.0,
-                                float(np.max(np.abs(got[3:] - target[3:]))), 1e-9, kind="abs",
-                                scale=float(np.max(np.abs(target[3:]))), note="/ max|v|"))
-
-    # 4. Independent: integrate the Tschauner-Hempel equations numerically
-    #    (reference.integrate_th, scipy ODE solver) with the C thrust from xi0
-    #    and compare with xif. Tolerance 1e-9 relative to the state size: the
-    #    integrator runs at rtol 1e-12 (DOP853), and over one revolution its
-    #    global error stays within a few hundred times that.
-    final = np.asarray(reference.integrate_th(case["sma"], case["ecc"], case["mu"], th0, thf, xi0,
-                                              plan.thrust), dtype=float)
-    res.checks.append(Check("integrated miss position [m]", "reference.integrate_th", 0.0,
-                            float(np.max(np.abs(final[:3] - xif[:3]))), 1e-9, kind="abs",
-                            scale=float(np.max(np.abs(xif[:3]))), note="/ max|r_f|"))
-    res.checks.append(Check("integrated miss velocity [m/s]", "reference.integrate_th", 0.0,
-                            float(np.max(np.abs(final[3:] - xif[3:]))), 1e-9, kind="abs",
-                            scale=float(np.max(np.abs(xif[3:]))), note="/ max|v_f|"))
-
-    # 5. Independent numpy/scipy implementation of the same closed form:
-    #    double rounding only, 1e-10 relative.
-    ref = reference.plan(case["sma"], case["ecc"], case["mu"], th0, thf, xi0, xif)
-    res.checks.append(Check("J vs reference", "reference.plan", float(ref.cost), plan.cost, 1e-10))
-    ref_lam = np.asarray(ref.lambda0, dtype=float)
-    res.checks.append(Check("lambda~0 vs reference", "reference.plan", 0.0,
-                            float(np.max(np.abs(plan.lambda0 - ref_lam))), 1e-10, kind="abs",
-                            scale=float(np.max(np.abs(ref_lam))), note="max diff / max|lambda~0|"))
-    thetas = np.linspace(th0, thf, 401)
-    thrust_c = plan.thrust(thetas)
-    thrust_ref = np.asarray(ref.thrust(thetas), dtype=float)
-    res.checks.append(Check("thrust vs reference", "reference.plan", 0.0,
-                            float(np.max(np.abs(thrust_c - thrust_ref))), 1e-10, kind="abs",
-                            scale=float(np.max(np.abs(thrust_ref))), note="max diff / max|T|"))
-    res.checks.append(Check("delta-v vs reference [m/s]", "reference.plan", float(ref.delta_v()),
-                            plan.delta_v, 1e-7, note="|T| has kinks: quadrature-limited"))
-
-    # 6. Independent numerical solution of the optimal-control BVP (scipy
-    #    solve_bvp on state + costate, residual tolerance 1e-9): collocation-
-    #    limited, 1e-7 of max|T| leaves two orders of magnitude for the error of
-    #    the interpolant between residual and solution.
-    bvp = reference.solve_ocp_bvp(case["sma"], case["ecc"], case["mu"], th0, thf, xi0, xif)
-    thrust_bvp = np.asarray(bvp.thrust(thetas), dtype=float)
-    res.checks.append(Check("thrust vs BVP", "reference.solve_ocp_bvp", 0.0,
-                            float(np.max(np.abs(thrust_c - thrust_bvp))), 1e-7, kind="abs",
-                            scale=float(np.max(np.abs(thrust_c))), note="max diff / max|T|"))
-
-    if plots_dir is not None:
-        from ffcore import plots
-
-        theta_traj = np.linspace(th0, thf, 721)
-        rev = np.linspace(0.0, 2.0 * math.pi, 361)
-        reconf = plan.state(theta_traj)
-        ini = _propagate_uncontrolled(core, orbit, th0, xi0, th0 + rev)
-        fin = _propagate_uncontrolled(core, orbit, thf, xif, thf + rev)
-        res.plots.append(plots.plot_trajectory_3d(
-            os.path.join(plots_dir, "cho2008_fig1_trajectory.png"), reconf, ini, fin,
-            "Fig. 1: optimal reconfiguration, e = 0.1 (RSW)"))
-        res.plots.append(plots.plot_thrust(
-            os.path.join(plots_dir, "cho2008_fig2_thrust.png"), thetas, thrust_c,
-            "Fig. 2: thrust profiles (closed form)"))
-        res.plots.append(plots.plot_thrust_difference(
-            os.path.join(plots_dir, "cho2008_fig3_thrust_vs_bvp.png"), thetas, thrust_c - thrust_bvp,
-            "Fig. 3 (replacement): closed form minus numerical BVP"))
-    return res
-
-
-# Dumitriu, Lima & Udrea (2005), section 4: printed anomalies and closed-loop accuracy.
-DUMITRIU2005 = {"theta1_deg": 165.5566, "theta2_deg": 194.4434,
-                "final_position_error_m": 0.1, "final_velocity_error_mps": 0.05e-3,
-                "min_distance_fraction": 0.85}
-
-
-def write_gc_plots(plots_dir: str, sc, result, prefix: str = "gc") -> List[str]:
-    """The closed-loop figures (paper's Figs. 2-4 and the final-error history) into plots_dir."""
-    from ffcore import core, frames, plots
-
-    orbit = core.Orbit(sc.orbit.sma, sc.orbit.ecc, sc.mu)
-    thetas = orbit.time_to_true(result.time)
-    inc, raan, argp = (math.radians(sc.orbit.inc_deg), math.radians(sc.orbit.raan_deg),
-                       math.radians(sc.orbit.argp_deg))
-    rot = np.array([frames.lvlh_rotation_eci(raan, inc, argp, th) for th in thetas])  # (K, 3, 3)
-    pos_ipq = np.einsum("kab,knb->kna", rot, result.states[:, :, :3])
-    tgt_ipq = result.targets[:, :3] @ rot[-1].T
-    out = [plots.plot_gc_trajectories_xy(os.path.join(plots_dir, prefix + "_fig2_trajectories_xy.png"),
-                                         pos_ipq, result.names, tgt_ipq)]
-    labels = ["%s-%s" % (result.names[i], result.names[j]) for i, j in result.pairs]
-    rho_min = sc.avoidance.rho_min if sc.avoidance is not None else None
-    if result.pairs:
-        out.append(plots.plot_gc_distances(
-            os.path.join(plots_dir, prefix + "_fig3_distances.png"), result.time, result.distances, labels,
-            rho_min, "Inter-spacecraft distances (avoidance %s)" % ("on" if result.avoidance else "off")))
-    k = 1 if len(result.names) > 1 else 0  # SC2, as in the paper's Fig. 4
-    u_ipq = np.einsum("kab,kb->ka", rot[:-1], result.commands[:, k, :])
-    out.append(plots.plot_gc_controls(
-        os.path.join(plots_dir, prefix + "_fig4_controls_%s.png" % result.names[k]), result.time, u_ipq,
-        ("u_x IPQ [m/s^2]", "u_y IPQ [m/s^2]", "u_z IPQ [m/s^2]"),
-        "%s applied control accelerations (IPQ axes)" % result.names[k]))
-    err = result.states - result.target_history
-    out.append(plots.plot_gc_error_history(
-        os.path.join(plots_dir, prefix + "_final_error_history.png"), result.time,
-        np.linalg.norm(err[:, :, :3], axis=2), np.linalg.norm(err[:, :, 3:], axis=2), result.names))
-    return out
-
-
-def _run_gto(plots_dir: Optional[str]) -> CaseResult:
-    """Closed loop on the built-in gto scenario: every perturbation on, no navigation error."""
-    from ffcore import closedloop, core, scenario
-
-    res = CaseResult("gto", "Dumitriu, Lima & Udrea (2005) GTO formation acquisition, closed loop")
-    sc = scenario.gto()
-    paper = DUMITRIU2005
-    # theta1/theta2 from t1/t2 through the C Kepler solver (eq. 1); the paper's half period
-    # differs from ours by 0.03 s, hence 1e-3 deg (papers/README.md errata).
-    orbit = core.Orbit(sc.orbit.sma, sc.orbit.ecc, sc.mu)
-    for label, t, key in (("theta1 [deg]", sc.window.t1, "theta1_deg"), ("theta2 [deg]", sc.window.t2, "theta2_deg")):
-        res.checks.append(Check(label, "paper sec. 4", paper[key], math.degrees(orbit.time_to_true(t)),
-                                1e-3, kind="abs", note="errata: half period"))
-    if not (closedloop.has_c_avoidance() and closedloop.has_c_guidance()):
-        raise NotImplementedError("the C core lacks ff_pmp_plan_avoid or ff_guidance.h: the gto case "
-                                  "needs both (rebuild the extension)")
-    # both runs: the on-board guidance object decides (closedloop's default back end)
-    runs = {"off": closedloop.run(sc, avoidance=False), "on": closedloop.run(sc, avoidance=True)}
-    main = runs["on"]
-    for i, name in enumerate(main.names):
-        res.checks.append(Check("%s final position error [m]" % name, "paper sec. 4: 0.1 m",
-                                paper["final_position_error_m"], float(main.final_position_error[i]), 0.0,
-                                kind="max", note="avoidance on, guidance %s" % main.guidance))
-        res.checks.append(Check("%s final velocity error [m/s]" % name, "paper sec. 4: 0.05 mm/s",
-                                paper["final_velocity_error_mps"], float(main.final_velocity_error[i]), 0.0,
-                                kind="max", note="delta-v %.4f m/s" % main.delta_v[i]))
-    rho_min = sc.avoidance.rho_min
-    off = runs["off"]
-    res.checks.append(Check("closest approach, no avoidance [m]", "scenario: violates rho_min", rho_min,
-                            off.min_distance, 0.0, kind="max",
-                            note="%s-%s at t = %.0f s" % (off.min_distance_pair + (off.min_distance_time,))))
-    on = runs["on"]
-    res.checks.append(Check("closest approach, avoidance [m]", "issue 3: >= 0.85 rho_min",
-                            paper["min_distance_fraction"] * rho_min, on.min_distance, 0.0, kind="min",
-                            note="%s-%s at t = %.0f s; %d of %d replans converged"
-                            % (on.min_distance_pair + (on.min_distance_time,
-                                                       on.replans - on.unconverged_avoidance_replans,
-                                                       on.replans))))
-    if plots_dir is not None:
-        for key, r in runs.items():
-            res.plots.extend(write_gc_plots(plots_dir, sc, r, prefix="gto_avoid_%s" % key))
-    return res
-
-
-#: The validation cases, run in order by ``ffcore validate``.
-CASES: List[ValidationCase] = [
-    ValidationCase("cho2008", "Cho, Park & Choi (2008) worked example", _run_cho2008),
-    ValidationCase("gto", "Dumitriu, Lima & Udrea (2005) GTO formation acquisition, closed loop", _run_gto),
-]
-
-
-def run_cases(plots_dir: Optional[str] = None, cases: Optional[Sequence[ValidationCase]] = None
-              ) -> List[CaseResult]:
-    """Run validation cases (all of CASES by default); a case that raises is a failed case."""
-    results = []
-    for case in (CASES if cases is None else cases):
-        try:
-            results.append(case.run(plots_dir))
-        except Exception as err:  # noqa: BLE001 - reported as a failed case, never hidden
-            results.append(CaseResult(case.name, case.title, error="%s: %s" % (type(err).__name__, err)))
-    return results
-
-
-def _format_table(results: Sequence[CaseResult]) -> str:
-    header = "%-34s %-30s %15s %15s %10s %8s  %s" % (
-        "quantity", "paper / expected (source)", "expected", "computed", "rel.diff", "tol", "result")
-    lines = []
-    for res in results:
-        lines.append("== %s: %s" % (res.name, res.title))
-        if res.error is not None:
-            lines.append("   ERROR %s" % res.error)
-            continue
-        lines.append(header)
-        for chk in res.checks:
-            verdict = ("PENDING: %s" % chk.pending) if chk.pending is not None else (
-                "pass" if chk.passed else "FAIL")
-            lines.append("%-34s %-30s %15.6e %15.6e %10.2e %8.0e  %s%s" % (
-                chk.quantity, chk.source, chk.expected, chk.computed, chk.difference, chk.tolerance,
-                verdict, ("  (%s)" % chk.note) if chk.note else ""))
-        for path in res.plots:
-            lines.append("wrote %s" % path)
-    passed = all(r.passed for r in results)
-    n_pending = sum(len(r.pending) for r in results)
-    lines.append("%s: %d case(s), %d check(s) failed%s" % (
-        "PASS" if passed else "FAIL", len(results),
-        sum(1 for r in results for c in r.checks if not c.passed and c.pending is None)
-        + sum(1 for r in results if r.error),
-        (", %d PENDING (not passed, not failed)" % n_pending) if n_pending else ""))
-    return "\n".join(lines)
-
-
 def _cmd_validate(args: argparse.Namespace) -> int:
     staged = StagedDir("--plots", args.plots) if args.plots is not None else None
     try:
-        results = run_cases(None if staged is None else staged.dir)
+        results = validation.run_cases(None if staged is None else staged.dir)
         if staged is not None:
             if any(r.error for r in results):  # a case raised: its figures may be partial, write none
                 for r in results:
@@ -775,67 +319,15 @@ def _cmd_validate(args: argparse.Namespace) -> int:
             staged.discard()
     passed = all(r.passed for r in results)
     if args.json:
-        emit(json.dumps({
-            "passed": passed,
-            "pending": [{"case": r.name, "quantity": c.quantity, "reason": c.pending}
-                        for r in results for c in r.pending],
-            "cases": [{"name": r.name, "title": r.title, "passed": r.passed, "error": r.error,
-                       "pending": len(r.pending),
-                       "checks": [c.as_dict() for c in r.checks], "plots": r.plots} for r in results],
-        }, allow_nan=False))
+        emit(json.dumps(validation.results_json(results), allow_nan=False))
     else:
-        emit(_format_table(results))
+        emit(validation.format_table(results))
     return 0 if passed else 1
 
 
 # ---------------------------------------------------------------------------
 # gc: the closed loop of a scenario
 # ---------------------------------------------------------------------------
-_SCENARIO_FIELD_OF_ERROR = {
-    "SpacecraftRangeError": "spacecraft",
-    "StepsRangeError": "guidance.steps",
-    "MassRangeError": "spacecraft[].mass",
-    "ThrustLimitsError": "thrust",
-    "SpanRangeError": "window",
-    "AngleOrderError": "window",
-    "OutOfRangeError": "window",
-    "BadModeError": "guidance.discretization",
-}
-#: GuidanceConfig argument (FfcoreError.argument) -> scenario field
-_SCENARIO_FIELD_OF_ARGUMENT = {
-    "t1": "window.t1", "t2": "window.t2", "targets_lvlh_dt": "spacecraft", "masses": "spacecraft[].mass",
-    "steps": "guidance.steps", "discretization": "guidance.discretization", "u_min": "thrust.u_min",
-    "u_max": "thrust.u_max", "replan_every": "guidance.replan_every",
-    "final_replan_every": "guidance.final_replan_every", "final_window": "guidance.final_window",
-    "min_replan_window": "window", "avoidance.rho_min": "avoidance.rho_min",
-    "avoidance.weight": "avoidance.weight", "avoidance.auto_start": "avoidance.weight",
-}
-
-
-def scenario_field(err) -> str:
-    """The scenario field a C error of the guidance of a scenario points at (e.g. a
-    MassRangeError naming ``masses[1]`` -> ``spacecraft[1].mass``)."""
-    arg = getattr(err, "argument", None) or ""
-    m = re.match(r"^(masses|targets_lvlh_dt)\[(\d+)", arg)
-    if m:
-        return "spacecraft[%s].%s" % (m.group(2), "mass" if m.group(1) == "masses" else "final")
-    return _SCENARIO_FIELD_OF_ARGUMENT.get(arg) or _SCENARIO_FIELD_OF_ERROR.get(type(err).__name__, "(scenario)")
-
-
-def _scenario_refused(err, option: str = "--scenario") -> UsageError:
-    return UsageError(option, "%s: %s [%s]" % (scenario_field(err), err, err.status_name or "code %d" % err.code))
-
-
-def preflight(sc, avoidance: bool) -> None:
-    """Give scenario ``sc`` to the C guidance object (ff_guidance_init, no planning): an
-    FfcoreError here is a scenario the C core refuses, found before any run or output."""
-    from ffcore import closedloop, core
-
-    if not closedloop.has_c_guidance():
-        return
-    core.Guidance(core.Orbit(sc.orbit.sma, sc.orbit.ecc, sc.mu), closedloop.guidance_config(sc, avoidance))
-
-
 def gc_result(result) -> dict:
     """The JSON object of ``ffcore gc --json`` (issue 3's fields, then run information)."""
     return result.summary()
@@ -881,10 +373,9 @@ def _cmd_gc(args: argparse.Namespace) -> int:
             result = closedloop.run(sc, dt=closedloop.DEFAULT_DT if args.dt is None else args.dt,
                                     avoidance=avoidance, progress=not args.no_progress)
         except core.FfcoreError as err:  # a C status in the middle of the closed loop (a replan)
-            raise UsageError("--scenario", "during the closed loop: %s [%s]"
-                             % (err, err.status_name or "code %d" % err.code)) from None
+            raise UsageError("--scenario", "during the closed loop: %s [%s]" % (err, status_tag(err))) from None
         if staged is not None:
-            plots_written = staged.publish(write_gc_plots(staged.dir, sc, result))
+            plots_written = staged.publish(closedloop.write_gc_plots(staged.dir, sc, result))
     finally:
         if staged is not None:
             staged.discard()
@@ -898,50 +389,20 @@ def _cmd_gc(args: argparse.Namespace) -> int:
 
 
 # ---------------------------------------------------------------------------
-# campaign: checks before ffcore.campaign runs anything
-# ---------------------------------------------------------------------------
-def _cmd_campaign(args: argparse.Namespace) -> int:
-    """``ffcore campaign``: the output folders are checked and the nominal scenario is given to
-    the C guidance object first (exit 2, nothing written, no cluster started), then
-    :func:`ffcore.campaign.run_campaign_cli` runs (its own exit statuses)."""
-    from ffcore import campaign, core, scenario
-
-    if args.replay is None:
-        check_writable_dir("--out", args.out)
-    if args.plots is not None:
-        check_writable_dir("--plots", args.plots)
-    try:
-        sc, _ = campaign.load_campaign(args.scenario, args.dispersions)
-    except scenario.ScenarioError:
-        sc = None  # reported by the campaign handler, with the field
-    if sc is not None:
-        try:
-            preflight(sc, sc.avoidance is not None and not args.no_avoidance)
-        except core.FfcoreError as err:
-            raise _scenario_refused(err) from None
-    return int(campaign.run_campaign_cli(args))
-
-
-# ---------------------------------------------------------------------------
 def main(argv: Optional[Sequence[str]] = None) -> int:
     """Entry point of the ``ffcore`` console script; returns the exit status."""
     parser = build_parser()
     args = parser.parse_args(argv)
-    try:
-        return int(args.handler(args))
-    except UsageError as err:
-        message = str(err)
-    except OSError as err:  # a file or folder the command could not read or write
-        where = err.filename if err.filename is not None else "(file)"
-        message = "cannot access %r: %s" % (where, err.strerror or err)
-    except Exception as err:  # noqa: BLE001 - only the C core's statuses are turned into exit 2
-        from ffcore.core import FfcoreError
+    return run_handler(args.command, args.handler, args)
 
-        if not isinstance(err, FfcoreError):
-            raise
-        message = "%s [%s]" % (err, err.status_name or "code %d" % err.code)
-    sys.stderr.write("ffcore %s: error: %s\n" % (args.command, " ".join(message.split())))
-    return 2
+
+def __getattr__(name: str):
+    """``ffcore.cli.write_gc_plots`` (now :func:`ffcore.closedloop.write_gc_plots`), imported on
+    use so that ``import ffcore.cli`` does not load the C extension."""
+    if name == "write_gc_plots":
+        from .closedloop import write_gc_plots
+        return write_gc_plots
+    raise AttributeError("module %r has no attribute %r" % (__name__, name))
 
 
 if __name__ == "__main__":

@@ -65,6 +65,7 @@ side's paper order [x, x', z, z', y, y'] is used only at the interface.
 from __future__ import annotations
 
 import math
+import os
 import sys
 import time as _time
 from dataclasses import dataclass, field
@@ -536,3 +537,36 @@ def run(sc: _scn.Scenario, dt: float = DEFAULT_DT, avoidance: Optional[bool] = N
         distances=dist, pairs=pairs, replans=g.replans, replan_times=replan_times,
         guidance=g.name, avoidance=want_avoid, dt=float(dt), runtime_s=runtime,
         micrometeoroid_hits=len(sim.micrometeoroid_log), plan_info=plan_info)
+
+
+# ---------------------------------------------------------------------------------- figures
+def write_gc_plots(plots_dir: str, sc, result, prefix: str = "gc") -> List[str]:
+    """The closed-loop figures (paper's Figs. 2-4 and the final-error history) into plots_dir."""
+    from . import frames, plots
+
+    orbit = core.Orbit(sc.orbit.sma, sc.orbit.ecc, sc.mu)
+    thetas = orbit.time_to_true(result.time)
+    inc, raan, argp = (math.radians(sc.orbit.inc_deg), math.radians(sc.orbit.raan_deg),
+                       math.radians(sc.orbit.argp_deg))
+    rot = np.array([frames.lvlh_rotation_eci(raan, inc, argp, th) for th in thetas])  # (K, 3, 3)
+    pos_ipq = np.einsum("kab,knb->kna", rot, result.states[:, :, :3])
+    tgt_ipq = result.targets[:, :3] @ rot[-1].T
+    out = [plots.plot_gc_trajectories_xy(os.path.join(plots_dir, prefix + "_fig2_trajectories_xy.png"),
+                                         pos_ipq, result.names, tgt_ipq)]
+    labels = ["%s-%s" % (result.names[i], result.names[j]) for i, j in result.pairs]
+    rho_min = sc.avoidance.rho_min if sc.avoidance is not None else None
+    if result.pairs:
+        out.append(plots.plot_gc_distances(
+            os.path.join(plots_dir, prefix + "_fig3_distances.png"), result.time, result.distances, labels,
+            rho_min, "Inter-spacecraft distances (avoidance %s)" % ("on" if result.avoidance else "off")))
+    k = 1 if len(result.names) > 1 else 0  # SC2, as in the paper's Fig. 4
+    u_ipq = np.einsum("kab,kb->ka", rot[:-1], result.commands[:, k, :])
+    out.append(plots.plot_gc_controls(
+        os.path.join(plots_dir, prefix + "_fig4_controls_%s.png" % result.names[k]), result.time, u_ipq,
+        ("u_x IPQ [m/s^2]", "u_y IPQ [m/s^2]", "u_z IPQ [m/s^2]"),
+        "%s applied control accelerations (IPQ axes)" % result.names[k]))
+    err = result.states - result.target_history
+    out.append(plots.plot_gc_error_history(
+        os.path.join(plots_dir, prefix + "_final_error_history.png"), result.time,
+        np.linalg.norm(err[:, :, :3], axis=2), np.linalg.norm(err[:, :, 3:], axis=2), result.names))
+    return out

@@ -198,20 +198,20 @@ def test_validate_json():
 
 def test_validate_fails_on_a_failed_check(monkeypatch, capsys):
     """A failing check gives exit status 1 (the checks are not decorative)."""
-    from ffcore import cli
-    bad = dict(cli.CHO2008, cost=cli.CHO2008["cost"] * 1.001)  # paper J off by 1e-3
-    monkeypatch.setattr(cli, "CHO2008", bad)
+    from ffcore import cli, validation
+    bad = dict(validation.CHO2008, cost=validation.CHO2008["cost"] * 1.001)  # paper J off by 1e-3
+    monkeypatch.setattr(validation, "CHO2008", bad)
     assert cli.main(["validate"]) == 1
     out = capsys.readouterr().out
     assert "FAIL" in out
 
 
 def test_validate_case_that_raises_fails(monkeypatch, capsys):
-    from ffcore import cli
+    from ffcore import cli, validation
 
     def broken(_plots):
         raise ffcore.EccentricityRangeError(4, "boom")
-    monkeypatch.setattr(cli, "CASES", [cli.ValidationCase("broken", "raises", broken)])
+    monkeypatch.setattr(validation, "CASES", [validation.ValidationCase("broken", "raises", broken)])
     assert cli.main(["validate", "--json"]) == 1
     data = json.loads(capsys.readouterr().out)
     assert data["passed"] is False and "boom" in data["cases"][0]["error"]

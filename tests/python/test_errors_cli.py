@@ -26,7 +26,7 @@ import tempfile
 
 import pytest
 
-from ffcore import cli, closedloop, core, scenario
+from ffcore import cli, closedloop, core, scenario, validation
 from ffcore._ffcore_cffi import lib
 
 PLAN = ["plan", "--sma", "7.78e6", "--ecc", "0.1", "--theta0", "0", "--thetaf", repr(2.0 * math.pi),
@@ -196,8 +196,8 @@ def test_unexpected_c_error_and_os_error_are_exit_2(capsys, monkeypatch):
 @pytest.fixture
 def cho_only(monkeypatch):
     """validate with the cho2008 case only (the gto closed loop is test_cli.py's)."""
-    (case,) = [c for c in cli.CASES if c.name == "cho2008"]
-    monkeypatch.setattr(cli, "CASES", [case])
+    (case,) = [c for c in validation.CASES if c.name == "cho2008"]
+    monkeypatch.setattr(validation, "CASES", [case])
     return case
 
 
@@ -205,7 +205,7 @@ def test_validate_plots_under_a_file(tmp_path, capsys, monkeypatch):
     (tmp_path / "afile").write_text("x")
     before = snapshot(tmp_path)
     ran = []
-    monkeypatch.setattr(cli, "run_cases", lambda *a, **k: ran.append(1))  # must not be reached
+    monkeypatch.setattr(validation, "run_cases", lambda *a, **k: ran.append(1))  # must not be reached
     rc, out, err = run_main(capsys, ["validate", "--plots", str(tmp_path / "afile" / "figs")])
     assert_refused(rc, out, err, "--plots", "is not a directory")
     assert not ran and snapshot(tmp_path) == before
