@@ -88,13 +88,13 @@ GUIDANCE_MIN_STEPS = core.GUIDANCE_MIN_STEPS
 
 
 def has_c_guidance() -> bool:
-    """True when the compiled extension has the on-board guidance object (ff_guidance.h)."""
-    return core.has_guidance()
+    """True: the compiled extension always has the on-board guidance object (ff_guidance.h)."""
+    return True
 
 
 def has_c_avoidance() -> bool:
-    """True when the compiled extension has the collision-avoiding planner (ff_pmp_plan_avoid)."""
-    return core.has_avoidance()
+    """True: the compiled extension always has the collision-avoiding planner (ff_pmp_plan_avoid)."""
+    return True
 
 
 def replan_instants(t1: float, t2: float, replan_every: float, final_replan_every: float,
@@ -399,9 +399,9 @@ def run(sc: _scn.Scenario, dt: float = DEFAULT_DT, avoidance: Optional[bool] = N
     Args:
         sc: the scenario (``ffcore.scenario.load`` / ``gto()``).
         dt: largest truth step [s] (module docstring).
-        avoidance: None = as the scenario says (if the C planner has avoidance); False = off;
-            True = on (NotImplementedError if the C core lacks it).
-        guidance: ``"c"`` (the on-board object, default when compiled), ``"python"``.
+        avoidance: None = as the scenario says; False = off; True = on (ValueError if the
+            scenario has no ``avoidance`` block).
+        guidance: ``"c"`` (the on-board object, the default) or ``"python"``.
         progress: progress bar on stderr.
         window: (t1, t2) overriding the scenario's (for cheaper test variants): the scenario's
             initial states are then taken at the new t1 and its targets at the new t2 (a
@@ -421,6 +421,45 @@ def run(sc: _scn.Scenario, dt: float = DEFAULT_DT, avoidance: Optional[bool] = N
     Returns:
         :class:`ClosedLoopResult`.
     """
+    setup = _build(sc, dt, avoidance, guidance, window, truth_overrides, truth_factory, guidance_factory)
+    history = _loop(setup, progress, callback)
+    return _summarize(setup, history)
+
+
+@dataclass
+class _Setup:
+    """What :func:`_build` makes for one run: the scenario actually flown, its orbit, the
+    guidance back end, the truth and the quantities the loop and the summary need."""
+
+    sc: _scn.Scenario
+    dt: float
+    avoidance: bool
+    orbit: core.Orbit
+    guidance: object  # _CGuidance or _PythonGuidance
+    sim: object  # TruthSim (or the truth_factory's object)
+    noisy: bool  # the truth has a navigation error: measure it, not the sampled truth
+    targets_xyz: np.ndarray  # (N, 6) LVLH [x, y, z, vx, vy, vz], d/dt
+    targets_paper: np.ndarray  # the same in paper order
+    t_wall: float  # perf_counter() before the truth was built (start of runtime_s)
+
+
+@dataclass
+class _History:
+    """What :func:`_loop` records at every truth-step boundary."""
+
+    times: List[float]
+    states: List[np.ndarray]
+    commands: List[np.ndarray]
+    replan_times: List[float]
+    plan_info: List[dict]
+    clamped_time: np.ndarray  # (N,) time-weighted count of axis commands at 0 or +-u_max/m [s]
+    runtime_s: float
+
+
+def _build(sc: _scn.Scenario, dt: float, avoidance: Optional[bool], guidance: Optional[str],
+           window: Optional[Tuple[float, float]], truth_overrides: Optional[dict],
+           truth_factory: Optional[Callable], guidance_factory: Optional[Callable]) -> _Setup:
+    """Check the arguments of :func:`run` and build its guidance back end and truth."""
     from .truth import TruthSim
 
     if not dt > 0.0:
@@ -431,22 +470,14 @@ def run(sc: _scn.Scenario, dt: float = DEFAULT_DT, avoidance: Optional[bool] = N
     want_avoid = sc.avoidance is not None if avoidance is None else bool(avoidance)
     if want_avoid and sc.avoidance is None:
         raise ValueError("avoidance requested but the scenario has no 'avoidance' block")
-    if want_avoid and not has_c_avoidance():
-        if avoidance:
-            raise NotImplementedError("collision avoidance is not in the C core yet")
-        want_avoid = False  # scenario asks for it, the core cannot: run without, and say so
     if guidance is None:
-        guidance = "c" if has_c_guidance() else "python"
-    if guidance == "c" and not has_c_guidance():
-        raise NotImplementedError("the extension was built without ff_guidance.h")
+        guidance = "c"
     if guidance not in ("c", "python"):
         raise ValueError("guidance must be 'c' or 'python', got %r" % (guidance,))
     if guidance_factory is not None and guidance != "c":
         raise ValueError("guidance_factory builds the C guidance object: only with guidance='c'")
 
     orbit = core.Orbit(sc.orbit.sma, sc.orbit.ecc, sc.mu)
-    t1, t2 = sc.window.t1, sc.window.t2
-    n_sc = sc.n_spacecraft
     targets_xyz = sc.final_states("lvlh")
     targets_paper = core.lvlh_xyz_to_paper_order(targets_xyz)
     if guidance == "c":
@@ -456,9 +487,18 @@ def run(sc: _scn.Scenario, dt: float = DEFAULT_DT, avoidance: Optional[bool] = N
     opts = sc.truth_options(**(truth_overrides or {}))
     t_wall = _time.perf_counter()
     make_truth = TruthSim if truth_factory is None else truth_factory
-    sim = make_truth(sc.orbit, sc.masses, sc.initial_states("lvlh"), t0=t1, frame="lvlh",
+    sim = make_truth(sc.orbit, sc.masses, sc.initial_states("lvlh"), t0=sc.window.t1, frame="lvlh",
                      options=opts, seed=sc.truth.seed, mu=sc.mu)
+    return _Setup(sc=sc, dt=dt, avoidance=want_avoid, orbit=orbit, guidance=g, sim=sim,
+                  noisy=opts.position_sigma > 0.0 or opts.velocity_sigma > 0.0, targets_xyz=targets_xyz,
+                  targets_paper=targets_paper, t_wall=t_wall)
 
+
+def _loop(setup: _Setup, progress: bool, callback: Optional[Callable[[float], None]]) -> _History:
+    """Fly the closed loop from t1 to t2 in truth steps of at most dt, cut at the replan
+    instants (module docstring), recording the samples, commands and replans."""
+    sc, g, sim, dt = setup.sc, setup.guidance, setup.sim, setup.dt
+    t1, t2 = sc.window.t1, sc.window.t2
     times = [t1]
     states = [sim.relative_states("lvlh")]
     cmds: List[np.ndarray] = []
@@ -470,14 +510,13 @@ def run(sc: _scn.Scenario, dt: float = DEFAULT_DT, avoidance: Optional[bool] = N
     u_max_acc = sc.thrust.u_max / sc.masses
     u_lim = u_max_acc[:, None]
     u_tol = 1e-12 * np.abs(u_lim)
-    clamped_time = np.zeros(n_sc)
-    noisy = opts.position_sigma > 0.0 or opts.velocity_sigma > 0.0
+    clamped_time = np.zeros(sc.n_spacecraft)
     try:
         while t < t2 - eps:
             meas = None
             if g.needs_states_every_cycle or g.replan_due(t):
                 # no navigation error: the measurement is the truth at t, already sampled
-                meas = core.lvlh_xyz_to_paper_order(sim.measured_relative_states("lvlh") if noisy
+                meas = core.lvlh_xyz_to_paper_order(sim.measured_relative_states("lvlh") if setup.noisy
                                                     else states[-1])
             cmd, replanned = g.step(t, meas)
             if replanned:
@@ -503,14 +542,34 @@ def run(sc: _scn.Scenario, dt: float = DEFAULT_DT, avoidance: Optional[bool] = N
                 callback(t)
     finally:
         bar.close()
-    runtime = _time.perf_counter() - t_wall
+    return _History(times=times, states=states, commands=cmds, replan_times=replan_times, plan_info=plan_info,
+                    clamped_time=clamped_time, runtime_s=_time.perf_counter() - setup.t_wall)
 
-    time_arr = np.array(times)
-    st = np.array(states)
-    cm = np.array(cmds)
+
+def _target_history(orbit: core.Orbit, theta2: float, targets_paper: np.ndarray, time: np.ndarray) -> np.ndarray:
+    """(K, N, 6) the free linear motion of the final formation through the targets at theta2
+    (ff_lvlh_stm), LVLH [x, y, z, vx, vy, vz] d/dt, at the sample times."""
+    b = core.lvlh_dt_to_dtheta(orbit, theta2, targets_paper)
+    thetas = orbit.time_to_true(time)
+    hist = np.empty((len(time),) + targets_paper.shape)
+    for k, th in enumerate(thetas):
+        phi = core.lvlh_stm(orbit, th, theta2)
+        hist[k] = core.lvlh_paper_order_to_xyz(core.lvlh_dtheta_to_dt(orbit, th, b @ phi.T))
+    return hist
+
+
+def _summarize(setup: _Setup, history: _History) -> ClosedLoopResult:
+    """The :class:`ClosedLoopResult` of a flown loop: final errors, delta-v, clamped fraction,
+    pair distances and the closest approach, the targets' history."""
+    sc = setup.sc
+    t1, t2 = sc.window.t1, sc.window.t2
+    n_sc = sc.n_spacecraft
+    time_arr = np.array(history.times)
+    st = np.array(history.states)
+    cm = np.array(history.commands)
     hs = np.diff(time_arr)
     delta_v = np.sum(np.linalg.norm(cm, axis=2) * hs[:, None], axis=0)
-    err = st[-1] - targets_xyz
+    err = st[-1] - setup.targets_xyz
     pairs = [(i, j) for i in range(n_sc) for j in range(i + 1, n_sc)]
     dist = (np.array([np.linalg.norm(st[:, j, :3] - st[:, i, :3], axis=1) for i, j in pairs]).T
             if pairs else np.zeros((len(time_arr), 0)))
@@ -519,24 +578,17 @@ def run(sc: _scn.Scenario, dt: float = DEFAULT_DT, avoidance: Optional[bool] = N
         pair_names = (sc.spacecraft[pi].name, sc.spacecraft[pj].name)
     else:
         dmin, pair_names, tmin = math.inf, ("", ""), t1
-    # free linear motion of the final formation through the targets, for the error history
-    theta2 = sc.theta2
-    b = core.lvlh_dt_to_dtheta(orbit, theta2, targets_paper)
-    thetas = orbit.time_to_true(time_arr)
-    hist = np.empty_like(st)
-    for k, th in enumerate(thetas):
-        phi = core.lvlh_stm(orbit, th, theta2)
-        hist[k] = core.lvlh_paper_order_to_xyz(core.lvlh_dtheta_to_dt(orbit, th, b @ phi.T))
+    hist = _target_history(setup.orbit, sc.theta2, setup.targets_paper, time_arr)
     return ClosedLoopResult(
         names=[s.name for s in sc.spacecraft], time=time_arr, states=st, commands=cm,
-        targets=targets_xyz, target_history=hist,
+        targets=setup.targets_xyz, target_history=hist,
         final_position_error=np.linalg.norm(err[:, :3], axis=1),
         final_velocity_error=np.linalg.norm(err[:, 3:], axis=1),
-        delta_v=delta_v, clamped_fraction=clamped_time / (t2 - t1),
+        delta_v=delta_v, clamped_fraction=history.clamped_time / (t2 - t1),
         min_distance=dmin, min_distance_pair=pair_names, min_distance_time=tmin,
-        distances=dist, pairs=pairs, replans=g.replans, replan_times=replan_times,
-        guidance=g.name, avoidance=want_avoid, dt=float(dt), runtime_s=runtime,
-        micrometeoroid_hits=len(sim.micrometeoroid_log), plan_info=plan_info)
+        distances=dist, pairs=pairs, replans=setup.guidance.replans, replan_times=history.replan_times,
+        guidance=setup.guidance.name, avoidance=setup.avoidance, dt=float(setup.dt), runtime_s=history.runtime_s,
+        micrometeoroid_hits=len(setup.sim.micrometeoroid_log), plan_info=history.plan_info)
 
 
 # ---------------------------------------------------------------------------------- figures
