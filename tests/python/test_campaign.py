@@ -8,6 +8,7 @@ kept, so the perturbation seed matters), and 120 s truth steps: ~0.3 s per run i
 """
 
 import argparse
+import dataclasses
 import json
 import math
 import os
@@ -159,7 +160,7 @@ def test_each_dispersion_reaches_the_model(monkeypatch, cheap):
     assert all(np.array_equal(p, s[2]) for p, s in zip(nom.propagate, nom.steps))  # applied = commanded
 
     # initial relative states: the truth starts off-nominal, the guidance's first replan sees it
-    spy, d, _ = _spy_run(monkeypatch, cheap, cp.dataclasses.replace(none, initial_position_sigma=(5.0, 6.0, 7.0),
+    spy, d, _ = _spy_run(monkeypatch, cheap, dataclasses.replace(none, initial_position_sigma=(5.0, 6.0, 7.0),
                                                                     initial_velocity_sigma=(1e-3, 2e-3, 3e-3)))
     assert np.any(d.initial_offset != 0.0)
     assert np.allclose(spy.truth_init[0]["initial"], x0 + d.initial_offset, rtol=0, atol=1e-12)
@@ -168,7 +169,7 @@ def test_each_dispersion_reaches_the_model(monkeypatch, cheap):
     assert not np.allclose(first_states, core.lvlh_paper_order_to_xyz(nom.steps[0][1]), rtol=0, atol=1e-3)
 
     # navigation error: the guidance receives the truth plus noise of the stated size
-    spy, d, _ = _spy_run(monkeypatch, cheap, cp.dataclasses.replace(none, navigation_position_sigma=0.5,
+    spy, d, _ = _spy_run(monkeypatch, cheap, dataclasses.replace(none, navigation_position_sigma=0.5,
                                                                     navigation_velocity_sigma=1e-4))
     noise = core.lvlh_paper_order_to_xyz(spy.steps[0][1]) - core.lvlh_paper_order_to_xyz(nom.steps[0][1])
     assert np.all(noise != 0.0)
@@ -177,7 +178,7 @@ def test_each_dispersion_reaches_the_model(monkeypatch, cheap):
     assert len({s[1].tobytes() for s in spy.steps}) == len(spy.steps)
 
     # thruster scale factor and misalignment: the truth applies M u_cmd, M = R diag(scale)
-    spy, d, _ = _spy_run(monkeypatch, cheap, cp.dataclasses.replace(none, thrust_scale_sigma=0.05,
+    spy, d, _ = _spy_run(monkeypatch, cheap, dataclasses.replace(none, thrust_scale_sigma=0.05,
                                                                     thrust_misalignment_sigma_deg=2.0))
     assert np.all(d.thrust_scale != 1.0) and np.all(d.misalignment != 0.0)
     assert len(spy.propagate) == len(spy.steps) > 100
@@ -193,7 +194,7 @@ def test_each_dispersion_reaches_the_model(monkeypatch, cheap):
 
     # spacecraft mass: the truth gets the true masses, the guidance the nominal ones, and the
     # commanded acceleration is applied scaled by m_nominal / m_true
-    spy, d, _ = _spy_run(monkeypatch, cheap, cp.dataclasses.replace(none, mass_sigma=0.05))
+    spy, d, _ = _spy_run(monkeypatch, cheap, dataclasses.replace(none, mass_sigma=0.05))
     assert np.all(d.mass_true != cheap.masses)
     assert np.array_equal(spy.truth_init[0]["masses"], d.mass_true)
     assert np.array_equal(np.asarray(spy.guidance_cfg[0].masses, dtype=float), cheap.masses)
@@ -201,14 +202,14 @@ def test_each_dispersion_reaches_the_model(monkeypatch, cheap):
     assert np.allclose(spy.propagate[k], spy.steps[k][2] * (cheap.masses / d.mass_true)[:, None], rtol=1e-14, atol=0)
 
     # perturbation seed: the truth gets the run's seed (micrometeoroids), not the scenario's
-    spy, d, _ = _spy_run(monkeypatch, cheap, cp.dataclasses.replace(none, perturbation_seed=True))
+    spy, d, _ = _spy_run(monkeypatch, cheap, dataclasses.replace(none, perturbation_seed=True))
     assert spy.truth_init[0]["seed"] == d.truth_seed != cheap.truth.seed
-    spy2, d2, _ = _spy_run(monkeypatch, cheap, cp.dataclasses.replace(none, perturbation_seed=True), run=4)
+    spy2, d2, _ = _spy_run(monkeypatch, cheap, dataclasses.replace(none, perturbation_seed=True), run=4)
     assert spy2.truth_init[0]["seed"] == d2.truth_seed != d.truth_seed
 
     # replan timing jitter: the C guidance replans at the schedule's instants plus the draws
     sig = 3.0
-    spy, d, _ = _spy_run(monkeypatch, cheap, cp.dataclasses.replace(none, replan_jitter_sigma=sig))
+    spy, d, _ = _spy_run(monkeypatch, cheap, dataclasses.replace(none, replan_jitter_sigma=sig))
     g = cheap.guidance
     sched = closedloop.replan_instants(cheap.window.t1, cheap.window.t2, g.replan_every,
                                        g.final_replan_every, g.final_window)
