@@ -14,6 +14,20 @@
 #include "ff_test.h"
 #include "ffcore/ffcore.h"
 
+/* Every non-NULL string of text[0 .. FF_STATUS_COUNT-1] differs from every other. */
+static void check_distinct(const char *const text[])
+{
+    int i;
+    int j;
+    for (i = 0; i < (int)FF_STATUS_COUNT; i++) {
+        for (j = i + 1; j < (int)FF_STATUS_COUNT; j++) {
+            if (text[i] != NULL && text[j] != NULL) {
+                FF_CHECK(strcmp(text[i], text[j]) != 0);
+            }
+        }
+    }
+}
+
 /* Contiguity and completeness come from the name table: a status appended
  * without a name (or a message) fails the build (the tables' length checks in
  * ff_status.c), and a code given an explicit value leaves a hole of empty
@@ -33,7 +47,6 @@ static void test_names_distinct_identifiers(void)
 {
     const char *name[FF_STATUS_COUNT];
     int i;
-    int j;
     for (i = 0; i < (int)FF_STATUS_COUNT; i++) {
         size_t k;
         name[i] = NULL;
@@ -50,13 +63,7 @@ static void test_names_distinct_identifiers(void)
             FF_CHECK((isupper(c) != 0) || (isdigit(c) != 0) || (c == (unsigned char)'_'));
         }
     }
-    for (i = 0; i < (int)FF_STATUS_COUNT; i++) {
-        for (j = i + 1; j < (int)FF_STATUS_COUNT; j++) {
-            if (name[i] != NULL && name[j] != NULL) {
-                FF_CHECK(strcmp(name[i], name[j]) != 0);
-            }
-        }
-    }
+    check_distinct(name);
 }
 
 /* The name is the enumerator's own spelling (the table is not shifted). */
@@ -79,7 +86,6 @@ static void test_messages_distinct_non_empty(void)
 {
     const char *msg[FF_STATUS_COUNT];
     int i;
-    int j;
     for (i = 0; i < (int)FF_STATUS_COUNT; i++) {
         msg[i] = NULL;
         FF_CHECK_STATUS(ff_status_message((FfStatus)i, &msg[i]), FF_OK);
@@ -97,13 +103,7 @@ static void test_messages_distinct_non_empty(void)
         FF_CHECK(strchr(msg[i], '\n') == NULL);
         FF_CHECK(strcmp(msg[i], "unknown status") != 0);
     }
-    for (i = 0; i < (int)FF_STATUS_COUNT; i++) {
-        for (j = i + 1; j < (int)FF_STATUS_COUNT; j++) {
-            if (msg[i] != NULL && msg[j] != NULL) {
-                FF_CHECK(strcmp(msg[i], msg[j]) != 0);
-            }
-        }
-    }
+    check_distinct(msg);
 }
 
 /* A few messages name the problem with the configured limit: check the
@@ -130,24 +130,25 @@ static void test_message_content(void)
     FF_CHECK(m != NULL && strstr(m, want) != NULL);
 }
 
-static void test_out_of_range(void)
+/* ff_status_message and ff_status_name alike: "unknown status" with
+ * FF_ERR_BAD_MODE outside the enum, FF_ERR_NULL_POINTER for a NULL output. */
+static void check_out_of_range(FfStatus (*lookup)(FfStatus status, const char **text))
 {
     static const int bad[] = {-1, -1000, (int)FF_STATUS_COUNT, (int)FF_STATUS_COUNT + 1, 0x7fffffff};
     int i;
     for (i = 0; i < (int)(sizeof(bad) / sizeof(bad[0])); i++) {
-        const char *m = NULL;
-        FF_CHECK_STATUS(ff_status_message((FfStatus)bad[i], &m), FF_ERR_BAD_MODE);
-        FF_CHECK(m != NULL && strcmp(m, "unknown status") == 0);
+        const char *t = NULL;
+        FF_CHECK_STATUS(lookup((FfStatus)bad[i], &t), FF_ERR_BAD_MODE);
+        FF_CHECK(t != NULL && strcmp(t, "unknown status") == 0);
     }
-    FF_CHECK_STATUS(ff_status_message(FF_OK, NULL), FF_ERR_NULL_POINTER);
-    FF_CHECK_STATUS(ff_status_message(FF_STATUS_COUNT, NULL), FF_ERR_NULL_POINTER);
-    for (i = 0; i < (int)(sizeof(bad) / sizeof(bad[0])); i++) {
-        const char *n = NULL;
-        FF_CHECK_STATUS(ff_status_name((FfStatus)bad[i], &n), FF_ERR_BAD_MODE);
-        FF_CHECK(n != NULL && strcmp(n, "unknown status") == 0);
-    }
-    FF_CHECK_STATUS(ff_status_name(FF_OK, NULL), FF_ERR_NULL_POINTER);
-    FF_CHECK_STATUS(ff_status_name(FF_STATUS_COUNT, NULL), FF_ERR_NULL_POINTER);
+    FF_CHECK_STATUS(lookup(FF_OK, NULL), FF_ERR_NULL_POINTER);
+    FF_CHECK_STATUS(lookup(FF_STATUS_COUNT, NULL), FF_ERR_NULL_POINTER);
+}
+
+static void test_out_of_range(void)
+{
+    check_out_of_range(ff_status_message);
+    check_out_of_range(ff_status_name);
 }
 
 int main(void)
