@@ -25,6 +25,7 @@ changes, since a baseline must describe a committed C core.
 import argparse
 import glob
 import os
+import platform
 import subprocess
 import sys
 import time
@@ -155,6 +156,24 @@ def git(*cmd):
         return None
 
 
+def host_note(args):
+    """Where the programs ran: libm's results depend on the C library and, on x86-64, on whether
+    the CPU has FMA (glibc picks FMA variants of sin, cos, ... at run time)."""
+    if args.emulator_arg:
+        return "emulated: " + " ".join(args.emulator_arg)
+    if args.dump_output:
+        return "firmware output read from a file"
+    libc = " ".join(platform.libc_ver())
+    flags = ""
+    try:
+        with open("/proc/cpuinfo", encoding="utf-8") as f:
+            cpu = next((l for l in f if l.startswith("flags")), "").split()
+        flags = ", CPU FMA " + ("yes" if "fma" in cpu else "no") if cpu else ""
+    except OSError:
+        pass
+    return f"{platform.machine()}, {libc}{flags}"
+
+
 def update(args, lines):
     dirty = git("status", "--porcelain", "--", "c")
     if dirty:
@@ -164,12 +183,13 @@ def update(args, lines):
     head = git("rev-parse", "HEAD") or "unknown (not a git checkout)"
     tree = git("rev-parse", "HEAD:c") or "unknown"
     last_c = git("log", "-1", "--format=%H", "--", "c") or "unknown"
-    others = git("status", "--porcelain")
+    others = git("status", "--porcelain", "--", ".", ":!tests/golden/baseline")
     note = f", plus uncommitted changes outside c/ in {len(others.splitlines())} paths" if others else ""
     header = [f"# ffcore golden baseline of build {args.build_id} (tests/golden/README.md)",
               f"# generated at commit {head}{note}",
               f"# C core: c/ tree {tree}, last changed by commit {last_c}",
               f"# build: {args.describe}",
+              f"# host: {host_note(args)}",
               "# regenerate: scripts/golden.sh --update " + args.build_id]
     os.makedirs(os.path.dirname(os.path.abspath(args.baseline)), exist_ok=True)
     with open(args.baseline, "w", encoding="utf-8") as f:
@@ -212,11 +232,14 @@ def main():
         return 1
     with open(args.baseline, encoding="utf-8") as f:
         expected = f.read().splitlines()
+    header = []
     while expected and expected[0].startswith("# "):
-        expected.pop(0)
+        header.append(expected.pop(0))
     if compare(expected, lines):
         print(f"golden: FAILED: build {args.build_id} differs from {args.baseline}; full output in "
               f"{args.output}")
+        print("golden: baseline " + next((h[2:] for h in header if h.startswith("# host:")), "host: (not recorded)")
+              + f"; this run: host: {host_note(args)}")
         return 1
     print(f"golden: {args.build_id}: identical to {args.baseline} ({len(expected)} lines)")
     return 0
