@@ -6,8 +6,10 @@
 #   whole ctest suite under qemu-user, then compare the target's validation dump with the
 #   host's (scripts/compare_dump.py, 1e-12 relative).
 # Bare-metal targets (cortex-m4f cortex-m7): build the firmware image, run it under
-#   qemu-system-arm on the mps2 board with semihosting (time limit), check its exit status
-#   and compare its dump with the host's.
+#   qemu-system-arm on the mps2 board with semihosting (time limit), check its exit status,
+#   compare its dump with the host's and, exactly, with the target's own golden baseline
+#   tests/golden/baseline/TARGET.txt (tests/golden/README.md; FF_GOLDEN_UPDATE=1 rewrites it).
+# On the Linux targets the ctest suite includes the same exact comparison (the test golden).
 # The host reference dump is built first in build/cross-host (host gcc). Needs
 # scripts/setup.sh and scripts/setup_cross.sh to have run. One closing line per target;
 # exit status non-zero if any target failed.
@@ -94,6 +96,13 @@ for t in "${targets[@]}"; do
       status=FAIL; detail="firmware exit status $rc"
     fi
     grep '^fail ' "$dump" || true
+    # exact: the dump against this target's own golden baseline (FF_GOLDEN_UPDATE=1 writes it)
+    if [ "$status" = OK ] &&
+       ! "$py" tests/golden/golden.py --build-id="$t" --baseline="tests/golden/baseline/$t.txt" \
+           --output="$build/golden-$t.txt" --dump-output="$dump" \
+           --describe="$(arm-none-eabi-gcc -dumpversion 2>/dev/null | sed 's/^/arm-none-eabi-gcc /'), $t firmware under qemu-system-arm $board"; then
+      status=FAIL; detail="dump differs from its golden baseline"
+    fi
   fi
   t2=$(date +%s)
   if [ "$status" = OK ] || [ -s "$dump" ]; then

@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
 # The golden replay (tests/golden/README.md) on named builds, outside the full test suites:
 #   scripts/golden.sh [--update] BUILD...     (or: scripts/golden.sh [--update] all)
-# BUILD is a baseline name of tests/golden/baseline/: host-gcc, host-clang, host-gcc-float or a
+# BUILD is a baseline name of tests/golden/baseline/: host-gcc, host-clang, host-gcc-float, a
 # Linux cross target (aarch64-linux-gnu, powerpc-linux-gnu, arm-linux-gnueabihf,
-# riscv64-linux-gnu: under qemu-user).
+# riscv64-linux-gnu: under qemu-user) or a Cortex-M firmware (cortex-m4f, cortex-m7: the
+# validation dump under qemu-system-arm, through scripts/cross_test.sh).
 # Host and Linux builds are configured in build/golden-BUILD, only the golden programs are built,
 # and the ctest test `golden` runs (it compares with the baseline and fails on any difference).
 # --update writes each build's baseline instead (FF_GOLDEN_UPDATE=1; refused while c/ has
@@ -14,7 +15,7 @@ set -uo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$here"
 all=(host-gcc host-clang host-gcc-float aarch64-linux-gnu powerpc-linux-gnu arm-linux-gnueabihf
-     riscv64-linux-gnu)
+     riscv64-linux-gnu cortex-m4f cortex-m7)
 jobs="$(nproc 2>/dev/null || echo 2)"
 update=0
 if [ "${1:-}" = "--update" ]; then update=1; shift; fi
@@ -31,6 +32,11 @@ done
 failed=()
 for b in "${builds[@]}"; do
   echo "== golden: $b =="
+  case "$b" in
+    cortex-m*)
+      if ! FF_GOLDEN_UPDATE="$update" bash scripts/cross_test.sh "$b"; then failed+=("$b"); fi
+      continue ;;
+  esac
   toolchain="${b%-float}"
   real=double
   [ "$toolchain" != "$b" ] && real=float

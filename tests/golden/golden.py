@@ -151,7 +151,7 @@ def compare(expected, got):
 def git(*cmd):
     try:
         return subprocess.run(["git", *cmd], stdout=subprocess.PIPE, stderr=subprocess.DEVNULL,
-                              check=True).stdout.decode().strip()
+                              check=True).stdout.decode().rstrip()
     except (OSError, subprocess.CalledProcessError):
         return None
 
@@ -162,7 +162,7 @@ def host_note(args):
     if args.emulator_arg:
         return "emulated: " + " ".join(args.emulator_arg)
     if args.dump_output:
-        return "firmware output read from a file"
+        return "a firmware run's output, read from a file (see build:)"
     libc = " ".join(platform.libc_ver())
     flags = ""
     try:
@@ -184,7 +184,9 @@ def update(args, lines):
     tree = git("rev-parse", "HEAD:c") or "unknown"
     last_c = git("log", "-1", "--format=%H", "--", "c") or "unknown"
     others = git("status", "--porcelain", "--", ".", ":!tests/golden/baseline")
-    note = f", plus uncommitted changes outside c/ in {len(others.splitlines())} paths" if others else ""
+    paths = [l[3:] for l in others.splitlines()] if others else []
+    note = (f", plus uncommitted changes outside c/ in {', '.join(paths[:5])}"
+            f"{f' and {len(paths) - 5} more paths' if len(paths) > 5 else ''}") if paths else ""
     header = [f"# ffcore golden baseline of build {args.build_id} (tests/golden/README.md)",
               f"# generated at commit {head}{note}",
               f"# C core: c/ tree {tree}, last changed by commit {last_c}",
@@ -218,7 +220,8 @@ def main():
     with open(args.output, "w", encoding="utf-8") as f:
         f.write("\n".join(lines) + "\n")
     ncases = sum(1 for l in lines if l.startswith("== "))
-    print(f"golden: {args.build_id}: {ncases} cases, {len(lines)} lines in {args.output} "
+    nsections = sum(1 for l in lines if l.startswith("@@ "))
+    print(f"golden: {args.build_id}: {nsections} sections, {ncases} cases, {len(lines)} lines in {args.output} "
           f"({time.monotonic() - t0:.1f} s)")
     if errors:
         print("golden: FAILED: " + "\n  ".join(errors))
