@@ -50,7 +50,7 @@ for b in "${builds[@]}"; do
     continue
   fi
   if ! FF_GOLDEN_UPDATE="$update" ctest --test-dir "$dir" -R '^golden$' --output-on-failure -V |
-         sed -n 's/^[0-9][0-9]*: golden/golden/p'; then
+         sed -n 's/^[0-9][0-9]*: \(golden\|  *[^ ]\)/\1/p'; then
     failed+=("$b")
   fi
 done
