@@ -1,7 +1,7 @@
 /**
  * @file ff_lvlh_kernel.h
  * @brief Private: unchecked kernels of the LVLH_D theta-domain model shared by
- *        ff_lvlh.c and ff_pontryagin.c (arguments checked by the public callers).
+ *        ff_lvlh.c and the planner (ff_pmp_steps.c; arguments checked by the public callers).
  *
  * Fundamental matrix of the LVLH_D d/dtheta model, without the constant
  * Gamma factors (they cancel in every product F(b) F^-1(a)):

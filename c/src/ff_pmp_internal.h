@@ -1,6 +1,6 @@
 /**
  * @file ff_pmp_internal.h
- * @brief Private interface between ff_pontryagin.c and ff_guidance.c: the validation of the
+ * @brief Private interface between the planner (ff_pmp_avoid.c) and ff_guidance.c: the validation of the
  *        avoidance settings, written once for ff_pmp_plan_avoid() and ff_guidance_init().
  */
 #ifndef FFCORE_FF_PMP_INTERNAL_H

@@ -199,7 +199,7 @@ static void test_exact_meets_target(void)
         printf("exact case %d: planned miss %.2e m, %.2e m/rad; cond %.2e / %.2e; J %.6e\n", c,
                plan.miss_pos_m, plan.miss_vel_m_rad, plan.cond_xz, plan.cond_y,
                plan.cost_energy);
-        /* the two passes use the same operators (block frame, ff_pontryagin.c), so the
+        /* the two passes use the same operators (block frame, ff_pmp_steps.c), so the
            planned trajectory ends on the target to round-off: measured 1.7e-11 and 2.4e-11 m;
            a first pass in blocks with the second pass per step gave 7e-9 m
            (benchmarks/experiments/README.md), which this bound rejects */
