@@ -103,28 +103,49 @@ static void ff_pmp_avoid_stats(const ff_real *pos, int k, int steps, FfPmpAvoidC
 }
 
 /**
- * Node k of a sweep, before step k: statistics, residual and relaxation of ref(k),
- * and the D(k) of the plan (from ref(k) before its update) and of the next S/V
- * (from ref(k) after it). x holds the plan's X(k) (NULL when no plan is swept).
+ * The update of ref(k) towards the plan's positions pos (::FfPmpRefUpdate) and the residual
+ * max |X(k) - ref(k)| before it.
  */
+static void ff_pmp_ref_update(FfPmpAvoidCtx *av, const ff_real pos[FF_MAX_SPACECRAFT * 3],
+                              ff_real *ref)
+{
+    int i;
+    int c;
+    for (i = 0; (i < FF_MAX_SPACECRAFT) && (i < av->n_sc); ++i) {
+        ff_real e2 = FF_R(0.0);
+        ff_real e;
+        for (c = 0; c < 3; ++c) {
+            ff_real dd = pos[(i * 3) + c] - ref[(i * 3) + c];
+            if (av->parts.update == FF_PMP_REF_COPY) {
+                ref[(i * 3) + c] = pos[(i * 3) + c]; /* first reference: a copy of the plan */
+                dd = FF_R(0.0);
+            } else {
+                ref[(i * 3) + c] += av->omega * dd;
+            }
+            e2 += dd * dd;
+        }
+        e = FF_SQRT(e2);
+        av->residual = (e > av->residual) ? e : av->residual;
+    }
+}
+
 void ff_pmp_avoid_node(FfPmpAvoidCtx *av, const ff_real *x, int k, int steps,
-                              ff_real dp[FF_MAX_SPACECRAFT * FF_STATE_DIM],
-                              ff_real dn[FF_MAX_SPACECRAFT * FF_STATE_DIM])
+                       ff_real dp[FF_MAX_SPACECRAFT * FF_STATE_DIM],
+                       ff_real dn[FF_MAX_SPACECRAFT * FF_STATE_DIM])
 {
     ff_real *ref = (av->ref != NULL) ? &av->ref[k * av->n_sc * 3] : NULL;
     ff_real pos[FF_MAX_SPACECRAFT * 3];
     int i;
-    int c;
     for (i = 0; i < (FF_MAX_SPACECRAFT * 3); ++i) {
         pos[i] = FF_R(0.0);
     }
     if (ref == NULL) {
-        /* ::FF_PMP_AVOID_OFF: statistics of the plan only (forcing, update, next_sv all 0) */
+        /* ::FF_PMP_AVOID_OFF: statistics of the plan only (no forcing, update or next S) */
         ref = pos;
     } else {
         /* reference given */
     }
-    if (av->forcing != 0) {
+    if (av->parts.forcing != 0) {
         (void)ff_pmp_avoid_d(ref, av->n_sc, av->rho_min, av->delta_int, dp);
     } else {
         /* plan without penalty */
@@ -136,32 +157,17 @@ void ff_pmp_avoid_node(FfPmpAvoidCtx *av, const ff_real *x, int k, int steps,
     } else {
         /* no plan */
     }
-    if ((av->stats_ref != 0) || (x == NULL)) {
+    if ((av->parts.stats_ref != 0) || (x == NULL)) {
         ff_pmp_avoid_stats(ref, k, steps, av);
     } else {
         ff_pmp_avoid_stats(pos, k, steps, av);
     }
-    if ((av->update != 0) && (x != NULL)) {
-        for (i = 0; (i < FF_MAX_SPACECRAFT) && (i < av->n_sc); ++i) {
-            ff_real e2 = FF_R(0.0);
-            ff_real e;
-            for (c = 0; c < 3; ++c) {
-                ff_real dd = pos[(i * 3) + c] - ref[(i * 3) + c];
-                if (av->update == 2) {
-                    ref[(i * 3) + c] = pos[(i * 3) + c]; /* first reference: a copy of the plan */
-                    dd = FF_R(0.0);
-                } else {
-                    ref[(i * 3) + c] += av->omega * dd;
-                }
-                e2 += dd * dd;
-            }
-            e = FF_SQRT(e2);
-            av->residual = (e > av->residual) ? e : av->residual;
-        }
+    if ((av->parts.update != FF_PMP_REF_KEEP) && (x != NULL)) {
+        ff_pmp_ref_update(av, pos, ref);
     } else {
         /* reference kept */
     }
-    if (av->next_sv != 0) {
+    if (av->parts.next_s != 0) {
         int act = ff_pmp_avoid_d(ref, av->n_sc, av->rho_min, av->delta_int, dn);
         if ((act != 0) && (k > 0) && (k < steps)) {
             av->next_active = 1;
@@ -191,13 +197,6 @@ FfStatus ff_pmp_avoidance_init(FfPmpAvoidance *avoid)
         avoid->auto_fraction = FF_R(0.9);
     }
     return status;
-}
-
-/** Gamma^4 = (1-e^2)^3 / n^2 [s^2] of an initialised orbit. */
-ff_real ff_pmp_gamma4(const FfOrbit *orbit)
-{
-    ff_real g = (orbit->eta * orbit->eta * orbit->eta) / orbit->n_rad_s;
-    return g * g;
 }
 
 FfStatus ff_pmp_avoidance_unit_weight(const FfOrbit *orbit, ff_real *delta0)
@@ -259,9 +258,8 @@ FfStatus ff_pmp_check_avoid_values(const FfPmpAvoidance *av)
     return status;
 }
 
-/** Mode, reference workspace, values, then the reference itself when it is read. */
 FfStatus ff_pmp_check_avoid(const FfPmpAvoidance *av, const FfPmpAvoidWork *aw,
-                                   const FfPmpProblem *pb)
+                            const FfPmpProblem *pb)
 {
     FfStatus status = FF_OK;
     const FfPmpAvoidMode m = av->mode;
@@ -285,7 +283,7 @@ FfStatus ff_pmp_check_avoid(const FfPmpAvoidance *av, const FfPmpAvoidWork *aw,
 }
 
 /** 1 if a pair of the states (6 per spacecraft) is closer than rho_min. */
-int ff_pmp_states_violate(const ff_real *states, int n_sc, ff_real rho_min)
+static int ff_pmp_states_violate(const ff_real *states, int n_sc, ff_real rho_min)
 {
     ff_real pos[FF_MAX_SPACECRAFT * 3];
     ff_real d[FF_MAX_SPACECRAFT * FF_STATE_DIM];
@@ -299,24 +297,84 @@ int ff_pmp_states_violate(const ff_real *states, int n_sc, ff_real rho_min)
     return ff_pmp_avoid_d(pos, n_sc, rho_min, FF_R(1.0), d);
 }
 
-/** The damped iteration (modes FIXED and AUTO), after the avoidance-free plan's sweep. */
-FfStatus ff_pmp_avoid_iterate(FfPmpStepper *st, const FfOrbit *orbit, const FfPmpProblem *pb,
-                                     const FfPmpAvoidance *avoid, const ff_real *q_xz,
-                                     const ff_real *q_y, const ff_real *rhs0, ff_real gamma4,
-                                     FfPmpWork *work, FfPmpSweep *sw, FfPmpAvoidCtx *av,
-                                     FfPmpPlan *plan, FfPmpAvoidReport *report,
-                                     FfPmpOutputs *outputs, ff_real *lam0, ff_real *cond_xz,
-                                     ff_real *cond_y, ff_real *delta0)
+/** (auto_fraction rho_min)^2 [m^2]: the squared closest approach ::FF_PMP_AVOID_AUTO aims at. */
+static ff_real ff_pmp_auto_target2(const FfPmpAvoidance *avoid)
+{
+    return (avoid->auto_fraction * avoid->rho_min_m) * (avoid->auto_fraction * avoid->rho_min_m);
+}
+
+/**
+ * With adapt_relaxation, omega after an iteration (res_prev < 0: the first at this weight):
+ * halved (down to relaxation / 1024) when the residual did not decrease, grown back by 1.25
+ * towards the caller's omega when it more than halved (keeps omega near the largest stable
+ * relaxation, which the slowest error modes need).
+ */
+static void ff_pmp_adapt_relaxation(FfPmpAvoidRun *ar, ff_real res_prev)
+{
+    const FfPmpAvoidance *avoid = ar->avoid;
+    FfPmpAvoidCtx *av = &ar->av;
+    const ff_real omega_min = avoid->relaxation / FF_R(1024.0);
+    if ((avoid->adapt_relaxation != 0) && (res_prev >= FF_R(0.0)) && (av->residual >= res_prev)) {
+        av->omega = ((FF_R(0.5) * av->omega) > omega_min) ? (FF_R(0.5) * av->omega) : omega_min;
+    } else if ((avoid->adapt_relaxation != 0) && (res_prev >= FF_R(0.0)) &&
+               (av->residual < (FF_R(0.5) * res_prev))) {
+        av->omega = ((FF_R(1.25) * av->omega) < avoid->relaxation) ? (FF_R(1.25) * av->omega)
+                                                                    : avoid->relaxation;
+    } else {
+        /* omega kept */
+    }
+}
+
+/**
+ * After an iteration whose residual is within tol: the end of the iteration (the auto mode's
+ * goal, or convergence: returns 1), or in ::FF_PMP_AVOID_AUTO the next weight of the
+ * continuation (res_prev reset). D is linear in delta0, so the S(n-1) of the relaxed
+ * reference just scales with it.
+ */
+static int ff_pmp_avoid_next(FfPmpAvoidRun *ar, ff_real tol, ff_real *res_prev)
+{
+    const FfPmpAvoidance *avoid = ar->avoid;
+    FfPmpAvoidCtx *av = &ar->av;
+    FfPmpAvoidReport *report = ar->report;
+    const ff_real settled = FF_R(FF_PMP_AUTO_TOL_FACTOR) * tol;
+    int done = 0;
+    int i;
+    if ((avoid->mode == FF_PMP_AVOID_AUTO) && (av->closest2 >= ff_pmp_auto_target2(avoid)) &&
+        (av->residual <= settled)) {
+        done = 1; /* a settled plan keeps the distance: the goal of the auto mode */
+        report->auto_reached = 1;
+    } else if ((avoid->mode == FF_PMP_AVOID_AUTO) && (report->endpoint_violation == 0) &&
+               (av->residual <= settled) && (report->auto_steps < FF_PMP_AUTO_MAX_STEPS)) {
+        ar->delta0 *= avoid->auto_growth;
+        av->delta_int *= avoid->auto_growth;
+        for (i = 0; i < (FF_MAX_SPACECRAFT * FF_STATE_DIM); ++i) {
+            av->s[i] *= avoid->auto_growth;
+        }
+        report->auto_steps++;
+        report->converged = 0;
+        *res_prev = FF_R(-1.0);
+    } else if (report->converged != 0) {
+        done = 1;
+    } else {
+        /* iterate on */
+    }
+    return done;
+}
+
+/**
+ * The damped iteration (modes FIXED and AUTO) from r_1 with its S(n-1) in av.s: each
+ * iteration solves eq. (19) with that S and runs one ::FF_PMP_SWEEP_ITERATE sweep.
+ */
+static FfStatus ff_pmp_avoid_iterate(FfPmpRun *run, FfPmpAvoidRun *ar)
 {
     FfStatus status = FF_OK;
+    const FfPmpAvoidance *avoid = ar->avoid;
+    FfPmpAvoidCtx *av = &ar->av;
+    FfPmpAvoidReport *report = ar->report;
     const ff_real tol = avoid->tol_rel * avoid->rho_min_m;
-    const ff_real omega_min = avoid->relaxation / FF_R(1024.0);
-    const ff_real target2 = (avoid->auto_fraction * avoid->rho_min_m) *
-                            (avoid->auto_fraction * avoid->rho_min_m);
     ff_real res_prev = FF_R(-1.0);
     int done = 0;
     int it;
-    int i;
 
     av->omega = avoid->relaxation;
     report->converged = 0;
@@ -324,17 +382,10 @@ FfStatus ff_pmp_avoid_iterate(FfPmpStepper *st, const FfOrbit *orbit, const FfPm
     for (it = 0; (it < FF_PMP_AVOID_MAX_ITER) && (it < avoid->max_iterations) && (done == 0) &&
                  (status == FF_OK);
          ++it) {
-        status = ff_pmp_solve_all(pb->num_spacecraft, q_xz, q_y, rhs0, av->s, sw->lam, lam0,
-                                  cond_xz, cond_y, work);
+        status = ff_pmp_solve_all(run, av->s);
         if (status == FF_OK) {
-            ff_pmp_stepper_init(st, orbit, pb->discretization, pb->theta1_rad, pb->theta2_rad,
-                                pb->steps);
-            ff_pmp_reset_x(pb, sw);
-            av->forcing = 1;
-            av->update = 1;
-            av->next_sv = 1;
             report->relaxation_final = av->omega;
-            status = ff_pmp_pass_controls(st, pb, gamma4, sw, plan, outputs, av, 1);
+            status = ff_pmp_sweep(run, av, FF_PMP_SWEEP_ITERATE);
         } else {
             /* solve failed */
         }
@@ -342,42 +393,9 @@ FfStatus ff_pmp_avoid_iterate(FfPmpStepper *st, const FfOrbit *orbit, const FfPm
             report->iterations = it + 1;
             report->residual_m = av->residual;
             report->converged = (av->residual <= tol) ? 1 : 0;
-            if ((avoid->adapt_relaxation != 0) && (res_prev >= FF_R(0.0)) &&
-                (av->residual >= res_prev)) {
-                av->omega = ((FF_R(0.5) * av->omega) > omega_min) ? (FF_R(0.5) * av->omega)
-                                                                : omega_min;
-            } else if ((avoid->adapt_relaxation != 0) && (res_prev >= FF_R(0.0)) &&
-                       (av->residual < (FF_R(0.5) * res_prev))) {
-                /* fast decrease: grow back towards the caller's omega (keeps omega near the
-                 * largest stable relaxation, which the slowest error modes need) */
-                av->omega = ((FF_R(1.25) * av->omega) < avoid->relaxation) ? (FF_R(1.25) * av->omega)
-                                                                        : avoid->relaxation;
-            } else {
-                /* omega kept */
-            }
+            ff_pmp_adapt_relaxation(ar, res_prev);
             res_prev = av->residual;
-            if ((avoid->mode == FF_PMP_AVOID_AUTO) && (av->closest2 >= target2) &&
-                (av->residual <= (FF_R(FF_PMP_AUTO_TOL_FACTOR) * tol))) {
-                done = 1; /* a settled plan keeps the distance: the goal of the auto mode */
-                report->auto_reached = 1;
-            } else if ((avoid->mode == FF_PMP_AVOID_AUTO) && (report->endpoint_violation == 0) &&
-                       (av->residual <= (FF_R(FF_PMP_AUTO_TOL_FACTOR) * tol)) &&
-                       (report->auto_steps < FF_PMP_AUTO_MAX_STEPS)) {
-                /* continuation: raise delta0; D is linear in delta0, so the S(n-1) of the
-                 * relaxed reference just scales */
-                *delta0 *= avoid->auto_growth;
-                av->delta_int *= avoid->auto_growth;
-                for (i = 0; i < (FF_MAX_SPACECRAFT * FF_STATE_DIM); ++i) {
-                    av->s[i] *= avoid->auto_growth;
-                }
-                report->auto_steps++;
-                report->converged = 0;
-                res_prev = FF_R(-1.0);
-            } else if (report->converged != 0) {
-                done = 1;
-            } else {
-                /* iterate on */
-            }
+            done = ff_pmp_avoid_next(ar, tol, &res_prev);
         } else {
             /* error reported */
         }
@@ -386,6 +404,150 @@ FfStatus ff_pmp_avoid_iterate(FfPmpStepper *st, const FfOrbit *orbit, const FfPm
         /* auto_reached set when the goal was met */
     } else {
         report->auto_steps = 0;
+    }
+    return status;
+}
+
+void ff_pmp_avoid_start(const FfPmpRun *run, const FfPmpAvoidance *avoid,
+                        FfPmpAvoidWork *avoid_work, FfPmpAvoidReport *report, FfPmpAvoidRun *ar)
+{
+    const FfPmpProblem *pb = run->pb;
+    FfPmpAvoidCtx *av = &ar->av;
+    ar->avoid = avoid;
+    ar->avoid_work = avoid_work;
+    ar->report = report;
+    ar->delta0 = (avoid->mode == FF_PMP_AVOID_OFF) ? FF_R(0.0) : avoid->delta0;
+    ar->warm = 0;
+    if (((avoid->mode == FF_PMP_AVOID_FIXED) || (avoid->mode == FF_PMP_AVOID_AUTO)) &&
+        (avoid->warm_start == 1)) {
+        ar->warm = 1; /* r_1 = the caller's reference */
+    } else {
+        /* r_1 = the free plan (or no iteration) */
+    }
+    av->parts.plan = 1; /* set by each sweep from its role */
+    av->parts.forcing = 0;
+    av->parts.update = FF_PMP_REF_KEEP;
+    av->parts.next_s = 0;
+    av->parts.stats_ref = 0;
+    av->n_sc = pb->num_spacecraft;
+    av->omega = FF_R(1.0);
+    av->delta_int = run->gamma8 * ar->delta0;
+    av->rho_min = avoid->rho_min_m;
+    av->ref = (avoid->mode == FF_PMP_AVOID_OFF) ? NULL : ar->avoid_work->ref_pos_lvlhd_m;
+    ar->report->mode = avoid->mode;
+    if (avoid->mode != FF_PMP_AVOID_OFF) {
+        ar->report->endpoint_violation =
+            ((ff_pmp_states_violate(pb->initial_lvlhd_dth, av->n_sc, avoid->rho_min_m) != 0) ||
+             (ff_pmp_states_violate(pb->target_lvlhd_dth, av->n_sc, avoid->rho_min_m) != 0))
+                ? 1
+                : 0;
+    } else {
+        ar->report->endpoint_violation = 0;
+    }
+}
+
+/**
+ * The first plan: in ::FF_PMP_AVOID_REFERENCE the plan with D from the caller's reference
+ * (after the S(n-1) of that reference); else the avoidance-free plan (avoidance off: the only
+ * one), which becomes r_1 unless the caller's reference is the warm start.
+ */
+static FfStatus ff_pmp_avoid_first(FfPmpRun *run, FfPmpAvoidRun *ar)
+{
+    FfStatus status = FF_OK;
+    const FfPmpAvoidMode mode = ar->avoid->mode;
+    FfPmpAvoidCtx *av = &ar->av;
+    FfPmpSweepRole role;
+    if (mode == FF_PMP_AVOID_REFERENCE) {
+        status = ff_pmp_sweep(run, av, FF_PMP_SWEEP_REF_S);
+        ar->report->unprotected_closest_m = FF_SQRT(av->closest2);
+        role = FF_PMP_SWEEP_FORCED;
+    } else if ((mode == FF_PMP_AVOID_OFF) || (ar->warm != 0)) {
+        role = FF_PMP_SWEEP_PLAN_STATS;
+    } else {
+        role = FF_PMP_SWEEP_FREE_TO_REF;
+    }
+    if (status == FF_OK) {
+        status = ff_pmp_solve_all(run, (mode == FF_PMP_AVOID_REFERENCE) ? av->s : NULL);
+    } else {
+        /* reported */
+    }
+    if (status == FF_OK) {
+        status = ff_pmp_sweep(run, av, role);
+    } else {
+        /* reported */
+    }
+    if ((status == FF_OK) && (mode != FF_PMP_AVOID_REFERENCE)) {
+        ar->report->unprotected_closest_m = FF_SQRT(av->closest2);
+    } else {
+        /* closest of the given reference kept, or an error */
+    }
+    return status;
+}
+
+FfStatus ff_pmp_avoid_run(FfPmpRun *run, FfPmpAvoidRun *ar)
+{
+    FfStatus status = FF_OK;
+    const FfPmpAvoidance *avoid = ar->avoid;
+    FfPmpAvoidCtx *av = &ar->av;
+    int iterate = 0;
+    status = ff_pmp_avoid_first(run, ar);
+    if (status == FF_OK) {
+        const int free_active = (ar->warm != 0) ? av->stats_active : av->next_active;
+        ar->report->converged = 1;
+        if (((avoid->mode == FF_PMP_AVOID_FIXED) || (avoid->mode == FF_PMP_AVOID_AUTO)) &&
+            (free_active != 0) && (ar->delta0 > FF_R(0.0))) {
+            iterate = 1;
+            if (ar->warm != 0) {
+                /* S(n-1) of the caller's reference r_1 (no plan swept) */
+                status = ff_pmp_sweep(run, av, FF_PMP_SWEEP_REF_S);
+            } else {
+                /* r_1 = the free plan, its S(n-1) accumulated by the free sweep */
+            }
+        } else {
+            /* nothing to iterate */
+        }
+        if ((status == FF_OK) && (iterate != 0)) {
+            status = ff_pmp_avoid_iterate(run, ar);
+        } else if (avoid->mode == FF_PMP_AVOID_AUTO) {
+            /* no pair inside rho_min at an interior node: the free plan is the answer */
+            ar->report->auto_steps = 1;
+            ar->report->auto_reached = (av->closest2 >= ff_pmp_auto_target2(avoid)) ? 1 : 0;
+        } else {
+            /* OFF, REFERENCE, or nothing to avoid */
+        }
+    } else {
+        /* reported */
+    }
+    return status;
+}
+
+FfStatus ff_pmp_avoid_report(const FfPmpRun *run, FfPmpAvoidRun *ar)
+{
+    FfStatus status = FF_OK;
+    FfPmpAvoidReport *report = ar->report;
+    const FfPmpAvoidCtx *av = &ar->av;
+    report->delta0_used = ar->delta0;
+    report->cost_avoidance = (ar->avoid->mode == FF_PMP_AVOID_OFF)
+                                 ? FF_R(0.0)
+                                 : (run->st.dtheta * ar->delta0 * av->pen_sum);
+    if (run->pb->num_spacecraft > 1) {
+        report->closest_m = FF_SQRT(av->closest2);
+        report->closest_i = av->ci;
+        report->closest_j = av->cj;
+        report->closest_step = av->ck;
+        report->closest_theta_rad = ff_pmp_theta(&run->st, av->ck);
+    } else {
+        report->closest_m = FF_R(0.0);
+        report->unprotected_closest_m = FF_R(0.0);
+        report->closest_i = -1;
+        report->closest_j = -1;
+        report->closest_step = -1;
+        report->closest_theta_rad = FF_R(0.0);
+    }
+    if ((ff_is_finite(report->closest_m) == 0) || (ff_is_finite(report->cost_avoidance) == 0)) {
+        status = FF_ERR_NOT_FINITE;
+    } else {
+        /* finite */
     }
     return status;
 }

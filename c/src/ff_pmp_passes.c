@@ -49,7 +49,7 @@ static void ff_pmp_add_bbar_m2(const ff_real g[2], const ff_real m[FF_MAT2_LEN],
  * largest magnitudes, with ff_lu_solve (pivot test, condition estimate, one
  * refinement step on the equilibrated system).
  */
-FfStatus ff_pmp_solve(int dim, const ff_real *q, const ff_real *rhs, ff_real *x,
+static FfStatus ff_pmp_solve(int dim, const ff_real *q, const ff_real *rhs, ff_real *x,
                              ff_real *cond, FfPmpWork *w)
 {
     FfStatus status = FF_OK;
@@ -226,7 +226,7 @@ static void ff_pmp_pass_pq_exact(FfPmpStepper *st, ff_real p_xz[FF_MAT4_LEN],
 }
 
 /** First pass: P(n-1), Q(n-1) of the in-plane and out-of-plane blocks (eqs. 15-18). */
-void ff_pmp_pass_pq(FfPmpStepper *st, ff_real p_xz[FF_MAT4_LEN], ff_real p_y[FF_MAT2_LEN],
+static void ff_pmp_pass_pq(FfPmpStepper *st, ff_real p_xz[FF_MAT4_LEN], ff_real p_y[FF_MAT2_LEN],
                            ff_real q_xz[FF_MAT4_LEN], ff_real q_y[FF_MAT2_LEN])
 {
     FfPmpStep step;
@@ -276,51 +276,59 @@ void ff_pmp_pass_pq(FfPmpStepper *st, ff_real p_xz[FF_MAT4_LEN], ff_real p_y[FF_
     }
 }
 
-/** Eq. (19) for every spacecraft and block: Q(n-1) Lambda(0) = rhs0 - s (s may be NULL). */
-FfStatus ff_pmp_solve_all(int n_sc, const ff_real q_xz[FF_MAT4_LEN],
-                                 const ff_real q_y[FF_MAT2_LEN], const ff_real *rhs0,
-                                 const ff_real *s, ff_real *lam, ff_real *lam0_copy,
-                                 ff_real *cond_xz, ff_real *cond_y, FfPmpWork *work)
+void ff_pmp_run_start(FfPmpRun *run)
+{
+    const FfPmpProblem *pb = run->pb;
+    run->gamma4 = ff_pmp_gamma4(run->orbit);
+    run->gamma8 = run->gamma4 * run->gamma4;
+    run->bscale = FF_R(0.0);
+    run->cond_xz = FF_R(0.0);
+    run->cond_y = FF_R(0.0);
+    ff_pmp_stepper_init(&run->st, run->orbit, pb->discretization, pb->theta1_rad, pb->theta2_rad,
+                        pb->steps);
+    ff_pmp_pass_pq(&run->st, run->p_xz, run->p_y, run->q_xz, run->q_y);
+}
+
+FfStatus ff_pmp_solve_all(FfPmpRun *run, const ff_real *s)
 {
     FfStatus status = FF_OK;
+    const FfPmpProblem *pb = run->pb;
+    ff_real *lam = run->sw.lam;
     int i;
     int j;
-    for (i = 0; (i < FF_MAX_SPACECRAFT) && (i < n_sc) && (status == FF_OK); ++i) {
+    for (i = 0; (i < FF_MAX_SPACECRAFT) && (i < pb->num_spacecraft) && (status == FF_OK); ++i) {
         ff_real rhs[FF_STATE_DIM];
         ff_real c1 = FF_R(0.0);
         ff_real c2 = FF_R(0.0);
+        /* rhs = b - P(n-1) a - S(n-1) */
         for (j = 0; j < FF_STATE_DIM; ++j) {
-            rhs[j] = rhs0[(i * FF_STATE_DIM) + j];
+            rhs[j] = pb->initial_lvlhd_dth[(i * FF_STATE_DIM) + j];
+        }
+        ff_pmp_apply(run->p_xz, run->p_y, rhs);
+        for (j = 0; j < FF_STATE_DIM; ++j) {
+            rhs[j] = pb->target_lvlhd_dth[(i * FF_STATE_DIM) + j] - rhs[j];
             if (s != NULL) {
                 rhs[j] -= s[(i * FF_STATE_DIM) + j];
             } else {
                 /* S = 0 */
             }
         }
-        status = ff_pmp_solve(FF_LVLH_XZ_DIM, q_xz, rhs, &lam[i * FF_STATE_DIM], &c1, work);
+        status = ff_pmp_solve(FF_LVLH_XZ_DIM, run->q_xz, rhs, &lam[i * FF_STATE_DIM], &c1,
+                              run->work);
         if (status == FF_OK) {
-            status = ff_pmp_solve(FF_LVLH_Y_DIM, q_y, &rhs[4], &lam[(i * FF_STATE_DIM) + 4], &c2,
-                                  work);
+            status = ff_pmp_solve(FF_LVLH_Y_DIM, run->q_y, &rhs[4], &lam[(i * FF_STATE_DIM) + 4],
+                                  &c2, run->work);
         } else {
             /* reported */
         }
-        *cond_xz = (c1 > *cond_xz) ? c1 : *cond_xz;
-        *cond_y = (c2 > *cond_y) ? c2 : *cond_y;
+        run->cond_xz = (c1 > run->cond_xz) ? c1 : run->cond_xz;
+        run->cond_y = (c2 > run->cond_y) ? c2 : run->cond_y;
         for (j = 0; j < FF_STATE_DIM; ++j) {
-            lam0_copy[(i * FF_STATE_DIM) + j] = lam[(i * FF_STATE_DIM) + j]; /* Lambda(0), kept */
+            /* Lambda(0), kept: the sweep moves sw.lam on */
+            run->plan->lambda0[(i * FF_STATE_DIM) + j] = lam[(i * FF_STATE_DIM) + j];
         }
     }
     return status;
-}
-
-/** Reset the plan's sweep state to X(0) = a (Lambda(0) comes from the solve). */
-void ff_pmp_reset_x(const FfPmpProblem *pb, FfPmpSweep *sw)
-{
-    int i;
-    for (i = 0; (i < (FF_MAX_SPACECRAFT * FF_STATE_DIM)) && (i < (pb->num_spacecraft * FF_STATE_DIM));
-         ++i) {
-        sw->x[i] = pb->initial_lvlhd_dth[i];
-    }
 }
 
 /**
@@ -408,38 +416,76 @@ static void ff_pmp_advance(FfPmpDiscretization mode, const FfPmpFrame *fr, ff_re
     }
 }
 
-/**
- * Second pass (one sweep of the steps): Lambda(k), U(k) (eq. 13), X(k) (eq. 15 = eq. 17),
- * clamp (eq. 9), outputs, cost and planned miss; with av, also the avoidance term of the
- * plan, the relaxation of the reference and the S(n-1) of the next reference (av->s).
- * With do_plan = 0 only the avoidance part runs (S/V of a given reference).
- */
-FfStatus ff_pmp_pass_controls(FfPmpStepper *st, const FfPmpProblem *pb, ff_real gamma4,
-                                     FfPmpSweep *sw, FfPmpPlan *plan, FfPmpOutputs *outputs,
-                                     FfPmpAvoidCtx *av, int do_plan)
+/** The one table of the sweep roles: which parts of a sweep run. */
+static FfPmpSweepParts ff_pmp_sweep_parts(FfPmpSweepRole role)
 {
-    FfStatus status = FF_OK;
-    FfPmpFrame fr;
-    const int n_sc = pb->num_spacecraft;
-    const int n = pb->steps;
-    const ff_real bscale = FF_R(-0.5) / st->dtheta;
-    ff_real *traj = ((outputs != NULL) && (do_plan != 0)) ? outputs->traj_lvlhd_dth : NULL;
-    ff_real *u_out = ((outputs != NULL) && (do_plan != 0)) ? outputs->u_lvlhd_mps2 : NULL;
-    ff_real *uc_out = ((outputs != NULL) && (do_plan != 0)) ? outputs->u_clamped_lvlhd_mps2 : NULL;
-    ff_real dp[FF_MAX_SPACECRAFT * FF_STATE_DIM];
-    ff_real dn[FF_MAX_SPACECRAFT * FF_STATE_DIM];
-    ff_real yv[FF_MAX_SPACECRAFT * FF_STATE_DIM]; /* exact: Y(k) of the plan, block frame */
-    int need_x;
-    ff_real cost = FF_R(0.0);
-    ff_real umax = FF_R(0.0);
-    int clamped = 0;
-    int i;
-    int j;
-    int k;
+    FfPmpSweepParts p;
+    p.plan = 1;
+    p.forcing = 0;
+    p.update = FF_PMP_REF_KEEP;
+    p.next_s = 0;
+    p.stats_ref = 0;
+    switch (role) {
+    case FF_PMP_SWEEP_FREE_TO_REF:
+        p.update = FF_PMP_REF_COPY;
+        p.next_s = 1;
+        break;
+    case FF_PMP_SWEEP_REF_S:
+        p.plan = 0;
+        p.next_s = 1;
+        p.stats_ref = 1;
+        break;
+    case FF_PMP_SWEEP_FORCED:
+        p.forcing = 1;
+        break;
+    case FF_PMP_SWEEP_ITERATE:
+        p.forcing = 1;
+        p.update = FF_PMP_REF_RELAX;
+        p.next_s = 1;
+        break;
+    case FF_PMP_SWEEP_PLAN:
+    case FF_PMP_SWEEP_PLAN_STATS:
+    default:
+        /* the plan alone (with or without the statistics of the avoidance context) */
+        break;
+    }
+    return p;
+}
 
-    if (traj != NULL) {
-        for (i = 0; (i < (FF_MAX_SPACECRAFT * FF_STATE_DIM)) && (i < (n_sc * FF_STATE_DIM)); ++i) {
-            traj[i] = sw->x[i];
+/** What a sweep accumulates over the plan, and where it writes it. */
+typedef struct {
+    ff_real *traj;      /* trajectory output or NULL */
+    ff_real *u_out;     /* unclamped control output or NULL */
+    ff_real *uc_out;    /* clamped control output or NULL */
+    ff_real cost;       /* sum_k dtheta sum_j U_j^2 [m^2/s^4 rad] */
+    ff_real umax;       /* largest |U_j| [m/s^2] */
+    int clamped;        /* axis commands changed by eq. (9) */
+    FfStatus status;    /* FF_OK, or the last overflow seen */
+} FfPmpSweepAcc;
+
+/**
+ * Node 0 of a sweep: X(0) = a and its output (plan roles), the avoidance results and
+ * recurrences zeroed, Y(0) = X(0). Returns need_x: X(k) wanted at every node (trajectory
+ * output, avoidance), else only at the exact mode's block ends.
+ */
+static int ff_pmp_sweep_begin(FfPmpRun *run, FfPmpAvoidCtx *av, FfPmpSweepAcc *acc,
+                              ff_real dp[FF_MAX_SPACECRAFT * FF_STATE_DIM],
+                              ff_real dn[FF_MAX_SPACECRAFT * FF_STATE_DIM],
+                              ff_real yv[FF_MAX_SPACECRAFT * FF_STATE_DIM])
+{
+    const FfPmpProblem *pb = run->pb;
+    const int len = pb->num_spacecraft * FF_STATE_DIM;
+    int i;
+    if ((av == NULL) || (av->parts.plan != 0)) {
+        for (i = 0; (i < (FF_MAX_SPACECRAFT * FF_STATE_DIM)) && (i < len); ++i) {
+            run->sw.x[i] = pb->initial_lvlhd_dth[i]; /* X(0) = a; Lambda(0) from the solve */
+        }
+    } else {
+        /* no plan swept */
+    }
+    if (acc->traj != NULL) {
+        for (i = 0; (i < (FF_MAX_SPACECRAFT * FF_STATE_DIM)) && (i < len); ++i) {
+            acc->traj[i] = run->sw.x[i];
         }
     } else {
         /* trajectory not requested */
@@ -465,114 +511,237 @@ FfStatus ff_pmp_pass_controls(FfPmpStepper *st, const FfPmpProblem *pb, ff_real 
         /* energy-only plan */
     }
     for (i = 0; i < (FF_MAX_SPACECRAFT * FF_STATE_DIM); ++i) {
-        yv[i] = sw->x[i]; /* Y(0) = X(0) */
+        yv[i] = run->sw.x[i]; /* Y(0) = X(0) */
     }
-    /* X(k) at every node for the trajectory output and the avoidance term, else at block ends */
-    if ((traj != NULL) || (av != NULL)) {
-        need_x = 1;
+    return ((acc->traj != NULL) || (av != NULL)) ? 1 : 0;
+}
+
+/**
+ * Eq. (9) and the outputs of spacecraft i at step k: the physical U [m/s^2] from the internal
+ * v, its cost and peak, the per-axis clamp of the force [N], the control outputs.
+ */
+static void ff_pmp_sweep_command(const FfPmpRun *run, int k, int i, const ff_real v[3],
+                                 FfPmpSweepAcc *acc)
+{
+    const FfPmpProblem *pb = run->pb;
+    const int n_sc = pb->num_spacecraft;
+    const ff_real inv_m = FF_R(1.0) / pb->mass_kg[i];
+    ff_real u[3];
+    ff_real f[3];
+    ff_real fc[3];
+    FfStatus cs;
+    int j;
+    /* physical U in LVLH_D (x, y, z) [m/s^2] */
+    u[0] = v[0] / run->gamma4;
+    u[1] = v[2] / run->gamma4;
+    u[2] = v[1] / run->gamma4;
+    for (j = 0; j < 3; ++j) {
+        acc->cost += run->st.dtheta * u[j] * u[j];
+        if (FF_FABS(u[j]) > acc->umax) {
+            acc->umax = FF_FABS(u[j]);
+        } else {
+            /* not larger */
+        }
+        f[j] = u[j] * pb->mass_kg[i];
+    }
+    /* eq. (9): per-axis dead band and saturation on the force [N] */
+    cs = ff_clamp_thrust(FF_CLAMP_PER_AXIS, f, pb->u_min_n, pb->u_max_n, fc, NULL);
+    if (cs != FF_OK) {
+        acc->status = cs; /* only a non-finite command can fail here */
     } else {
-        need_x = 0;
+        /* clamped */
     }
-    ff_pmp_frame_init(&fr, need_x);
+    for (j = 0; j < 3; ++j) {
+        if (fc[j] != f[j]) {
+            acc->clamped++;
+        } else {
+            /* unchanged */
+        }
+        if (ff_is_finite(fc[j] * inv_m) == 0) {
+            /* finite inputs, overflowing command (1/mass or the force) */
+            acc->status = FF_ERR_NOT_FINITE;
+        } else {
+            /* finite clamped command */
+        }
+        if (acc->u_out != NULL) {
+            acc->u_out[(((k * n_sc) + i) * 3) + j] = u[j];
+        } else {
+            /* not requested */
+        }
+        if (acc->uc_out != NULL) {
+            acc->uc_out[(((k * n_sc) + i) * 3) + j] = fc[j] * inv_m;
+        } else {
+            /* not requested */
+        }
+    }
+}
+
+/** Step k of the plan for every spacecraft: costate, control, state, clamp and outputs. */
+static void ff_pmp_sweep_plan_step(FfPmpRun *run, const FfPmpFrame *fr, int k,
+                                   const FfPmpAvoidCtx *av,
+                                   const ff_real dp[FF_MAX_SPACECRAFT * FF_STATE_DIM],
+                                   ff_real yv[FF_MAX_SPACECRAFT * FF_STATE_DIM],
+                                   FfPmpSweepAcc *acc)
+{
+    const int n_sc = run->pb->num_spacecraft;
+    int i;
+    int j;
+    for (i = 0; (i < FF_MAX_SPACECRAFT) && (i < n_sc); ++i) {
+        ff_real *x = &run->sw.x[i * FF_STATE_DIM];
+        ff_real *lam = &run->sw.lam[i * FF_STATE_DIM];
+        ff_real v[3];
+        const ff_real *d_k = NULL;
+        const ff_real *d_km1 = NULL;
+        if ((av != NULL) && (av->parts.forcing != 0)) {
+            d_k = &dp[i * FF_STATE_DIM];
+            d_km1 = &av->dp_prev[i * FF_STATE_DIM];
+        } else {
+            /* no avoidance term in the plan's costate */
+        }
+        ff_pmp_costate(run->st.mode, fr, k, run->st.dtheta, d_k, d_km1, lam);
+        ff_pmp_advance(run->st.mode, fr, run->bscale, lam, x, &yv[i * FF_STATE_DIM], v);
+        ff_pmp_sweep_command(run, k, i, v, acc);
+        if (ff_all_finite(x, FF_STATE_DIM) == 0) {
+            /* the planned trajectory overflowed */
+            acc->status = FF_ERR_NOT_FINITE;
+        } else {
+            /* finite state */
+        }
+        if (acc->traj != NULL) {
+            for (j = 0; j < FF_STATE_DIM; ++j) {
+                acc->traj[((((k + 1) * n_sc) + i) * FF_STATE_DIM) + j] = x[j];
+            }
+        } else {
+            /* not requested */
+        }
+    }
+}
+
+/**
+ * Step k of the S/V recurrences of the (updated) reference, zero start:
+ * S(k) = Abar S(k-1) + Bbar V(k-1), V(k-1) = Cbar V(k-2) + Dbar.
+ */
+static void ff_pmp_sweep_next_s(const FfPmpRun *run, const FfPmpFrame *fr, int k,
+                                FfPmpAvoidCtx *av,
+                                const ff_real dn[FF_MAX_SPACECRAFT * FF_STATE_DIM])
+{
+    int i;
+    for (i = 0; (i < FF_MAX_SPACECRAFT) && (i < run->pb->num_spacecraft); ++i) {
+        ff_real v[3];
+        ff_real xs[FF_STATE_DIM]; /* exact: X of S(k); av->s holds Y, X at block ends */
+        ff_real *xp = (run->st.mode == FF_PMP_EULER) ? &av->s[i * FF_STATE_DIM] : xs;
+        /* V(-1) = 0: the k = 0 step leaves it zero */
+        ff_pmp_costate(run->st.mode, fr, k, run->st.dtheta, &dn[i * FF_STATE_DIM],
+                       &av->dn_prev[i * FF_STATE_DIM], &av->w[i * FF_STATE_DIM]);
+        ff_pmp_advance(run->st.mode, fr, run->bscale, &av->w[i * FF_STATE_DIM], xp,
+                       &av->s[i * FF_STATE_DIM], v);
+    }
+}
+
+/**
+ * End of a plan sweep: the planned miss X(n) - b, cost, peak and clamp count into the plan;
+ * ::FF_ERR_NOT_FINITE on overflow, ::FF_ERR_ILL_CONDITIONED when the miss exceeds
+ * FF_PMP_MISS_REL S + FF_PMP_MISS_ABS_M (cancellation in b - P a - S that cond_xz does not see).
+ */
+static FfStatus ff_pmp_sweep_finish(const FfPmpRun *run, const FfPmpSweepAcc *acc)
+{
+    FfStatus status = acc->status;
+    const FfPmpProblem *pb = run->pb;
+    const int n_sc = pb->num_spacecraft;
+    FfPmpPlan *plan = run->plan;
+    int i;
+    int j;
+    plan->miss_pos_m = FF_R(0.0);
+    plan->miss_vel_m_rad = FF_R(0.0);
+    for (i = 0; (i < FF_MAX_SPACECRAFT) && (i < n_sc); ++i) {
+        ff_real dpos = FF_R(0.0);
+        ff_real dvel = FF_R(0.0);
+        for (j = 0; j < FF_STATE_DIM; j += 2) {
+            ff_real ep = run->sw.x[(i * FF_STATE_DIM) + j] -
+                         pb->target_lvlhd_dth[(i * FF_STATE_DIM) + j];
+            ff_real ev = run->sw.x[(i * FF_STATE_DIM) + j + 1] -
+                         pb->target_lvlhd_dth[(i * FF_STATE_DIM) + j + 1];
+            dpos += ep * ep;
+            dvel += ev * ev;
+        }
+        dpos = FF_SQRT(dpos);
+        dvel = FF_SQRT(dvel);
+        plan->miss_pos_m = (dpos > plan->miss_pos_m) ? dpos : plan->miss_pos_m;
+        plan->miss_vel_m_rad = (dvel > plan->miss_vel_m_rad) ? dvel : plan->miss_vel_m_rad;
+    }
+    plan->cost_energy = acc->cost;
+    plan->max_accel_mps2 = acc->umax;
+    plan->clamped_count = acc->clamped;
+    plan->clamped_fraction =
+        (ff_real)acc->clamped / ((ff_real)3 * (ff_real)n_sc * (ff_real)pb->steps);
+    if ((status == FF_OK) &&
+        ((ff_is_finite(acc->cost) == 0) || (ff_is_finite(plan->miss_pos_m) == 0) ||
+         (ff_is_finite(plan->miss_vel_m_rad) == 0))) {
+        status = FF_ERR_NOT_FINITE;
+    } else if (status == FF_OK) {
+        const ff_real bound = (FF_R(FF_PMP_MISS_REL) * ff_pmp_state_scale(pb)) +
+                              FF_R(FF_PMP_MISS_ABS_M);
+        if ((plan->miss_pos_m > bound) || (plan->miss_vel_m_rad > bound)) {
+            status = FF_ERR_ILL_CONDITIONED;
+        } else {
+            /* target met */
+        }
+    } else {
+        /* an earlier error */
+    }
+    return status;
+}
+
+FfStatus ff_pmp_sweep(FfPmpRun *run, FfPmpAvoidCtx *av, FfPmpSweepRole role)
+{
+    FfStatus status = FF_OK;
+    const FfPmpProblem *pb = run->pb;
+    const int n = pb->steps;
+    FfPmpOutputs *outputs = run->outputs;
+    FfPmpFrame fr;
+    FfPmpSweepAcc acc;
+    ff_real dp[FF_MAX_SPACECRAFT * FF_STATE_DIM]; /* D(k) of the plan */
+    ff_real dn[FF_MAX_SPACECRAFT * FF_STATE_DIM]; /* D(k) of the next S/V */
+    ff_real yv[FF_MAX_SPACECRAFT * FF_STATE_DIM]; /* exact: Y(k) of the plan, block frame */
+    int plan;
+    int k;
+    int i;
+
+    if (av != NULL) {
+        av->parts = ff_pmp_sweep_parts(role);
+        plan = av->parts.plan;
+    } else {
+        plan = 1; /* FF_PMP_SWEEP_PLAN */
+    }
+    acc.traj = ((outputs != NULL) && (plan != 0)) ? outputs->traj_lvlhd_dth : NULL;
+    acc.u_out = ((outputs != NULL) && (plan != 0)) ? outputs->u_lvlhd_mps2 : NULL;
+    acc.uc_out = ((outputs != NULL) && (plan != 0)) ? outputs->u_clamped_lvlhd_mps2 : NULL;
+    acc.cost = FF_R(0.0);
+    acc.umax = FF_R(0.0);
+    acc.clamped = 0;
+    acc.status = FF_OK;
+    ff_pmp_stepper_init(&run->st, run->orbit, pb->discretization, pb->theta1_rad, pb->theta2_rad,
+                        n);
+    run->bscale = FF_R(-0.5) / run->st.dtheta;
+    ff_pmp_frame_init(&fr, ff_pmp_sweep_begin(run, av, &acc, dp, dn, yv));
     for (k = 0; (k < FF_MAX_STEPS) && (k < n); ++k) {
-        ff_pmp_frame_step(st, k, &fr);
+        ff_pmp_frame_step(&run->st, k, &fr);
         if (av != NULL) {
-            ff_pmp_avoid_node(av, (do_plan != 0) ? sw->x : NULL, k, n, dp, dn);
+            ff_pmp_avoid_node(av, (plan != 0) ? run->sw.x : NULL, k, n, dp, dn);
         } else {
             /* no avoidance */
         }
-        for (i = 0; (i < FF_MAX_SPACECRAFT) && (i < n_sc) && (do_plan != 0); ++i) {
-            ff_real *x = &sw->x[i * FF_STATE_DIM];
-            ff_real *lam = &sw->lam[i * FF_STATE_DIM];
-            ff_real v[3];
-            ff_real u[3];
-            ff_real f[3];
-            ff_real fc[3];
-            ff_real inv_m = FF_R(1.0) / pb->mass_kg[i];
-            const ff_real *d_k = NULL;
-            const ff_real *d_km1 = NULL;
-            FfStatus cs;
-            if ((av != NULL) && (av->forcing != 0)) {
-                d_k = &dp[i * FF_STATE_DIM];
-                d_km1 = &av->dp_prev[i * FF_STATE_DIM];
-            } else {
-                /* no avoidance term in the plan's costate */
-            }
-            ff_pmp_costate(st->mode, &fr, k, st->dtheta, d_k, d_km1, lam);
-            ff_pmp_advance(st->mode, &fr, bscale, lam, x, &yv[i * FF_STATE_DIM], v);
-            /* physical U in LVLH_D (x, y, z) [m/s^2] */
-            u[0] = v[0] / gamma4;
-            u[1] = v[2] / gamma4;
-            u[2] = v[1] / gamma4;
-            for (j = 0; j < 3; ++j) {
-                cost += st->dtheta * u[j] * u[j];
-                if (FF_FABS(u[j]) > umax) {
-                    umax = FF_FABS(u[j]);
-                } else {
-                    /* not larger */
-                }
-                f[j] = u[j] * pb->mass_kg[i];
-            }
-            /* eq. (9): per-axis dead band and saturation on the force [N] */
-            cs = ff_clamp_thrust(FF_CLAMP_PER_AXIS, f, pb->u_min_n, pb->u_max_n, fc, NULL);
-            if (cs != FF_OK) {
-                status = cs; /* only a non-finite command can fail here */
-            } else {
-                /* clamped */
-            }
-            for (j = 0; j < 3; ++j) {
-                if (fc[j] != f[j]) {
-                    clamped++;
-                } else {
-                    /* unchanged */
-                }
-                if (ff_is_finite(fc[j] * inv_m) == 0) {
-                    /* finite inputs, overflowing command (1/mass or the force) */
-                    status = FF_ERR_NOT_FINITE;
-                } else {
-                    /* finite clamped command */
-                }
-                if (u_out != NULL) {
-                    u_out[(((k * n_sc) + i) * 3) + j] = u[j];
-                } else {
-                    /* not requested */
-                }
-                if (uc_out != NULL) {
-                    uc_out[(((k * n_sc) + i) * 3) + j] = fc[j] * inv_m;
-                } else {
-                    /* not requested */
-                }
-            }
-            if (ff_all_finite(x, FF_STATE_DIM) == 0) {
-                /* the planned trajectory overflowed */
-                status = FF_ERR_NOT_FINITE;
-            } else {
-                /* finite state */
-            }
-            if (traj != NULL) {
-                for (j = 0; j < FF_STATE_DIM; ++j) {
-                    traj[((((k + 1) * n_sc) + i) * FF_STATE_DIM) + j] = x[j];
-                }
-            } else {
-                /* not requested */
-            }
-        }
-        if ((av != NULL) && (av->next_sv != 0)) {
-            /* S(k) = Abar S(k-1) + Bbar V(k-1), V(k-1) = Cbar V(k-2) + Dbar: zero start */
-            for (i = 0; (i < FF_MAX_SPACECRAFT) && (i < n_sc); ++i) {
-                ff_real v[3];
-                ff_real xs[FF_STATE_DIM]; /* exact: X of S(k); av->s holds Y, X at block ends */
-                ff_real *xp = (st->mode == FF_PMP_EULER) ? &av->s[i * FF_STATE_DIM] : xs;
-                /* V(-1) = 0: the k = 0 step leaves it zero */
-                ff_pmp_costate(st->mode, &fr, k, st->dtheta, &dn[i * FF_STATE_DIM],
-                               &av->dn_prev[i * FF_STATE_DIM], &av->w[i * FF_STATE_DIM]);
-                ff_pmp_advance(st->mode, &fr, bscale, &av->w[i * FF_STATE_DIM], xp,
-                               &av->s[i * FF_STATE_DIM], v);
-            }
+        if (plan != 0) {
+            ff_pmp_sweep_plan_step(run, &fr, k, av, dp, yv, &acc);
         } else {
-            /* no next S/V */
+            /* S/V only */
         }
         if (av != NULL) {
+            if (av->parts.next_s != 0) {
+                ff_pmp_sweep_next_s(run, &fr, k, av, dn);
+            } else {
+                /* no next S/V */
+            }
             for (i = 0; i < (FF_MAX_SPACECRAFT * FF_STATE_DIM); ++i) {
                 av->dp_prev[i] = dp[i];
                 av->dn_prev[i] = dn[i];
@@ -583,51 +752,12 @@ FfStatus ff_pmp_pass_controls(FfPmpStepper *st, const FfPmpProblem *pb, ff_real 
     }
     if (av != NULL) {
         /* node n (theta2): statistics, residual and update only (D not used) */
-        ff_pmp_avoid_node(av, (do_plan != 0) ? sw->x : NULL, n, n, dp, dn);
+        ff_pmp_avoid_node(av, (plan != 0) ? run->sw.x : NULL, n, n, dp, dn);
     } else {
         /* no avoidance */
     }
-    if (do_plan != 0) {
-        /* planned miss X(n) - b */
-        plan->miss_pos_m = FF_R(0.0);
-        plan->miss_vel_m_rad = FF_R(0.0);
-        for (i = 0; (i < FF_MAX_SPACECRAFT) && (i < n_sc); ++i) {
-            ff_real dpos = FF_R(0.0);
-            ff_real dvel = FF_R(0.0);
-            for (j = 0; j < FF_STATE_DIM; j += 2) {
-                ff_real ep = sw->x[(i * FF_STATE_DIM) + j] -
-                             pb->target_lvlhd_dth[(i * FF_STATE_DIM) + j];
-                ff_real ev = sw->x[(i * FF_STATE_DIM) + j + 1] -
-                             pb->target_lvlhd_dth[(i * FF_STATE_DIM) + j + 1];
-                dpos += ep * ep;
-                dvel += ev * ev;
-            }
-            dpos = FF_SQRT(dpos);
-            dvel = FF_SQRT(dvel);
-            plan->miss_pos_m = (dpos > plan->miss_pos_m) ? dpos : plan->miss_pos_m;
-            plan->miss_vel_m_rad = (dvel > plan->miss_vel_m_rad) ? dvel : plan->miss_vel_m_rad;
-        }
-        plan->cost_energy = cost;
-        plan->max_accel_mps2 = umax;
-        plan->clamped_count = clamped;
-        plan->clamped_fraction = (ff_real)clamped / ((ff_real)3 * (ff_real)n_sc * (ff_real)n);
-        if ((status == FF_OK) &&
-            ((ff_is_finite(cost) == 0) || (ff_is_finite(plan->miss_pos_m) == 0) ||
-             (ff_is_finite(plan->miss_vel_m_rad) == 0))) {
-            status = FF_ERR_NOT_FINITE;
-        } else if (status == FF_OK) {
-            /* a plan that misses its own target by more than FF_PMP_MISS_REL of the state
-               scale (cancellation in b - P a - S that cond_xz does not see) is refused */
-            const ff_real bound = (FF_R(FF_PMP_MISS_REL) * ff_pmp_state_scale(pb)) +
-                                  FF_R(FF_PMP_MISS_ABS_M);
-            if ((plan->miss_pos_m > bound) || (plan->miss_vel_m_rad > bound)) {
-                status = FF_ERR_ILL_CONDITIONED;
-            } else {
-                /* target met */
-            }
-        } else {
-            /* an earlier error */
-        }
+    if (plan != 0) {
+        status = ff_pmp_sweep_finish(run, &acc);
     } else {
         /* S/V only */
     }

@@ -22,7 +22,7 @@ static const ff_real ff_pmp_gl_w[FF_PMP_GL_NODES] = {
 #endif
 
 void ff_pmp_stepper_init(FfPmpStepper *st, const FfOrbit *orbit, FfPmpDiscretization mode,
-                                ff_real theta1, ff_real theta2, int steps)
+                         ff_real theta1, ff_real theta2, int steps)
 {
     int j;
     st->mode = mode;
@@ -210,7 +210,7 @@ void ff_pmp_step_euler(FfPmpStepper *st, int k, FfPmpStep *out)
 
 /** F(s) H(k): the input integral of a step in the frame of its block's start (st->f_*). */
 void ff_pmp_block_input(const FfPmpStepper *st, const ff_real h_xz[8], const ff_real h_y[2],
-                               ff_real hb_xz[8], ff_real hb_y[2])
+                        ff_real hb_xz[8], ff_real hb_y[2])
 {
     int i;
     int j;
@@ -230,8 +230,8 @@ void ff_pmp_block_input(const FfPmpStepper *st, const ff_real h_xz[8], const ff_
  * f1 (the one computation of T, so that both passes and every block end get the same bits).
  */
 void ff_pmp_transition(const FfPmpStepper *st, ff_real f1_xz[FF_MAT4_LEN],
-                              ff_real f1_y[FF_MAT2_LEN], ff_real t_xz[FF_MAT4_LEN],
-                              ff_real t_y[FF_MAT2_LEN])
+                       ff_real f1_y[FF_MAT2_LEN], ff_real t_xz[FF_MAT4_LEN],
+                       ff_real t_y[FF_MAT2_LEN])
 {
     ff_lvlh_kern_fund(st->ecc, st->sin_k, st->cos_k, st->om_k, f1_xz, f1_y);
     ff_lvlh_mul4(f1_xz, st->fi_xz, t_xz);
@@ -243,7 +243,7 @@ void ff_pmp_transition(const FfPmpStepper *st, ff_real f1_xz[FF_MAT4_LEN],
  * ff_pmp_transition), A_b^-T = (F(s) F(e)^-1)^T, and the block start moved to e.
  */
 void ff_pmp_block_end(FfPmpStepper *st, ff_real ab_xz[FF_MAT4_LEN], ff_real ab_y[FF_MAT2_LEN],
-                             ff_real ait_xz[FF_MAT4_LEN], ff_real ait_y[FF_MAT2_LEN])
+                      ff_real ait_xz[FF_MAT4_LEN], ff_real ait_y[FF_MAT2_LEN])
 {
     ff_real f1_xz[FF_MAT4_LEN];
     ff_real f1_y[FF_MAT2_LEN];

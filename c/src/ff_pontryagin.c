@@ -13,7 +13,6 @@
 
 #include "ffcore/ff_pontryagin.h"
 #include "ff_math.h"
-#include "ff_pmp_block.h"
 #include "ff_pmp_run.h"
 
 /** Argument checks of ff_pmp_plan() after the pointer and orbit checks. */
@@ -130,23 +129,82 @@ FfStatus ff_pmp_problem_init(FfPmpProblem *problem)
     return status;
 }
 
+/** The optional buffers' capacities against the problem's sizes (::FF_ERR_BUFFER_SIZE). */
+static FfStatus ff_pmp_check_outputs(const FfPmpProblem *pb, const FfPmpOutputs *outputs)
+{
+    FfStatus status = FF_OK;
+    if (outputs != NULL) {
+        const int n_sc = pb->num_spacecraft;
+        const int n = pb->steps;
+        status = ff_pmp_check_buffer(outputs->traj_lvlhd_dth, outputs->traj_capacity,
+                                     (n + 1) * n_sc * FF_STATE_DIM);
+        if (status == FF_OK) {
+            status = ff_pmp_check_buffer(outputs->u_lvlhd_mps2, outputs->u_capacity, n * n_sc * 3);
+        } else {
+            /* reported */
+        }
+        if (status == FF_OK) {
+            status = ff_pmp_check_buffer(outputs->u_clamped_lvlhd_mps2,
+                                         outputs->u_clamped_capacity, n * n_sc * 3);
+        } else {
+            /* reported */
+        }
+    } else {
+        /* no outputs */
+    }
+    return status;
+}
+
+/** On error: every non-NULL output buffer zeroed over its first min(capacity, maximum length) reals. */
+static void ff_pmp_zero_outputs(FfPmpOutputs *outputs)
+{
+    if (outputs != NULL) {
+        ff_pmp_zero_buffer(outputs->traj_lvlhd_dth, outputs->traj_capacity, FF_PMP_TRAJ_MAX_LEN);
+        ff_pmp_zero_buffer(outputs->u_lvlhd_mps2, outputs->u_capacity, FF_PMP_CONTROL_MAX_LEN);
+        ff_pmp_zero_buffer(outputs->u_clamped_lvlhd_mps2, outputs->u_clamped_capacity,
+                           FF_PMP_CONTROL_MAX_LEN);
+    } else {
+        /* no outputs */
+    }
+}
+
+/** The run of a checked call: its arguments (the stepper and passes are filled by the run). */
+static void ff_pmp_run_init(FfPmpRun *run, const FfOrbit *orbit, const FfPmpProblem *problem,
+                            FfPmpWork *work, FfPmpPlan *plan, FfPmpOutputs *outputs)
+{
+    run->orbit = orbit;
+    run->pb = problem;
+    run->work = work;
+    run->plan = plan;
+    run->outputs = outputs;
+}
+
+/** The plan's fields of a successful run; Lambda(0) to the paper's units. */
+static void ff_pmp_finish_plan(const FfPmpRun *run)
+{
+    const FfPmpProblem *pb = run->pb;
+    FfPmpPlan *plan = run->plan;
+    int i;
+    for (i = 0; (i < (FF_MAX_SPACECRAFT * FF_STATE_DIM)) && (i < (pb->num_spacecraft * FF_STATE_DIM));
+         ++i) {
+        plan->lambda0[i] = plan->lambda0[i] / run->gamma8;
+    }
+    plan->num_spacecraft = pb->num_spacecraft;
+    plan->steps = pb->steps;
+    plan->discretization = pb->discretization;
+    plan->theta1_rad = pb->theta1_rad;
+    plan->theta2_rad = pb->theta2_rad;
+    plan->dtheta_rad = run->st.dtheta;
+    plan->cond_xz = run->cond_xz;
+    plan->cond_y = run->cond_y;
+    plan->valid_marker = FF_PMP_PLAN_VALID_MARKER;
+}
+
 FfStatus ff_pmp_plan(const FfOrbit *orbit, const FfPmpProblem *problem, FfPmpWork *work,
                      FfPmpPlan *plan, FfPmpOutputs *outputs)
 {
     FfStatus status = FF_OK;
-    FfPmpStepper st;
-    FfPmpSweep sw;
-    ff_real p_xz[FF_MAT4_LEN];
-    ff_real p_y[FF_MAT2_LEN];
-    ff_real q_xz[FF_MAT4_LEN];
-    ff_real q_y[FF_MAT2_LEN];
-    ff_real gamma4 = FF_R(1.0);
-    ff_real gamma8 = FF_R(1.0);
-    ff_real cond_xz = FF_R(0.0);
-    ff_real cond_y = FF_R(0.0);
-    int n_sc = 0;
-    int i;
-    int j;
+    FfPmpRun run;
 
     if (plan != NULL) {
         ff_pmp_zero_plan(plan);
@@ -163,100 +221,33 @@ FfStatus ff_pmp_plan(const FfOrbit *orbit, const FfPmpProblem *problem, FfPmpWor
     } else {
         /* earlier error reported */
     }
-    if ((status == FF_OK) && (outputs != NULL)) {
-        const int n_sc_chk = problem->num_spacecraft;
-        const int n_chk = problem->steps;
-        status = ff_pmp_check_buffer(outputs->traj_lvlhd_dth, outputs->traj_capacity,
-                                     (n_chk + 1) * n_sc_chk * FF_STATE_DIM);
-        if (status == FF_OK) {
-            status = ff_pmp_check_buffer(outputs->u_lvlhd_mps2, outputs->u_capacity,
-                                         n_chk * n_sc_chk * 3);
-        } else {
-            /* reported */
-        }
-        if (status == FF_OK) {
-            status = ff_pmp_check_buffer(outputs->u_clamped_lvlhd_mps2,
-                                         outputs->u_clamped_capacity, n_chk * n_sc_chk * 3);
-        } else {
-            /* reported */
-        }
-    } else {
-        /* earlier error, or no outputs */
-    }
-
     if (status == FF_OK) {
-        n_sc = problem->num_spacecraft;
-        gamma4 = (orbit->eta * orbit->eta * orbit->eta) / orbit->n_rad_s;
-        gamma4 = gamma4 * gamma4; /* Gamma^4 = (1-e^2)^3 / n^2 [s^2] */
-        gamma8 = gamma4 * gamma4;
-        ff_pmp_stepper_init(&st, orbit, problem->discretization, problem->theta1_rad,
-                            problem->theta2_rad, problem->steps);
-        ff_pmp_pass_pq(&st, p_xz, p_y, q_xz, q_y);
-        /* eq. (19) per spacecraft and block: Q(n-1) Lambda(0) = b - P(n-1) a (S = 0) */
-        for (i = 0; (i < FF_MAX_SPACECRAFT) && (i < n_sc) && (status == FF_OK); ++i) {
-            const ff_real *a = &problem->initial_lvlhd_dth[i * FF_STATE_DIM];
-            const ff_real *b = &problem->target_lvlhd_dth[i * FF_STATE_DIM];
-            ff_real rhs[FF_STATE_DIM];
-            ff_real c1 = FF_R(0.0);
-            ff_real c2 = FF_R(0.0);
-            for (j = 0; j < FF_STATE_DIM; ++j) {
-                rhs[j] = a[j];
-            }
-            ff_pmp_apply(p_xz, p_y, rhs);
-            for (j = 0; j < FF_STATE_DIM; ++j) {
-                rhs[j] = b[j] - rhs[j];
-                sw.x[(i * FF_STATE_DIM) + j] = a[j];
-            }
-            status = ff_pmp_solve(FF_LVLH_XZ_DIM, q_xz, rhs, &sw.lam[i * FF_STATE_DIM], &c1, work);
-            if (status == FF_OK) {
-                status = ff_pmp_solve(FF_LVLH_Y_DIM, q_y, &rhs[4], &sw.lam[(i * FF_STATE_DIM) + 4],
-                                      &c2, work);
-            } else {
-                /* reported */
-            }
-            cond_xz = (c1 > cond_xz) ? c1 : cond_xz;
-            cond_y = (c2 > cond_y) ? c2 : cond_y;
+        status = ff_pmp_check_outputs(problem, outputs);
+    } else {
+        /* earlier error reported */
+    }
+    if (status == FF_OK) {
+        /* the energy-optimal plan: eq. (19) with S = 0, one sweep */
+        ff_pmp_run_init(&run, orbit, problem, work, plan, outputs);
+        ff_pmp_run_start(&run);
+        status = ff_pmp_solve_all(&run, NULL);
+        if (status == FF_OK) {
+            status = ff_pmp_sweep(&run, NULL, FF_PMP_SWEEP_PLAN);
+        } else {
+            /* reported */
         }
     } else {
         /* argument error reported */
     }
     if (status == FF_OK) {
-        for (i = 0; (i < (FF_MAX_SPACECRAFT * FF_STATE_DIM)) && (i < (n_sc * FF_STATE_DIM)); ++i) {
-            plan->lambda0[i] = sw.lam[i] / gamma8;
-        }
-        ff_pmp_stepper_init(&st, orbit, problem->discretization, problem->theta1_rad,
-                            problem->theta2_rad, problem->steps);
-        status = ff_pmp_pass_controls(&st, problem, gamma4, &sw, plan, outputs, NULL, 1);
-    } else {
-        /* earlier error reported */
-    }
-
-    if (status == FF_OK) {
-        plan->num_spacecraft = n_sc;
-        plan->steps = problem->steps;
-        plan->discretization = problem->discretization;
-        plan->theta1_rad = problem->theta1_rad;
-        plan->theta2_rad = problem->theta2_rad;
-        plan->dtheta_rad = st.dtheta;
-        plan->cond_xz = cond_xz;
-        plan->cond_y = cond_y;
-        plan->valid_marker = FF_PMP_PLAN_VALID_MARKER;
+        ff_pmp_finish_plan(&run);
     } else {
         if (plan != NULL) {
             ff_pmp_zero_plan(plan);
         } else {
             /* nothing to zero */
         }
-        if (outputs != NULL) {
-            ff_pmp_zero_buffer(outputs->traj_lvlhd_dth, outputs->traj_capacity,
-                               FF_PMP_TRAJ_MAX_LEN);
-            ff_pmp_zero_buffer(outputs->u_lvlhd_mps2, outputs->u_capacity,
-                               FF_PMP_CONTROL_MAX_LEN);
-            ff_pmp_zero_buffer(outputs->u_clamped_lvlhd_mps2, outputs->u_clamped_capacity,
-                               FF_PMP_CONTROL_MAX_LEN);
-        } else {
-            /* no outputs */
-        }
+        ff_pmp_zero_outputs(outputs);
     }
     return status;
 }
@@ -287,25 +278,8 @@ FfStatus ff_pmp_plan_avoid(const FfOrbit *orbit, const FfPmpProblem *problem,
                            FfPmpOutputs *outputs)
 {
     FfStatus status = FF_OK;
-    FfPmpStepper st;
-    FfPmpSweep sw;
-    FfPmpAvoidCtx av;
-    ff_real p_xz[FF_MAT4_LEN];
-    ff_real p_y[FF_MAT2_LEN];
-    ff_real q_xz[FF_MAT4_LEN];
-    ff_real q_y[FF_MAT2_LEN];
-    ff_real rhs0[FF_MAX_SPACECRAFT * FF_STATE_DIM];
-    ff_real lam0[FF_MAX_SPACECRAFT * FF_STATE_DIM];
-    ff_real gamma4 = FF_R(1.0);
-    ff_real gamma8 = FF_R(1.0);
-    ff_real cond_xz = FF_R(0.0);
-    ff_real cond_y = FF_R(0.0);
-    ff_real delta0 = FF_R(0.0);
-    int n_sc = 0;
-    int warm = 0;
-    int iterate = 0;
-    int i;
-    int j;
+    FfPmpRun run;
+    FfPmpAvoidRun ar;
 
     if (plan != NULL) {
         ff_pmp_zero_plan(plan);
@@ -333,188 +307,23 @@ FfStatus ff_pmp_plan_avoid(const FfOrbit *orbit, const FfPmpProblem *problem,
     } else {
         /* earlier error reported */
     }
-    if ((status == FF_OK) && (outputs != NULL)) {
-        const int n_sc_chk = problem->num_spacecraft;
-        const int n_chk = problem->steps;
-        status = ff_pmp_check_buffer(outputs->traj_lvlhd_dth, outputs->traj_capacity,
-                                     (n_chk + 1) * n_sc_chk * FF_STATE_DIM);
-        if (status == FF_OK) {
-            status = ff_pmp_check_buffer(outputs->u_lvlhd_mps2, outputs->u_capacity,
-                                         n_chk * n_sc_chk * 3);
-        } else {
-            /* reported */
-        }
-        if (status == FF_OK) {
-            status = ff_pmp_check_buffer(outputs->u_clamped_lvlhd_mps2,
-                                         outputs->u_clamped_capacity, n_chk * n_sc_chk * 3);
-        } else {
-            /* reported */
-        }
-    } else {
-        /* earlier error, or no outputs */
-    }
-
     if (status == FF_OK) {
-        n_sc = problem->num_spacecraft;
-        gamma4 = ff_pmp_gamma4(orbit);
-        gamma8 = gamma4 * gamma4;
-        delta0 = (avoid->mode == FF_PMP_AVOID_OFF) ? FF_R(0.0) : avoid->delta0;
-        av.n_sc = n_sc;
-        av.mode = problem->discretization;
-        av.omega = FF_R(1.0);
-        av.delta_int = gamma8 * delta0;
-        av.rho_min = avoid->rho_min_m;
-        av.ref = (avoid->mode == FF_PMP_AVOID_OFF) ? NULL : avoid_work->ref_pos_lvlhd_m;
-        av.forcing = 0;
-        av.update = 0;
-        av.next_sv = 0;
-        av.stats_ref = 0;
-        if (((avoid->mode == FF_PMP_AVOID_FIXED) || (avoid->mode == FF_PMP_AVOID_AUTO)) &&
-            (avoid->warm_start == 1)) {
-            warm = 1; /* r_1 = the caller's reference */
-        } else {
-            /* r_1 = the free plan (or no iteration) */
-        }
-        report->mode = avoid->mode;
-        if (avoid->mode != FF_PMP_AVOID_OFF) {
-            report->endpoint_violation =
-                ((ff_pmp_states_violate(problem->initial_lvlhd_dth, n_sc, avoid->rho_min_m) != 0) ||
-                 (ff_pmp_states_violate(problem->target_lvlhd_dth, n_sc, avoid->rho_min_m) != 0))
-                    ? 1
-                    : 0;
-        } else {
-            report->endpoint_violation = 0;
-        }
-        ff_pmp_stepper_init(&st, orbit, problem->discretization, problem->theta1_rad,
-                            problem->theta2_rad, problem->steps);
-        ff_pmp_pass_pq(&st, p_xz, p_y, q_xz, q_y);
-        /* rhs0 = b - P(n-1) a per spacecraft (eq. 19 without S) */
-        for (i = 0; (i < FF_MAX_SPACECRAFT) && (i < n_sc); ++i) {
-            ff_real t[FF_STATE_DIM];
-            for (j = 0; j < FF_STATE_DIM; ++j) {
-                t[j] = problem->initial_lvlhd_dth[(i * FF_STATE_DIM) + j];
-            }
-            ff_pmp_apply(p_xz, p_y, t);
-            for (j = 0; j < FF_STATE_DIM; ++j) {
-                rhs0[(i * FF_STATE_DIM) + j] = problem->target_lvlhd_dth[(i * FF_STATE_DIM) + j] - t[j];
-            }
-        }
-        ff_pmp_reset_x(problem, &sw);
-        if (avoid->mode == FF_PMP_AVOID_REFERENCE) {
-            /* S(n-1) of the given reference, then one plan with its D */
-            av.next_sv = 1;
-            av.stats_ref = 1;
-            ff_pmp_stepper_init(&st, orbit, problem->discretization, problem->theta1_rad,
-                                problem->theta2_rad, problem->steps);
-            status = ff_pmp_pass_controls(&st, problem, gamma4, &sw, plan, outputs, &av, 0);
-            report->unprotected_closest_m = FF_SQRT(av.closest2);
-            av.next_sv = 0;
-            av.stats_ref = 0;
-            av.forcing = 1;
-        } else {
-            /* the avoidance-free plan first (OFF: the only one); it becomes r_1 unless the
-             * caller's reference is the warm start */
-            av.update = ((avoid->mode == FF_PMP_AVOID_OFF) || (warm != 0)) ? 0 : 2;
-            av.next_sv = ((avoid->mode == FF_PMP_AVOID_OFF) || (warm != 0)) ? 0 : 1;
-        }
-        if (status == FF_OK) {
-            status = ff_pmp_solve_all(n_sc, q_xz, q_y, rhs0,
-                                      (avoid->mode == FF_PMP_AVOID_REFERENCE) ? av.s : NULL,
-                                      sw.lam, lam0, &cond_xz, &cond_y, work);
-        } else {
-            /* reported */
-        }
-        if (status == FF_OK) {
-            ff_pmp_stepper_init(&st, orbit, problem->discretization, problem->theta1_rad,
-                                problem->theta2_rad, problem->steps);
-            status = ff_pmp_pass_controls(&st, problem, gamma4, &sw, plan, outputs, &av, 1);
-        } else {
-            /* reported */
-        }
-        if (status == FF_OK) {
-            if (avoid->mode != FF_PMP_AVOID_REFERENCE) {
-                report->unprotected_closest_m = FF_SQRT(av.closest2);
-            } else {
-                /* closest of the given reference kept */
-            }
-            const int free_active = (warm != 0) ? av.stats_active : av.next_active;
-            report->converged = 1;
-            if (((avoid->mode == FF_PMP_AVOID_FIXED) || (avoid->mode == FF_PMP_AVOID_AUTO)) &&
-                (free_active != 0) && (delta0 > FF_R(0.0))) {
-                iterate = 1;
-                if (warm != 0) {
-                    /* S(n-1) of the caller's reference r_1 (no plan swept) */
-                    av.update = 0;
-                    av.next_sv = 1;
-                    av.stats_ref = 1;
-                    ff_pmp_stepper_init(&st, orbit, problem->discretization, problem->theta1_rad,
-                                        problem->theta2_rad, problem->steps);
-                    status = ff_pmp_pass_controls(&st, problem, gamma4, &sw, plan, outputs, &av, 0);
-                    av.stats_ref = 0;
-                } else {
-                    /* r_1 = the free plan, its S(n-1) accumulated by the free sweep */
-                }
-            } else {
-                /* nothing to iterate */
-            }
-            if ((status == FF_OK) && (iterate != 0)) {
-                status = ff_pmp_avoid_iterate(&st, orbit, problem, avoid, q_xz, q_y, rhs0, gamma4,
-                                              work, &sw, &av, plan, report, outputs, lam0,
-                                              &cond_xz, &cond_y, &delta0);
-            } else if (avoid->mode == FF_PMP_AVOID_AUTO) {
-                /* no pair inside rho_min at an interior node: the free plan is the answer */
-                report->auto_steps = 1;
-                report->auto_reached =
-                    (av.closest2 >= ((avoid->auto_fraction * avoid->rho_min_m) *
-                                     (avoid->auto_fraction * avoid->rho_min_m)))
-                        ? 1
-                        : 0;
-            } else {
-                /* OFF, REFERENCE, or nothing to avoid */
-            }
-        } else {
-            /* reported */
-        }
+        status = ff_pmp_check_outputs(problem, outputs);
+    } else {
+        /* earlier error reported */
+    }
+    if (status == FF_OK) {
+        /* ff_pmp_plan()'s run, with the plans of the avoidance (off: the same solve and sweep) */
+        ff_pmp_run_init(&run, orbit, problem, work, plan, outputs);
+        ff_pmp_run_start(&run);
+        ff_pmp_avoid_start(&run, avoid, avoid_work, report, &ar);
+        status = ff_pmp_avoid_run(&run, &ar);
     } else {
         /* argument error reported */
     }
-
     if (status == FF_OK) {
-        for (i = 0; (i < (FF_MAX_SPACECRAFT * FF_STATE_DIM)) && (i < (n_sc * FF_STATE_DIM)); ++i) {
-            plan->lambda0[i] = lam0[i] / gamma8;
-        }
-        plan->num_spacecraft = n_sc;
-        plan->steps = problem->steps;
-        plan->discretization = problem->discretization;
-        plan->theta1_rad = problem->theta1_rad;
-        plan->theta2_rad = problem->theta2_rad;
-        plan->dtheta_rad = st.dtheta;
-        plan->cond_xz = cond_xz;
-        plan->cond_y = cond_y;
-        plan->valid_marker = FF_PMP_PLAN_VALID_MARKER;
-        report->delta0_used = delta0;
-        report->cost_avoidance = (avoid->mode == FF_PMP_AVOID_OFF)
-                                     ? FF_R(0.0)
-                                     : (st.dtheta * delta0 * av.pen_sum);
-        if (n_sc > 1) {
-            report->closest_m = FF_SQRT(av.closest2);
-            report->closest_i = av.ci;
-            report->closest_j = av.cj;
-            report->closest_step = av.ck;
-            report->closest_theta_rad = ff_pmp_theta(&st, av.ck);
-        } else {
-            report->closest_m = FF_R(0.0);
-            report->unprotected_closest_m = FF_R(0.0);
-            report->closest_i = -1;
-            report->closest_j = -1;
-            report->closest_step = -1;
-            report->closest_theta_rad = FF_R(0.0);
-        }
-        if ((ff_is_finite(report->closest_m) == 0) || (ff_is_finite(report->cost_avoidance) == 0)) {
-            status = FF_ERR_NOT_FINITE;
-        } else {
-            /* finite */
-        }
+        ff_pmp_finish_plan(&run);
+        status = ff_pmp_avoid_report(&run, &ar);
     } else {
         /* reported */
     }
@@ -529,16 +338,7 @@ FfStatus ff_pmp_plan_avoid(const FfOrbit *orbit, const FfPmpProblem *problem,
         } else {
             /* nothing to zero */
         }
-        if (outputs != NULL) {
-            ff_pmp_zero_buffer(outputs->traj_lvlhd_dth, outputs->traj_capacity,
-                               FF_PMP_TRAJ_MAX_LEN);
-            ff_pmp_zero_buffer(outputs->u_lvlhd_mps2, outputs->u_capacity,
-                               FF_PMP_CONTROL_MAX_LEN);
-            ff_pmp_zero_buffer(outputs->u_clamped_lvlhd_mps2, outputs->u_clamped_capacity,
-                               FF_PMP_CONTROL_MAX_LEN);
-        } else {
-            /* no outputs */
-        }
+        ff_pmp_zero_outputs(outputs);
     } else {
         /* success */
     }
