@@ -256,102 +256,221 @@ FfStatus ff_guidance_next_replan_s(const FfGuidance *guidance, ff_real t_s, ff_r
     return status;
 }
 
-FfStatus ff_guidance_replan_lvlhd_dt(FfGuidance *guidance, ff_real t_s,
-                                     const ff_real states_lvlhd_dt[FF_MAX_SPACECRAFT * FF_STATE_DIM])
+/**
+ * The replan-due rule, one copy (ff_guidance_replan_due(), ff_guidance_step_lvlhd_dt()): a
+ * replan is due with no plan or once t reaches the next instant, and only while at least
+ * min_replan_window_s remains before t2.
+ */
+static int ff_gd_due_rule(int have_plan, ff_real t_s, ff_real next_replan_s, ff_real t2_s,
+                          ff_real min_replan_window_s)
 {
-    FfStatus status = ff_gd_check(guidance);
-    FfPmpOutputs out;
-    ff_real theta = FF_R(0.0);
-    int i;
-    int n_sc = 0;
+    int due = 0;
+    if (((have_plan == 0) || (t_s >= next_replan_s)) && (t_s <= (t2_s - min_replan_window_s))) {
+        due = 1;
+    } else {
+        /* not due, or too late */
+    }
+    return due;
+}
+
+/**
+ * The replan step-count rule, one copy (ff_guidance_replan_steps(), the replans):
+ * n = ceil(steps (theta2 - theta) / (theta2 - theta1)) (as -floor(-x)), at most steps, at
+ * least FF_GUIDANCE_MIN_STEPS.
+ */
+static int ff_gd_steps_rule(int steps, ff_real theta1_rad, ff_real theta2_rad, ff_real theta_rad)
+{
+    const ff_real frac = (theta2_rad - theta_rad) / (theta2_rad - theta1_rad);
+    const ff_real nr = FF_R(0.0) - FF_FLOOR(FF_R(0.0) - (frac * (ff_real)steps));
+    int n = steps;
+    if (nr < (ff_real)n) {
+        n = (int)nr; /* ceil, below steps */
+    } else {
+        /* full count */
+    }
+    n = (n < FF_GUIDANCE_MIN_STEPS) ? FF_GUIDANCE_MIN_STEPS : n;
+    return n;
+}
+
+FfStatus ff_guidance_replan_due(int have_plan, ff_real t_s, ff_real next_replan_s, ff_real t2_s,
+                                ff_real min_replan_window_s, int *due)
+{
+    FfStatus status = FF_OK;
+    if (due == NULL) {
+        status = FF_ERR_NULL_POINTER;
+    } else {
+        *due = 0;
+        if ((have_plan != 0) && (have_plan != 1)) {
+            status = FF_ERR_BAD_MODE;
+        } else if ((ff_is_finite(t_s) == 0) || (ff_is_finite(next_replan_s) == 0) ||
+                   (ff_is_finite(t2_s) == 0) || (ff_is_finite(min_replan_window_s) == 0)) {
+            status = FF_ERR_NOT_FINITE;
+        } else {
+            *due = ff_gd_due_rule(have_plan, t_s, next_replan_s, t2_s, min_replan_window_s);
+        }
+    }
+    return status;
+}
+
+FfStatus ff_guidance_replan_steps(int steps, ff_real theta1_rad, ff_real theta2_rad,
+                                  ff_real theta_rad, int *replan_steps)
+{
+    FfStatus status = FF_OK;
+    if (replan_steps == NULL) {
+        status = FF_ERR_NULL_POINTER;
+    } else {
+        *replan_steps = 0;
+        if ((steps < FF_GUIDANCE_MIN_STEPS) || (steps > FF_MAX_STEPS)) {
+            status = FF_ERR_STEPS_RANGE;
+        } else if ((ff_is_finite(theta1_rad) == 0) || (ff_is_finite(theta2_rad) == 0) ||
+                   (ff_is_finite(theta_rad) == 0)) {
+            status = FF_ERR_NOT_FINITE;
+        } else if ((FF_FABS(theta1_rad) > FF_R(FF_MAX_ABS_ANGLE_RAD)) ||
+                   (FF_FABS(theta2_rad) > FF_R(FF_MAX_ABS_ANGLE_RAD))) {
+            status = FF_ERR_OUT_OF_RANGE;
+        } else if (theta2_rad <= theta1_rad) {
+            status = FF_ERR_ANGLE_ORDER;
+        } else if ((theta_rad < theta1_rad) || (theta_rad > theta2_rad)) {
+            status = FF_ERR_OUT_OF_RANGE;
+        } else {
+            *replan_steps = ff_gd_steps_rule(steps, theta1_rad, theta2_rad, theta_rad);
+        }
+    }
+    return status;
+}
+
+/**
+ * Replan stage 1, the arguments: an initialised object, finite states, t within
+ * [t1, t2 - min_replan_window_s]; theta(t) on success.
+ */
+static FfStatus ff_gd_replan_args(const FfGuidance *g, ff_real t_s,
+                                  const ff_real states_lvlhd_dt[FF_MAX_SPACECRAFT * FF_STATE_DIM],
+                                  ff_real *theta)
+{
+    FfStatus status = ff_gd_check(g);
     if ((status == FF_OK) && (states_lvlhd_dt == NULL)) {
         status = FF_ERR_NULL_POINTER;
     } else {
         /* reported, or given */
     }
     if (status == FF_OK) {
-        n_sc = guidance->config.num_spacecraft;
         if ((ff_is_finite(t_s) == 0) ||
-            (ff_all_finite(states_lvlhd_dt, n_sc * FF_STATE_DIM) == 0)) {
+            (ff_all_finite(states_lvlhd_dt, g->config.num_spacecraft * FF_STATE_DIM) == 0)) {
             status = FF_ERR_NOT_FINITE;
-        } else if ((t_s < guidance->config.t1_s) ||
-                   (t_s > (guidance->config.t2_s - guidance->config.min_replan_window_s))) {
+        } else if ((t_s < g->config.t1_s) ||
+                   (t_s > (g->config.t2_s - g->config.min_replan_window_s))) {
             status = FF_ERR_OUT_OF_RANGE;
         } else {
-            status = ff_time_to_true(&guidance->orbit, t_s, &theta);
+            status = ff_time_to_true(&g->orbit, t_s, theta);
         }
     } else {
         /* reported */
     }
-    if (status == FF_OK) {
-        FfPmpProblem *pb = &guidance->problem;
-        ff_real frac = (guidance->theta2_rad - theta) / (guidance->theta2_rad - guidance->theta1_rad);
-        ff_real nr = FF_R(0.0) - FF_FLOOR(FF_R(0.0) - (frac * (ff_real)guidance->config.steps));
-        int n = guidance->config.steps;
-        if (nr < (ff_real)n) {
-            n = (int)nr; /* ceil, below steps */
-        } else {
-            /* full count */
-        }
-        n = (n < FF_GUIDANCE_MIN_STEPS) ? FF_GUIDANCE_MIN_STEPS : n;
-        pb->steps = n;
-        pb->theta1_rad = theta;
-        pb->theta2_rad = guidance->theta2_rad;
-        for (i = 0; (i < FF_MAX_SPACECRAFT) && (i < n_sc) && (status == FF_OK); ++i) {
-            status = ff_lvlh_state_dt_to_dth(&guidance->orbit, theta,
-                                             &states_lvlhd_dt[i * FF_STATE_DIM],
-                                             &pb->initial_lvlhd_dth[i * FF_STATE_DIM]);
-        }
-        if (status == FF_OK) {
-            FfPmpAvoidance avoid = guidance->config.avoidance;
-            avoid.warm_start = 0;
-            if ((guidance->config.warm_start == 1) &&
-                ((avoid.mode == FF_PMP_AVOID_FIXED) || (avoid.mode == FF_PMP_AVOID_AUTO)) &&
-                (guidance->have_plan != 0) &&
-                (guidance->report.mode == avoid.mode) && (theta >= guidance->plan.theta1_rad) &&
-                (n <= guidance->plan.steps)) {
-                if (ff_pmp_resample_reference(&guidance->avoid_work, n_sc, guidance->plan.theta1_rad,
-                                              guidance->plan.steps, theta, n,
-                                              guidance->theta2_rad) == FF_OK) {
-                    avoid.warm_start = 1;
-                    if ((avoid.mode == FF_PMP_AVOID_AUTO) &&
-                        (guidance->report.delta0_used > avoid.delta0)) {
-                        /* the continuation resumes at the weight the last replan ended with */
-                        avoid.delta0 = guidance->report.delta0_used;
-                    } else {
-                        /* fixed weight, or the start weight was enough */
-                    }
-                } else {
-                    /* cannot happen for a stored plan (same N, later start, fewer steps): cold */
-                }
+    return status;
+}
+
+/**
+ * Replan stage 2, the problem: window [theta, theta2] with the step-count rule, initial states
+ * at theta converted to d/dtheta velocities.
+ */
+static FfStatus ff_gd_replan_problem(FfGuidance *g, ff_real theta,
+                                     const ff_real states_lvlhd_dt[FF_MAX_SPACECRAFT * FF_STATE_DIM])
+{
+    FfStatus status = FF_OK;
+    FfPmpProblem *pb = &g->problem;
+    int i;
+    pb->steps = ff_gd_steps_rule(g->config.steps, g->theta1_rad, g->theta2_rad, theta);
+    pb->theta1_rad = theta;
+    pb->theta2_rad = g->theta2_rad;
+    for (i = 0; (i < FF_MAX_SPACECRAFT) && (i < g->config.num_spacecraft) && (status == FF_OK);
+         ++i) {
+        status = ff_lvlh_state_dt_to_dth(&g->orbit, theta, &states_lvlhd_dt[i * FF_STATE_DIM],
+                                         &pb->initial_lvlhd_dth[i * FF_STATE_DIM]);
+    }
+    return status;
+}
+
+/**
+ * Replan stage 3, the avoidance settings: the configured ones, warm-started from the stored
+ * plan's reference (resampled onto the new nodes) when that plan had a penalty in the same
+ * mode, starts no later and has no fewer steps; in ::FF_PMP_AVOID_AUTO the continuation then
+ * resumes at the weight the stored plan ended with when that is above the configured start.
+ */
+static void ff_gd_replan_avoidance(FfGuidance *g, ff_real theta, FfPmpAvoidance *avoid)
+{
+    const int n = g->problem.steps;
+    *avoid = g->config.avoidance;
+    avoid->warm_start = 0;
+    if ((g->config.warm_start == 1) &&
+        ((avoid->mode == FF_PMP_AVOID_FIXED) || (avoid->mode == FF_PMP_AVOID_AUTO)) &&
+        (g->have_plan != 0) && (g->report.mode == avoid->mode) && (theta >= g->plan.theta1_rad) &&
+        (n <= g->plan.steps)) {
+        if (ff_pmp_resample_reference(&g->avoid_work, g->config.num_spacecraft, g->plan.theta1_rad,
+                                      g->plan.steps, theta, n, g->theta2_rad) == FF_OK) {
+            avoid->warm_start = 1;
+            if ((avoid->mode == FF_PMP_AVOID_AUTO) && (g->report.delta0_used > avoid->delta0)) {
+                avoid->delta0 = g->report.delta0_used;
             } else {
-                /* cold start: first replan, a failed one, or an earlier start */
+                /* fixed weight, or the start weight was enough */
             }
-            guidance->last_replan_warm = avoid.warm_start;
-            out.traj_lvlhd_dth = NULL;
-            out.traj_capacity = 0;
-            out.u_lvlhd_mps2 = NULL;
-            out.u_capacity = 0;
-            out.u_clamped_lvlhd_mps2 = guidance->u_clamped_lvlhd_mps2;
-            out.u_clamped_capacity = FF_PMP_CONTROL_MAX_LEN;
-            status = ff_pmp_plan_avoid(&guidance->orbit, pb, &avoid,
-                                       &guidance->work, &guidance->avoid_work, &guidance->plan,
-                                       &guidance->report, &out);
+        } else {
+            /* cannot happen for a stored plan (same N, later start, fewer steps): cold */
+        }
+    } else {
+        /* cold start: first replan, a failed one, or an earlier start */
+    }
+}
+
+/** Replan stage 4, the plan: ff_pmp_plan_avoid() into the stored plan, report and controls. */
+static FfStatus ff_gd_replan_plan(FfGuidance *g, ff_real theta)
+{
+    FfPmpAvoidance avoid;
+    FfPmpOutputs out;
+    ff_gd_replan_avoidance(g, theta, &avoid);
+    g->last_replan_warm = avoid.warm_start;
+    out.traj_lvlhd_dth = NULL;
+    out.traj_capacity = 0;
+    out.u_lvlhd_mps2 = NULL;
+    out.u_capacity = 0;
+    out.u_clamped_lvlhd_mps2 = g->u_clamped_lvlhd_mps2;
+    out.u_clamped_capacity = FF_PMP_CONTROL_MAX_LEN;
+    return ff_pmp_plan_avoid(&g->orbit, &g->problem, &avoid, &g->work, &g->avoid_work, &g->plan,
+                             &g->report, &out);
+}
+
+/**
+ * Replan stage 5, the record of an attempt that got past the arguments: the counters, the
+ * stored plan's start (or no plan after a planner error), and the next scheduled instant.
+ */
+static void ff_gd_replan_record(FfGuidance *g, FfStatus status, ff_real t_s, ff_real theta)
+{
+    g->last_replan_status = status;
+    if (status == FF_OK) {
+        g->have_plan = 1;
+        g->replans++;
+        g->warm_replans += g->last_replan_warm;
+        g->plan_t_s = t_s;
+        g->plan_theta_rad = theta;
+    } else {
+        g->have_plan = 0; /* the stored controls were overwritten: no stale plan */
+        g->failed_replans++;
+    }
+    g->next_replan_s = ff_gd_next(&g->config, t_s);
+}
+
+FfStatus ff_guidance_replan_lvlhd_dt(FfGuidance *guidance, ff_real t_s,
+                                     const ff_real states_lvlhd_dt[FF_MAX_SPACECRAFT * FF_STATE_DIM])
+{
+    ff_real theta = FF_R(0.0);
+    FfStatus status = ff_gd_replan_args(guidance, t_s, states_lvlhd_dt, &theta);
+    if (status == FF_OK) {
+        status = ff_gd_replan_problem(guidance, theta, states_lvlhd_dt);
+        if (status == FF_OK) {
+            status = ff_gd_replan_plan(guidance, theta);
         } else {
             /* reported */
         }
-        guidance->last_replan_status = status;
-        if (status == FF_OK) {
-            guidance->have_plan = 1;
-            guidance->replans++;
-            guidance->warm_replans += guidance->last_replan_warm;
-            guidance->plan_t_s = t_s;
-            guidance->plan_theta_rad = theta;
-        } else {
-            guidance->have_plan = 0; /* the stored controls were overwritten: no stale plan */
-            guidance->failed_replans++;
-        }
-        guidance->next_replan_s = ff_gd_next(&guidance->config, t_s);
+        ff_gd_replan_record(guidance, status, t_s, theta);
     } else if ((guidance != NULL) && (guidance->valid_marker == FF_GUIDANCE_VALID_MARKER)) {
         guidance->last_replan_status = status;
         guidance->failed_replans++;
@@ -452,8 +571,8 @@ FfStatus ff_guidance_step_lvlhd_dt(FfGuidance *guidance, ff_real t_s,
         /* reported, or valid */
     }
     if ((status == FF_OK) &&
-        ((guidance->have_plan == 0) || (t_s >= guidance->next_replan_s)) &&
-        (t_s <= (guidance->config.t2_s - guidance->config.min_replan_window_s))) {
+        (ff_gd_due_rule(guidance->have_plan, t_s, guidance->next_replan_s, guidance->config.t2_s,
+                        guidance->config.min_replan_window_s) != 0)) {
         status = ff_guidance_replan_lvlhd_dt(guidance, t_s, states_lvlhd_dt);
         if ((status == FF_OK) && (replanned != NULL)) {
             *replanned = 1;

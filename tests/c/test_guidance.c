@@ -10,6 +10,9 @@
  *  - the schedule fires at the expected instants (400 s grid, then the 70 s grid in
  *    the last 1800 s, none in the last 10 s), 58 replans;
  *  - commands: step look-up, zero after t2, replan step counts scaled;
+ *  - the exported rules (ff_guidance_replan_due, ff_guidance_replan_steps): the closed
+ *    loop's every decision and step count equals theirs, values at the ends and at an
+ *    integer, no tolerance in the ceil, errors;
  *  - bad inputs.
  */
 #include <math.h>
@@ -79,6 +82,7 @@ static void test_closed_loop_linear(void)
     double replan_t[128], t, th, th_next, worst_p = 0.0, worst_v = 0.0, dv_total[3] = {0};
     const double dt = 2.0, w_pert[3] = {2e-8, -1e-8, 5e-9}; /* m/s^2, unmodelled, on SC1 */
     int i, j, n_rep = 0, step, n_steps, late_steps = -1, first_steps = -1;
+    int due = -1, n_due_mismatch = 0, n_steps_mismatch = 0;
     gto_config(&o, &c);
     FF_CHECK_STATUS(ff_guidance_init(&g, &o, &c), FF_OK);
     FF_CHECK(g.valid_marker == FF_GUIDANCE_VALID_MARKER && g.have_plan == 0);
@@ -110,8 +114,15 @@ static void test_closed_loop_linear(void)
             est_dt[12] -= 5.0;  /* the first estimate has the error */
             est_dt[13] += 1e-3;
         }
+        FF_CHECK_STATUS(ff_guidance_replan_due(g.have_plan, t, g.next_replan_s, c.t2_s,
+                                               c.min_replan_window_s, &due), FF_OK);
         FF_CHECK_STATUS(ff_guidance_step_lvlhd_dt(&g, t, est_dt, cmd, &replanned), FF_OK);
+        if (replanned != due) n_due_mismatch++;
         if (replanned) {
+            int n_rule = -1;
+            FF_CHECK_STATUS(ff_guidance_replan_steps(c.steps, g.theta1_rad, g.theta2_rad,
+                                                     g.plan_theta_rad, &n_rule), FF_OK);
+            if (n_rule != g.plan.steps) n_steps_mismatch++;
             if (n_rep < 128) replan_t[n_rep] = t;
             if (n_rep == 0) first_steps = g.plan.steps;
             late_steps = g.plan.steps;
@@ -146,6 +157,11 @@ static void test_closed_loop_linear(void)
     FF_CHECK(worst_p < 0.1);
     FF_CHECK(worst_v < 5e-5);
     FF_CHECK(g.failed_replans == 0 && g.replans == n_rep);
+    /* the loop decided and sized every replan as the exported rules say */
+    printf("closed loop: %d of %d decisions and %d of %d step counts differ from "
+           "ff_guidance_replan_due / ff_guidance_replan_steps\n",
+           n_due_mismatch, n_steps + 1, n_steps_mismatch, n_rep);
+    FF_CHECK(n_due_mismatch == 0 && n_steps_mismatch == 0);
     FF_CHECK(first_steps == 2000);
     FF_CHECK(late_steps >= FF_GUIDANCE_MIN_STEPS && late_steps < 20);
     /* schedule: t1, t1 + 400 k (k = 1..31), t2 - 1800 = t1 + 12600, then + 70 m (m = 1..25) */
@@ -411,8 +427,69 @@ static void test_bad_input(void)
     FF_CHECK(rp == 0 && cmd[0] == 0.0);
 }
 
+/**
+ * ff_guidance_replan_due and ff_guidance_replan_steps on values fixed by their definitions:
+ * the due rule at and around its boundaries; the step count at the window's ends, at an exact
+ * fraction (theta1 = 0, theta2 = 4, theta = 1: 3/4 of 2000 = 1500 exactly), just above an
+ * integer (theta2 - theta = 0.5 + 2^-42 of a unit window: 1000 + 4.5e-10 is a double, and the
+ * C rule has no tolerance, so 1001 — a rule with ceil(x - 1e-9) gives 1000), and the errors
+ * (output 0).
+ */
+static void test_exported_rules(void)
+{
+    int due = -1, n = -1;
+    /* due: no plan -> due while the window allows; a plan -> due from next_replan_s on */
+    FF_CHECK_STATUS(ff_guidance_replan_due(0, 100.0, 500.0, 1000.0, 10.0, &due), FF_OK);
+    FF_CHECK(due == 1);
+    FF_CHECK_STATUS(ff_guidance_replan_due(1, 499.0, 500.0, 1000.0, 10.0, &due), FF_OK);
+    FF_CHECK(due == 0);
+    FF_CHECK_STATUS(ff_guidance_replan_due(1, 500.0, 500.0, 1000.0, 10.0, &due), FF_OK);
+    FF_CHECK(due == 1);
+    FF_CHECK_STATUS(ff_guidance_replan_due(1, 990.0, 500.0, 1000.0, 10.0, &due), FF_OK);
+    FF_CHECK(due == 1); /* exactly min_replan_window_s left: still a replan */
+    FF_CHECK_STATUS(ff_guidance_replan_due(0, 990.5, 500.0, 1000.0, 10.0, &due), FF_OK);
+    FF_CHECK(due == 0); /* too late even without a plan */
+    FF_CHECK_STATUS(ff_guidance_replan_due(0, 1.0, 2.0, 3.0, 1.0, NULL), FF_ERR_NULL_POINTER);
+    due = 7;
+    FF_CHECK_STATUS(ff_guidance_replan_due(2, 1.0, 2.0, 3.0, 1.0, &due), FF_ERR_BAD_MODE);
+    FF_CHECK(due == 0);
+    due = 7;
+    FF_CHECK_STATUS(ff_guidance_replan_due(1, (double)NAN, 2.0, 3.0, 1.0, &due), FF_ERR_NOT_FINITE);
+    FF_CHECK(due == 0);
+    FF_CHECK_STATUS(ff_guidance_replan_due(1, 1.0, 2.0, 3.0, (double)INFINITY, &due), FF_ERR_NOT_FINITE);
+    /* steps: the ends, an exact fraction, just above an integer, the floor of 16 */
+    FF_CHECK_STATUS(ff_guidance_replan_steps(2000, 0.0, 4.0, 0.0, &n), FF_OK);
+    FF_CHECK(n == 2000);
+    FF_CHECK_STATUS(ff_guidance_replan_steps(2000, 0.0, 4.0, 4.0, &n), FF_OK);
+    FF_CHECK(n == FF_GUIDANCE_MIN_STEPS);
+    FF_CHECK_STATUS(ff_guidance_replan_steps(2000, 0.0, 4.0, 1.0, &n), FF_OK);
+    FF_CHECK(n == 1500);
+    FF_CHECK_STATUS(ff_guidance_replan_steps(2000, 0.0, 1.0, 0.5 - ldexp(1.0, -42), &n), FF_OK);
+    FF_CHECK(n == 1001);
+    FF_CHECK_STATUS(ff_guidance_replan_steps(2000, 0.0, 1.0, 0.999, &n), FF_OK);
+    FF_CHECK(n == FF_GUIDANCE_MIN_STEPS); /* 2 or 3 steps, raised to the minimum */
+    FF_CHECK_STATUS(ff_guidance_replan_steps(2000, 0.0, 1.0, 0.5, NULL), FF_ERR_NULL_POINTER);
+    n = 7;
+    FF_CHECK_STATUS(ff_guidance_replan_steps(FF_GUIDANCE_MIN_STEPS - 1, 0.0, 1.0, 0.5, &n),
+                    FF_ERR_STEPS_RANGE);
+    FF_CHECK(n == 0);
+    FF_CHECK_STATUS(ff_guidance_replan_steps(FF_MAX_STEPS + 1, 0.0, 1.0, 0.5, &n),
+                    FF_ERR_STEPS_RANGE);
+    FF_CHECK_STATUS(ff_guidance_replan_steps(2000, 0.0, (double)NAN, 0.5, &n), FF_ERR_NOT_FINITE);
+    FF_CHECK_STATUS(ff_guidance_replan_steps(2000, 0.0, 1.0, (double)INFINITY, &n), FF_ERR_NOT_FINITE);
+    FF_CHECK_STATUS(ff_guidance_replan_steps(2000, -1e7, 1.0, 0.5, &n), FF_ERR_OUT_OF_RANGE);
+    FF_CHECK_STATUS(ff_guidance_replan_steps(2000, 1.0, 1.0, 1.0, &n), FF_ERR_ANGLE_ORDER);
+    FF_CHECK_STATUS(ff_guidance_replan_steps(2000, 0.0, 1.0, -0.1, &n), FF_ERR_OUT_OF_RANGE);
+    n = 7;
+    FF_CHECK_STATUS(ff_guidance_replan_steps(2000, 0.0, 1.0, 1.1, &n), FF_ERR_OUT_OF_RANGE);
+    FF_CHECK(n == 0);
+    printf("exported rules: due at and around next_replan_s and t2 - min_replan_window_s; "
+           "steps 2000 / 16 / 1500 / 1001 (no tolerance) / 16; errors zero the output\n");
+}
+
 int main(void)
 {
+    test_exported_rules();
     (void)ff_test_uniform;
     test_schedule_and_command();
     test_bad_input();

@@ -27,12 +27,13 @@
  * (m >= 0) before t2, minus the instants with less than min_replan_window_s left
  * before t2. A replan is due at a call with t >= the first instant after the
  * last replan (or when there is no plan yet); the next instant is then the first
- * one strictly after t, so a late call never causes a burst of replans.
+ * one strictly after t, so a late call never causes a burst of replans
+ * (ff_guidance_replan_due() is that rule, exported for other implementations of the loop).
  *
  * Replan window and steps: a replan at t plans over [theta(t), theta2] with
  * n = ceil(steps (theta2 - theta(t)) / (theta2 - theta1)) steps, at least
  * ::FF_GUIDANCE_MIN_STEPS and at most steps: the true-anomaly step stays that of
- * the full-window plan, so late replans are cheap.
+ * the full-window plan, so late replans are cheap (ff_guidance_replan_steps() is that rule).
  *
  * Warm start (config.warm_start = 1, the default): after a successful replan with a
  * penalty (::FF_PMP_AVOID_FIXED or ::FF_PMP_AVOID_AUTO), the avoidance reference of
@@ -220,6 +221,43 @@ FfStatus ff_guidance_command_lvlhd(const FfGuidance *guidance, ff_real t_s,
  * @return ::FF_OK; ::FF_ERR_NULL_POINTER; ::FF_ERR_NOT_INITIALISED; ::FF_ERR_NOT_FINITE.
  */
 FfStatus ff_guidance_next_replan_s(const FfGuidance *guidance, ff_real t_s, ff_real *next_s);
+
+/**
+ * @brief The replan-due rule of ff_guidance_step_lvlhd_dt() (pure: no object): a replan is
+ *        due when there is no plan or t >= the next scheduled instant, and t <= t2 -
+ *        min_replan_window_s. The guidance calls the same code with its own have_plan and
+ *        next_replan_s; another loop (a test oracle, a campaign with jittered instants) passes
+ *        its own.
+ * @param[in]  have_plan     1 if a plan is stored, 0 if not
+ * @param[in]  t_s           time since perigee [s]
+ * @param[in]  next_replan_s next scheduled instant [s] (FfGuidance::next_replan_s, or the
+ *                           caller's own)
+ * @param[in]  t2_s          end of the window [s]
+ * @param[in]  min_replan_window_s no replan with less than this left before t2 [s]
+ * @param[out] due           1 if a replan is due, else 0 (0 on error)
+ * @return ::FF_OK; ::FF_ERR_NULL_POINTER (due); ::FF_ERR_BAD_MODE (have_plan not 0 or 1);
+ *         ::FF_ERR_NOT_FINITE (a time NaN or Inf).
+ */
+FfStatus ff_guidance_replan_due(int have_plan, ff_real t_s, ff_real next_replan_s, ff_real t2_s,
+                                ff_real min_replan_window_s, int *due);
+
+/**
+ * @brief The step count of a replan (pure: no object): a replan starting at theta plans over
+ *        [theta, theta2] with n = ceil(steps (theta2 - theta) / (theta2 - theta1)) steps,
+ *        computed as -floor(-x) in ff_real with no tolerance, then limited to
+ *        [::FF_GUIDANCE_MIN_STEPS, steps]. ff_guidance_replan_lvlhd_dt() uses the same code.
+ * @param[in]  steps      steps of a plan over the full window (FfGuidanceConfig::steps),
+ *                        FF_GUIDANCE_MIN_STEPS..FF_MAX_STEPS
+ * @param[in]  theta1_rad theta(t1) [rad] (FfGuidance::theta1_rad), |theta1| <= FF_MAX_ABS_ANGLE_RAD
+ * @param[in]  theta2_rad theta(t2) [rad] (FfGuidance::theta2_rad), > theta1, same bound
+ * @param[in]  theta_rad  start of the replan [rad], theta1 <= theta <= theta2
+ * @param[out] replan_steps the step count (0 on error)
+ * @return ::FF_OK; ::FF_ERR_NULL_POINTER (replan_steps); ::FF_ERR_STEPS_RANGE;
+ *         ::FF_ERR_NOT_FINITE; ::FF_ERR_OUT_OF_RANGE (|theta1| or |theta2| too large, or theta
+ *         outside [theta1, theta2]); ::FF_ERR_ANGLE_ORDER (theta2 <= theta1).
+ */
+FfStatus ff_guidance_replan_steps(int steps, ff_real theta1_rad, ff_real theta2_rad,
+                                  ff_real theta_rad, int *replan_steps);
 
 #ifdef __cplusplus
 }
