@@ -408,14 +408,11 @@ static FfStatus ff_pmp_avoid_iterate(FfPmpRun *run, FfPmpAvoidRun *ar)
     return status;
 }
 
-void ff_pmp_avoid_start(const FfPmpRun *run, const FfPmpAvoidance *avoid,
-                        FfPmpAvoidWork *avoid_work, FfPmpAvoidReport *report, FfPmpAvoidRun *ar)
+void ff_pmp_avoid_start(const FfPmpRun *run, FfPmpAvoidRun *ar)
 {
+    const FfPmpAvoidance *avoid = ar->avoid;
     const FfPmpProblem *pb = run->pb;
     FfPmpAvoidCtx *av = &ar->av;
-    ar->avoid = avoid;
-    ar->avoid_work = avoid_work;
-    ar->report = report;
     ar->delta0 = (avoid->mode == FF_PMP_AVOID_OFF) ? FF_R(0.0) : avoid->delta0;
     ar->warm = 0;
     if (((avoid->mode == FF_PMP_AVOID_FIXED) || (avoid->mode == FF_PMP_AVOID_AUTO)) &&

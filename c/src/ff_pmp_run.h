@@ -148,12 +148,11 @@ FfStatus ff_pmp_check_avoid(const FfPmpAvoidance *av, const FfPmpAvoidWork *aw,
                             const FfPmpProblem *pb);
 
 /**
- * The avoidance of a checked ff_pmp_plan_avoid() call after ff_pmp_run_start(): its
- * arguments, the weight, the warm start, the context of its sweeps, and the report's mode and
- * end-point check.
+ * The avoidance of a checked ff_pmp_plan_avoid() call (ar->avoid, avoid_work, report set) after
+ * ff_pmp_run_start(): the weight, the warm start, the context of its sweeps, and the report's
+ * mode and end-point check.
  */
-void ff_pmp_avoid_start(const FfPmpRun *run, const FfPmpAvoidance *avoid,
-                        FfPmpAvoidWork *avoid_work, FfPmpAvoidReport *report, FfPmpAvoidRun *ar);
+void ff_pmp_avoid_start(const FfPmpRun *run, FfPmpAvoidRun *ar);
 
 /**
  * The plans of ff_pmp_plan_avoid() after ff_pmp_avoid_start(): the first plan (free, or forced

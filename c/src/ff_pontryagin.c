@@ -104,6 +104,27 @@ static void ff_pmp_zero_plan(FfPmpPlan *plan)
     plan->valid_marker = 0u;
 }
 
+/** The report of ff_pmp_plan_avoid() on error (closest_i/j/step then 0). */
+static void ff_pmp_zero_report(FfPmpAvoidReport *r)
+{
+    r->mode = FF_PMP_AVOID_OFF;
+    r->converged = 0;
+    r->iterations = 0;
+    r->auto_steps = 0;
+    r->auto_reached = 0;
+    r->endpoint_violation = 0;
+    r->residual_m = FF_R(0.0);
+    r->relaxation_final = FF_R(0.0);
+    r->delta0_used = FF_R(0.0);
+    r->cost_avoidance = FF_R(0.0);
+    r->closest_m = FF_R(0.0);
+    r->closest_i = 0;
+    r->closest_j = 0;
+    r->closest_step = 0;
+    r->closest_theta_rad = FF_R(0.0);
+    r->unprotected_closest_m = FF_R(0.0);
+}
+
 FfStatus ff_pmp_problem_init(FfPmpProblem *problem)
 {
     FfStatus status = FF_OK;
@@ -168,6 +189,49 @@ static void ff_pmp_zero_outputs(FfPmpOutputs *outputs)
     }
 }
 
+/**
+ * The argument checks of both entry points after their NULL checks, in the order of their
+ * @return lists: orbit, problem, avoidance (ff_pmp_plan_avoid() only: avoid not NULL), buffers.
+ */
+static FfStatus ff_pmp_check_args(const FfOrbit *orbit, const FfPmpProblem *problem,
+                                  const FfPmpAvoidance *avoid, const FfPmpAvoidWork *avoid_work,
+                                  const FfPmpOutputs *outputs)
+{
+    FfStatus status = ff_orbit_check(orbit);
+    if (status == FF_OK) {
+        status = ff_pmp_check_problem(problem);
+    } else {
+        /* reported */
+    }
+    if ((status == FF_OK) && (avoid != NULL)) {
+        status = ff_pmp_check_avoid(avoid, avoid_work, problem);
+    } else {
+        /* reported, or no avoidance */
+    }
+    if (status == FF_OK) {
+        status = ff_pmp_check_outputs(problem, outputs);
+    } else {
+        /* reported */
+    }
+    return status;
+}
+
+/** The plan, the report and the output buffers zeroed (each may be NULL: not touched). */
+static void ff_pmp_zero_results(FfPmpPlan *plan, FfPmpAvoidReport *report, FfPmpOutputs *outputs)
+{
+    if (plan != NULL) {
+        ff_pmp_zero_plan(plan);
+    } else {
+        /* nothing to zero */
+    }
+    if (report != NULL) {
+        ff_pmp_zero_report(report);
+    } else {
+        /* nothing to zero */
+    }
+    ff_pmp_zero_outputs(outputs);
+}
+
 /** The run of a checked call: its arguments (the stepper and passes are filled by the run). */
 static void ff_pmp_run_init(FfPmpRun *run, const FfOrbit *orbit, const FfPmpProblem *problem,
                             FfPmpWork *work, FfPmpPlan *plan, FfPmpOutputs *outputs)
@@ -200,76 +264,72 @@ static void ff_pmp_finish_plan(const FfPmpRun *run)
     plan->valid_marker = FF_PMP_PLAN_VALID_MARKER;
 }
 
-FfStatus ff_pmp_plan(const FfOrbit *orbit, const FfPmpProblem *problem, FfPmpWork *work,
-                     FfPmpPlan *plan, FfPmpOutputs *outputs)
+/**
+ * The one pipeline of ff_pmp_plan() (ar NULL) and ff_pmp_plan_avoid() (ar with its settings,
+ * reference workspace and report), entered with the status of the caller's NULL checks:
+ * check -> run -> finish. The run is the first pass, then the energy-optimal plan (eq. 19 with
+ * S = 0, one sweep) or the plans of the avoidance (off: that same solve and sweep, plus the
+ * closest approach). On error the plan, the report and the buffers are zeroed.
+ */
+static FfStatus ff_pmp_pipeline(FfStatus status_in, const FfOrbit *orbit,
+                                const FfPmpProblem *problem, FfPmpWork *work, FfPmpPlan *plan,
+                                FfPmpOutputs *outputs, FfPmpAvoidRun *ar)
 {
-    FfStatus status = FF_OK;
+    FfStatus status = status_in;
     FfPmpRun run;
-
-    if (plan != NULL) {
-        ff_pmp_zero_plan(plan);
+    if ((status == FF_OK) && (ar == NULL)) {
+        status = ff_pmp_check_args(orbit, problem, NULL, NULL, outputs);
+    } else if (status == FF_OK) {
+        status = ff_pmp_check_args(orbit, problem, ar->avoid, ar->avoid_work, outputs);
     } else {
-        /* reported below */
-    }
-    if ((orbit == NULL) || (problem == NULL) || (work == NULL) || (plan == NULL)) {
-        status = FF_ERR_NULL_POINTER;
-    } else {
-        status = ff_orbit_check(orbit);
+        /* a NULL argument reported */
     }
     if (status == FF_OK) {
-        status = ff_pmp_check_problem(problem);
-    } else {
-        /* earlier error reported */
-    }
-    if (status == FF_OK) {
-        status = ff_pmp_check_outputs(problem, outputs);
-    } else {
-        /* earlier error reported */
-    }
-    if (status == FF_OK) {
-        /* the energy-optimal plan: eq. (19) with S = 0, one sweep */
         ff_pmp_run_init(&run, orbit, problem, work, plan, outputs);
         ff_pmp_run_start(&run);
-        status = ff_pmp_solve_all(&run, NULL);
-        if (status == FF_OK) {
-            status = ff_pmp_sweep(&run, NULL, FF_PMP_SWEEP_PLAN);
+        if (ar == NULL) {
+            status = ff_pmp_solve_all(&run, NULL);
+            if (status == FF_OK) {
+                status = ff_pmp_sweep(&run, NULL, FF_PMP_SWEEP_PLAN);
+            } else {
+                /* reported */
+            }
         } else {
-            /* reported */
+            ff_pmp_avoid_start(&run, ar);
+            status = ff_pmp_avoid_run(&run, ar);
         }
     } else {
         /* argument error reported */
     }
     if (status == FF_OK) {
         ff_pmp_finish_plan(&run);
-    } else {
-        if (plan != NULL) {
-            ff_pmp_zero_plan(plan);
+        if (ar != NULL) {
+            status = ff_pmp_avoid_report(&run, ar);
         } else {
-            /* nothing to zero */
+            /* no report */
         }
-        ff_pmp_zero_outputs(outputs);
+    } else {
+        /* reported */
+    }
+    if (status != FF_OK) {
+        ff_pmp_zero_results(plan, (ar != NULL) ? ar->report : NULL, outputs);
+    } else {
+        /* success */
     }
     return status;
 }
 
-static void ff_pmp_zero_report(FfPmpAvoidReport *r)
+FfStatus ff_pmp_plan(const FfOrbit *orbit, const FfPmpProblem *problem, FfPmpWork *work,
+                     FfPmpPlan *plan, FfPmpOutputs *outputs)
 {
-    r->mode = FF_PMP_AVOID_OFF;
-    r->converged = 0;
-    r->iterations = 0;
-    r->auto_steps = 0;
-    r->auto_reached = 0;
-    r->endpoint_violation = 0;
-    r->residual_m = FF_R(0.0);
-    r->relaxation_final = FF_R(0.0);
-    r->delta0_used = FF_R(0.0);
-    r->cost_avoidance = FF_R(0.0);
-    r->closest_m = FF_R(0.0);
-    r->closest_i = 0;
-    r->closest_j = 0;
-    r->closest_step = 0;
-    r->closest_theta_rad = FF_R(0.0);
-    r->unprotected_closest_m = FF_R(0.0);
+    FfStatus status = FF_OK;
+    ff_pmp_zero_results(plan, NULL, NULL);
+    if ((orbit == NULL) || (problem == NULL) || (work == NULL) || (plan == NULL)) {
+        status = FF_ERR_NULL_POINTER;
+    } else {
+        /* checked in the pipeline */
+    }
+    return ff_pmp_pipeline(status, orbit, problem, work, plan, outputs, NULL);
 }
 
 FfStatus ff_pmp_plan_avoid(const FfOrbit *orbit, const FfPmpProblem *problem,
@@ -278,69 +338,16 @@ FfStatus ff_pmp_plan_avoid(const FfOrbit *orbit, const FfPmpProblem *problem,
                            FfPmpOutputs *outputs)
 {
     FfStatus status = FF_OK;
-    FfPmpRun run;
     FfPmpAvoidRun ar;
-
-    if (plan != NULL) {
-        ff_pmp_zero_plan(plan);
-    } else {
-        /* reported below */
-    }
-    if (report != NULL) {
-        ff_pmp_zero_report(report);
-    } else {
-        /* reported below */
-    }
+    ff_pmp_zero_results(plan, report, NULL);
     if ((orbit == NULL) || (problem == NULL) || (avoid == NULL) || (work == NULL) ||
         (plan == NULL) || (report == NULL)) {
         status = FF_ERR_NULL_POINTER;
     } else {
-        status = ff_orbit_check(orbit);
+        /* checked in the pipeline */
     }
-    if (status == FF_OK) {
-        status = ff_pmp_check_problem(problem);
-    } else {
-        /* earlier error reported */
-    }
-    if (status == FF_OK) {
-        status = ff_pmp_check_avoid(avoid, avoid_work, problem);
-    } else {
-        /* earlier error reported */
-    }
-    if (status == FF_OK) {
-        status = ff_pmp_check_outputs(problem, outputs);
-    } else {
-        /* earlier error reported */
-    }
-    if (status == FF_OK) {
-        /* ff_pmp_plan()'s run, with the plans of the avoidance (off: the same solve and sweep) */
-        ff_pmp_run_init(&run, orbit, problem, work, plan, outputs);
-        ff_pmp_run_start(&run);
-        ff_pmp_avoid_start(&run, avoid, avoid_work, report, &ar);
-        status = ff_pmp_avoid_run(&run, &ar);
-    } else {
-        /* argument error reported */
-    }
-    if (status == FF_OK) {
-        ff_pmp_finish_plan(&run);
-        status = ff_pmp_avoid_report(&run, &ar);
-    } else {
-        /* reported */
-    }
-    if (status != FF_OK) {
-        if (plan != NULL) {
-            ff_pmp_zero_plan(plan);
-        } else {
-            /* nothing to zero */
-        }
-        if (report != NULL) {
-            ff_pmp_zero_report(report);
-        } else {
-            /* nothing to zero */
-        }
-        ff_pmp_zero_outputs(outputs);
-    } else {
-        /* success */
-    }
-    return status;
+    ar.avoid = avoid;
+    ar.avoid_work = avoid_work;
+    ar.report = report;
+    return ff_pmp_pipeline(status, orbit, problem, work, plan, outputs, &ar);
 }
