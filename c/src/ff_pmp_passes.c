@@ -525,20 +525,29 @@ static void ff_pmp_sweep_command(const FfPmpRun *run, int k, int i, const ff_rea
 {
     const FfPmpProblem *pb = run->pb;
     const int n_sc = pb->num_spacecraft;
+    const ff_real gamma4 = run->gamma4;
+    const ff_real dth = run->st.dtheta;
     const ff_real inv_m = FF_R(1.0) / pb->mass_kg[i];
+    ff_real *u_out = acc->u_out;
+    ff_real *uc_out = acc->uc_out;
+    /* the sums in locals (the output stores cannot then alias them) */
+    ff_real cost = acc->cost;
+    ff_real umax = acc->umax;
+    int clamped = acc->clamped;
+    FfStatus status = acc->status;
     ff_real u[3];
     ff_real f[3];
     ff_real fc[3];
     FfStatus cs;
     int j;
     /* physical U in LVLH_D (x, y, z) [m/s^2] */
-    u[0] = v[0] / run->gamma4;
-    u[1] = v[2] / run->gamma4;
-    u[2] = v[1] / run->gamma4;
+    u[0] = v[0] / gamma4;
+    u[1] = v[2] / gamma4;
+    u[2] = v[1] / gamma4;
     for (j = 0; j < 3; ++j) {
-        acc->cost += run->st.dtheta * u[j] * u[j];
-        if (FF_FABS(u[j]) > acc->umax) {
-            acc->umax = FF_FABS(u[j]);
+        cost += dth * u[j] * u[j];
+        if (FF_FABS(u[j]) > umax) {
+            umax = FF_FABS(u[j]);
         } else {
             /* not larger */
         }
@@ -547,33 +556,37 @@ static void ff_pmp_sweep_command(const FfPmpRun *run, int k, int i, const ff_rea
     /* eq. (9): per-axis dead band and saturation on the force [N] */
     cs = ff_clamp_thrust(FF_CLAMP_PER_AXIS, f, pb->u_min_n, pb->u_max_n, fc, NULL);
     if (cs != FF_OK) {
-        acc->status = cs; /* only a non-finite command can fail here */
+        status = cs; /* only a non-finite command can fail here */
     } else {
         /* clamped */
     }
     for (j = 0; j < 3; ++j) {
         if (fc[j] != f[j]) {
-            acc->clamped++;
+            clamped++;
         } else {
             /* unchanged */
         }
         if (ff_is_finite(fc[j] * inv_m) == 0) {
             /* finite inputs, overflowing command (1/mass or the force) */
-            acc->status = FF_ERR_NOT_FINITE;
+            status = FF_ERR_NOT_FINITE;
         } else {
             /* finite clamped command */
         }
-        if (acc->u_out != NULL) {
-            acc->u_out[(((k * n_sc) + i) * 3) + j] = u[j];
+        if (u_out != NULL) {
+            u_out[(((k * n_sc) + i) * 3) + j] = u[j];
         } else {
             /* not requested */
         }
-        if (acc->uc_out != NULL) {
-            acc->uc_out[(((k * n_sc) + i) * 3) + j] = fc[j] * inv_m;
+        if (uc_out != NULL) {
+            uc_out[(((k * n_sc) + i) * 3) + j] = fc[j] * inv_m;
         } else {
             /* not requested */
         }
     }
+    acc->cost = cost;
+    acc->umax = umax;
+    acc->clamped = clamped;
+    acc->status = status;
 }
 
 /** Step k of the plan for every spacecraft: costate, control, state, clamp and outputs. */
@@ -584,6 +597,10 @@ static void ff_pmp_sweep_plan_step(FfPmpRun *run, const FfPmpFrame *fr, int k,
                                    FfPmpSweepAcc *acc)
 {
     const int n_sc = run->pb->num_spacecraft;
+    const FfPmpDiscretization mode = run->st.mode;
+    const ff_real dth = run->st.dtheta;
+    const ff_real bscale = run->bscale;
+    ff_real *traj = acc->traj;
     int i;
     int j;
     for (i = 0; (i < FF_MAX_SPACECRAFT) && (i < n_sc); ++i) {
@@ -598,8 +615,8 @@ static void ff_pmp_sweep_plan_step(FfPmpRun *run, const FfPmpFrame *fr, int k,
         } else {
             /* no avoidance term in the plan's costate */
         }
-        ff_pmp_costate(run->st.mode, fr, k, run->st.dtheta, d_k, d_km1, lam);
-        ff_pmp_advance(run->st.mode, fr, run->bscale, lam, x, &yv[i * FF_STATE_DIM], v);
+        ff_pmp_costate(mode, fr, k, dth, d_k, d_km1, lam);
+        ff_pmp_advance(mode, fr, bscale, lam, x, &yv[i * FF_STATE_DIM], v);
         ff_pmp_sweep_command(run, k, i, v, acc);
         if (ff_all_finite(x, FF_STATE_DIM) == 0) {
             /* the planned trajectory overflowed */
@@ -607,9 +624,9 @@ static void ff_pmp_sweep_plan_step(FfPmpRun *run, const FfPmpFrame *fr, int k,
         } else {
             /* finite state */
         }
-        if (acc->traj != NULL) {
+        if (traj != NULL) {
             for (j = 0; j < FF_STATE_DIM; ++j) {
-                acc->traj[((((k + 1) * n_sc) + i) * FF_STATE_DIM) + j] = x[j];
+                traj[((((k + 1) * n_sc) + i) * FF_STATE_DIM) + j] = x[j];
             }
         } else {
             /* not requested */
