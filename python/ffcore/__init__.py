@@ -42,7 +42,8 @@ _CORE_NAMES = (
     "lvlh_to_rsw_vector", "rsw_dt_to_lvlh_dtheta", "lvlh_dtheta_to_rsw_dt", "lvlh_dt_to_dtheta",
     "lvlh_dtheta_to_dt", "lvlh_xyz_to_paper_order", "lvlh_paper_order_to_xyz", "PmpPlan", "pmp_plan",
     "has_avoidance", "has_guidance", "avoidance_unit_weight", "Avoidance", "PmpAvoider",
-    "PmpAvoidReport", "pmp_plan_avoid", "GUIDANCE_MIN_STEPS", "GuidanceConfig", "Guidance",
+    "PmpAvoidReport", "pmp_plan_avoid", "GUIDANCE_MIN_STEPS", "replan_due", "replan_steps", "GuidanceConfig",
+    "Guidance",
 )
 
 __all__ = list(_CORE_NAMES) + ["__version__"]

@@ -409,6 +409,10 @@ FfStatus ff_guidance_step_lvlhd_dt(FfGuidance *guidance, ff_real t_s, const ff_r
                                    ff_real *cmd_lvlhd_mps2, int *replanned);
 FfStatus ff_guidance_command_lvlhd(const FfGuidance *guidance, ff_real t_s, ff_real *cmd_lvlhd_mps2);
 FfStatus ff_guidance_next_replan_s(const FfGuidance *guidance, ff_real t_s, ff_real *next_s);
+FfStatus ff_guidance_replan_due(int have_plan, ff_real t_s, ff_real next_replan_s, ff_real t2_s,
+                                ff_real min_replan_window_s, int *due);
+FfStatus ff_guidance_replan_steps(int steps, ff_real theta1_rad, ff_real theta2_rad,
+                                  ff_real theta_rad, int *replan_steps);
 
 /* ffcore.h */
 #define FFCORE_VERSION_MAJOR ...

@@ -283,6 +283,7 @@ def _truth_class(base, d: Draw, disp: Dispersions, probe: dict):
 def _guidance_class(base, d: Draw, disp: Dispersions, probe: dict):
     """A core.Guidance subclass applying the replan timing jitter of draw d and timing the C
     guidance (planner + command look-up)."""
+    from . import core  # the C guidance's replan-due rule, one copy (ff_guidance_replan_due)
     sigma = float(disp.replan_jitter_sigma)
 
     class JitteredGuidance(base):
@@ -309,7 +310,7 @@ def _guidance_class(base, d: Draw, disp: Dispersions, probe: dict):
                     return out
                 t = float(t_s)
                 last = self.t2 - self.min_replan_window
-                due = ((not self.have_plan) or t >= self.next_replan) and t <= last
+                due = core.replan_due(self.have_plan, t, self.next_replan, self.t2, self.min_replan_window)
                 if due:
                     self.replan(t, states_lvlh_dt)
                     probe["replan_times"].append(t)

@@ -132,9 +132,10 @@ class _PythonGuidance:
         self.next_replan = float(self.instants[0]) if self.instants.size else self.t2
         self.replans = 0
         self.last_plan_info: dict = {}
+        self.last_report: Optional[core.PmpAvoidReport] = None
 
     def replan_due(self, t: float) -> bool:
-        return self.plan is None or (t >= self.next_replan and t <= self.t2 - MIN_REPLAN_WINDOW)
+        return core.replan_due(self.plan is not None, t, self.next_replan, self.t2, MIN_REPLAN_WINDOW)
 
     def step(self, t: float, states_paper_dt: Optional[np.ndarray]) -> Tuple[np.ndarray, bool]:
         replanned = False
@@ -146,8 +147,7 @@ class _PythonGuidance:
     def _replan(self, t: float, states_paper_dt: np.ndarray) -> None:
         g = self.sc.guidance
         theta = float(self.orbit.time_to_true(t))
-        frac = (self.theta2 - theta) / (self.theta2 - self.theta1)
-        n = min(g.steps, max(GUIDANCE_MIN_STEPS, int(math.ceil(g.steps * frac - 1e-9))))
+        n = core.replan_steps(g.steps, self.theta1, self.theta2, theta)
         x0 = core.lvlh_dt_to_dtheta(self.orbit, theta, states_paper_dt)
         args = (theta, self.theta2, x0, self.targets, self.sc.masses, self.sc.thrust.u_min,
                 self.sc.thrust.u_max)
@@ -159,11 +159,17 @@ class _PythonGuidance:
             # ff_guidance's warm start: the previous plan's reference moved onto this grid
             prev = self.plan
             warm = prev is not None and theta >= prev.theta1 and n <= prev.steps
+            resume = None
             if warm:
                 self.avoider.resample(self.sc.n_spacecraft, prev.theta1, prev.steps, theta, n,
                                       self.theta2)
+                # ff_gd_replan_avoidance: "auto" resumes at the last plan's weight if it is higher
+                last = self.last_report.delta0_used
+                resume = last if last > self.avoider.delta0 else None
             self.plan, report = self.avoider.plan(*args, steps=n, discretization=g.discretization,
-                                                  keep_trajectory=False, warm_start=warm)
+                                                  keep_trajectory=False, warm_start=warm,
+                                                  auto_start=resume)
+            self.last_report = report
         self.replans += 1
         later = self.instants[self.instants > t]
         self.next_replan = float(later[0]) if later.size else self.t2

@@ -23,7 +23,7 @@ from .orbit import Orbit, _orbit_c
 from .pmp import (MAX_SPACECRAFT, PMP_DEFAULT_STEPS, Avoidance, PmpAvoidReport, PmpPlan,
                   _DISCRETIZATIONS, _fill_avoidance, _masses, _mass_culprit, _states)
 
-__all__ = ["GUIDANCE_MIN_STEPS", "has_guidance", "GuidanceConfig", "Guidance"]
+__all__ = ["GUIDANCE_MIN_STEPS", "has_guidance", "replan_due", "replan_steps", "GuidanceConfig", "Guidance"]
 
 #: Fewest steps of a guidance replan (FF_GUIDANCE_MIN_STEPS).
 GUIDANCE_MIN_STEPS: int = int(lib.FF_GUIDANCE_MIN_STEPS)
@@ -33,6 +33,35 @@ def has_guidance() -> bool:
     """True: the compiled core always has the guidance object of ff_guidance.h (kept for callers
     written when it was optional)."""
     return True
+
+
+def replan_due(have_plan: bool, t_s: Scalar, next_replan_s: Scalar, t2_s: Scalar,
+               min_replan_window_s: Scalar) -> bool:
+    """The guidance's replan-due rule (C ``ff_guidance_replan_due``, the one copy of it): a replan
+    is due at ``t_s`` [s] when no plan is stored, or when ``t_s >= next_replan_s``, and in both
+    cases only while at least ``min_replan_window_s`` is left before ``t2_s``."""
+    due = ffi.new("int *")
+    named = (("t_s", t_s), ("next_replan_s", next_replan_s), ("t2_s", t2_s),
+             ("min_replan_window_s", min_replan_window_s))
+    values = [_scalar(v, k) for k, v in named]
+    _check(lib.ff_guidance_replan_due(_flag(have_plan, "have_plan"), *values, due), None,
+           tuple(zip((k for k, _ in named), values)))
+    return bool(due[0])
+
+
+_REPLAN_STEPS_CULPRITS = _culprits(STEPS_RANGE="steps", ANGLE_ORDER="theta2_rad", OUT_OF_RANGE="theta_rad")
+
+
+def replan_steps(steps: int, theta1_rad: Scalar, theta2_rad: Scalar, theta_rad: Scalar) -> int:
+    """The step count of a replan starting at ``theta_rad`` (C ``ff_guidance_replan_steps``, the
+    rule ff_guidance uses): ceil(steps (theta2 - theta) / (theta2 - theta1)) with no tolerance,
+    limited to [GUIDANCE_MIN_STEPS, steps]."""
+    out = ffi.new("int *")
+    named = (("theta1_rad", theta1_rad), ("theta2_rad", theta2_rad), ("theta_rad", theta_rad))
+    values = [_scalar(v, k) for k, v in named]
+    _check(lib.ff_guidance_replan_steps(_index(steps, "steps", lib.FF_ERR_STEPS_RANGE), *values, out),
+           None, tuple(zip((k for k, _ in named), values)), _REPLAN_STEPS_CULPRITS)
+    return int(out[0])
 
 
 @dataclass

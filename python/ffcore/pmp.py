@@ -420,6 +420,11 @@ class PmpAvoider:
         self._named, self._culprits = _fill_avoidance(self._avoid, orbit, self.settings)
         self._work = ffi.new("FfPmpAvoidWork *")
 
+    @property
+    def delta0(self) -> float:
+        """The configured weight [1/s^4]: the fixed weight, or the start weight of ``"auto"``."""
+        return float(self._avoid.delta0)
+
     @classmethod
     def from_settings(cls, orbit: Orbit, settings: Avoidance) -> "PmpAvoider":
         """A planner with the given :class:`Avoidance` settings."""
@@ -430,8 +435,8 @@ class PmpAvoider:
 
     def plan(self, theta1, theta2, initial_lvlh_dtheta, target_lvlh_dtheta, masses, u_min=0.0,
              u_max=1e30, steps=PMP_DEFAULT_STEPS, discretization="exact", keep_trajectory=True,
-             keep_controls=True, reference: Optional[npt.ArrayLike] = None, warm_start: bool = False
-             ) -> Tuple[PmpPlan, PmpAvoidReport]:
+             keep_controls=True, reference: Optional[npt.ArrayLike] = None, warm_start: bool = False,
+             auto_start: Optional[Scalar] = None) -> Tuple[PmpPlan, PmpAvoidReport]:
         """As :func:`pmp_plan`, with the penalty of eq. (10); returns (plan, report).
 
         ``reference``: optional (n+1, N, 3) positions (x, y, z) LVLH_D [m] at the nodes: one plan
@@ -440,14 +445,21 @@ class PmpAvoider:
         ``reference`` instead of the avoidance-free plan (C ``warm_start = 1``), or, without
         ``reference``, from the work's current contents: the last plan's reference, possibly
         moved onto this grid by :meth:`resample`.
+        ``auto_start``: with weight ``"auto"``, this call's start weight [1/s^4] instead of the
+        settings' (ff_guidance's warm replans resume at the weight the previous plan ended with);
+        ignored with a fixed weight.
         """
         report = ffi.new("FfPmpAvoidReport *")
         avoid, work = self._avoid, self._work
         named = self._named
         warm = _flag(warm_start, "warm_start")
-        if warm or reference is not None:
+        resume = auto_start is not None and self.settings.weight == "auto"
+        if warm or reference is not None or resume:
             avoid = ffi.new("FfPmpAvoidance *", avoid[0])  # this call's settings; self's stay as set
             avoid.warm_start = warm
+        if resume:
+            avoid.delta0 = _scalar(auto_start, "auto_start")
+            named = named + (("auto_start", float(avoid.delta0)),)
         if reference is not None:
             ref = np.ascontiguousarray(_reals(reference, "reference"))
             n_sc = _states(initial_lvlh_dtheta, "initial_lvlh_dtheta").shape[0]

@@ -228,3 +228,39 @@ def test_gto_with_avoidance(gto, gto_avoid_run):
     assert np.all(r.final_velocity_error < PAPER_VEL_MPS)
     assert r.summary()["unconverged_avoidance_replans"] == r.unconverged_avoidance_replans < r.replans
     assert all(p["converged"] for p in r.plan_info[-20:])  # the final approach is planned converged
+
+
+def test_python_and_c_guidance_agree_with_automatic_weight(gto):
+    """The oracle resumes the automatic weight at warm replans as ff_guidance does (the weight the
+    last plan ended with, when above the start weight), so the two back ends also agree with
+    weight "auto" (without the resume the oracle restarts every continuation at the orbit's unit
+    weight and plans other commands)."""
+    from dataclasses import replace
+    sc = replace(gto, avoidance=replace(gto.avoidance, weight="auto"))
+    ref = closedloop.run(sc)
+    r = closedloop.run(sc, guidance="python")
+    _assert_same_decisions(r, ref)
+    assert [p["closest"] for p in r.plan_info] == [p["closest"] for p in ref.plan_info]
+    assert any(p["warm"] for p in r.plan_info)
+
+
+def test_replan_rules_are_the_c_functions():
+    """closedloop's oracle and the campaign's jittered guidance call C's replan rules
+    (ff_guidance_replan_due, ff_guidance_replan_steps); their boundary values, from the rules'
+    definitions in ff_guidance.h: due at t = next_replan, not within min_replan_window of t2, always
+    without a plan; the step count is a plain ceil (1000 + 4.5e-10 steps of work -> 1001, which a
+    ceil(x - 1e-9) would round to 1000) limited to [16, steps]."""
+    assert core.replan_due(False, 0.0, 50.0, 100.0, 10.0)
+    assert not core.replan_due(True, 49.0, 50.0, 100.0, 10.0)
+    assert core.replan_due(True, 50.0, 50.0, 100.0, 10.0)
+    assert not core.replan_due(True, 91.0, 50.0, 100.0, 10.0)
+    assert not core.replan_due(False, 91.0, 50.0, 100.0, 10.0)
+    assert core.replan_steps(2000, 0.0, 1.0, 0.25) == 1500
+    assert core.replan_steps(2000, 0.0, 2.0, 1.0 - 4.5e-13) == 1001  # 1000 + 4.5e-10
+    assert core.replan_steps(2000, 0.0, 1.0, 0.9999) == core.GUIDANCE_MIN_STEPS
+    with pytest.raises(core.OutOfRangeError):
+        core.replan_steps(2000, 0.0, 1.0, 1.5)
+    with pytest.raises(core.AngleOrderError):
+        core.replan_steps(2000, 1.0, 1.0, 1.0)
+    with pytest.raises(core.NotFiniteError):
+        core.replan_due(True, float("nan"), 50.0, 100.0, 10.0)
