@@ -49,7 +49,14 @@ def replan_due(have_plan: bool, t_s: Scalar, next_replan_s: Scalar, t2_s: Scalar
     return bool(due[0])
 
 
-_REPLAN_STEPS_CULPRITS = _culprits(STEPS_RANGE="steps", ANGLE_ORDER="theta2_rad", OUT_OF_RANGE="theta_rad")
+def _replan_steps_culprits(theta1: float, theta2: float):
+    """FF_ERR_OUT_OF_RANGE of ff_guidance_replan_steps: an end beyond FF_MAX_ABS_ANGLE_RAD (the
+    larger one), else theta outside [theta1, theta2]."""
+    def out_of_range() -> str:
+        ends = (("theta1_rad", theta1), ("theta2_rad", theta2))
+        big = max(ends, key=lambda nv: abs(nv[1]))
+        return big[0] if abs(big[1]) > float(lib.FF_MAX_ABS_ANGLE_RAD) else "theta_rad"
+    return _culprits(STEPS_RANGE="steps", ANGLE_ORDER="theta2_rad", OUT_OF_RANGE=out_of_range)
 
 
 def replan_steps(steps: int, theta1_rad: Scalar, theta2_rad: Scalar, theta_rad: Scalar) -> int:
@@ -60,7 +67,7 @@ def replan_steps(steps: int, theta1_rad: Scalar, theta2_rad: Scalar, theta_rad: 
     named = (("theta1_rad", theta1_rad), ("theta2_rad", theta2_rad), ("theta_rad", theta_rad))
     values = [_scalar(v, k) for k, v in named]
     _check(lib.ff_guidance_replan_steps(_index(steps, "steps", lib.FF_ERR_STEPS_RANGE), *values, out),
-           None, tuple(zip((k for k, _ in named), values)), _REPLAN_STEPS_CULPRITS)
+           None, tuple(zip((k for k, _ in named), values)), _replan_steps_culprits(values[0], values[1]))
     return int(out[0])
 
 

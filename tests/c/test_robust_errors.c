@@ -33,16 +33,9 @@ static void row(const char *func, const char *input, FfStatus want, const char *
         ff_test_passed++;
     }
     if (markdown != 0) {
-        static const char *const names[FF_STATUS_COUNT] = {
-            "FF_OK", "FF_ERR_NULL_POINTER", "FF_ERR_NOT_FINITE", "FF_ERR_SMA_RANGE", "FF_ERR_ECC_RANGE",
-            "FF_ERR_MU_RANGE", "FF_ERR_ANGLE_ORDER", "FF_ERR_SPAN_RANGE", "FF_ERR_NODES_RANGE",
-            "FF_ERR_DIM_RANGE", "FF_ERR_SINGULAR", "FF_ERR_ILL_CONDITIONED", "FF_ERR_NO_CONVERGENCE",
-            "FF_ERR_THRUST_LIMITS", "FF_ERR_NOT_INITIALISED", "FF_ERR_OUT_OF_RANGE", "FF_ERR_BAD_MODE",
-            "FF_ERR_SPACECRAFT_RANGE", "FF_ERR_STEPS_RANGE", "FF_ERR_MASS_RANGE", "FF_ERR_BUFFER_SIZE",
-            "FF_ERR_RHO_MIN_RANGE", "FF_ERR_WEIGHT_RANGE", "FF_ERR_RELAXATION_RANGE",
-            "FF_ERR_ITERATIONS_RANGE", "FF_ERR_TOLERANCE_RANGE", "FF_ERR_CONTINUATION_RANGE",
-            "FF_ERR_SCHEDULE_RANGE"};
-        (void)printf("| `%s` | %s | `%s` | %s |\n", func, input, names[want], outputs);
+        const char *want_name = "?";
+        (void)ff_status_name(want, &want_name);
+        (void)printf("| `%s` | %s | `%s` | %s |\n", func, input, want_name, outputs);
     }
 }
 
@@ -185,6 +178,11 @@ static void orbit_rows(void)
         ff_status_message((FfStatus)-1, &msg), (msg != NULL) && (strcmp(msg, "unknown status") == 0));
     ROW("ff_status_message", "status >= FF_STATUS_COUNT", FF_ERR_BAD_MODE, "message = \"unknown status\"",
         (msg = NULL, ff_status_message(FF_STATUS_COUNT, &msg)), (msg != NULL) && (strcmp(msg, "unknown status") == 0));
+    ROW("ff_status_name", "name NULL", FF_ERR_NULL_POINTER, "-", ff_status_name(FF_OK, NULL), 1);
+    ROW("ff_status_name", "status < 0", FF_ERR_BAD_MODE, "name = \"unknown status\"",
+        (msg = NULL, ff_status_name((FfStatus)-1, &msg)), (msg != NULL) && (strcmp(msg, "unknown status") == 0));
+    ROW("ff_status_name", "status >= FF_STATUS_COUNT", FF_ERR_BAD_MODE, "name = \"unknown status\"",
+        (msg = NULL, ff_status_name(FF_STATUS_COUNT, &msg)), (msg != NULL) && (strcmp(msg, "unknown status") == 0));
 
     ROW("ff_orbit_init", "orbit NULL", FF_ERR_NULL_POINTER, "-", ff_orbit_init(NULL, 7e6, 0.1, 3.986e14), 1);
 #define OI(input, want, a, e, mu)                                                                       \
@@ -789,6 +787,34 @@ static void guidance_rows(void)
         ff_guidance_replan_lvlhd_dt(&gd, gc.t1_s + 200.0, gstates), 1);
 }
 
+/** The two exported guidance rules (pure functions: no object). */
+static void guidance_rule_rows(void)
+{
+    const double inf = (double)INFINITY;
+    const double nan = (double)NAN;
+#define GD(input, want, hp, t, nx, t2, w)                                                          \
+    ROW("ff_guidance_replan_due", input, want, "due 0", (i1 = 7, ff_guidance_replan_due((hp), (t), (nx), (t2), (w), &i1)), i1 == 0)
+    ROW("ff_guidance_replan_due", "due NULL", FF_ERR_NULL_POINTER, "-", ff_guidance_replan_due(1, 0.0, 0.0, 10.0, 1.0, NULL), 1);
+    GD("have_plan not 0 or 1", FF_ERR_BAD_MODE, 2, 0.0, 0.0, 10.0, 1.0);
+    GD("t NaN", FF_ERR_NOT_FINITE, 1, nan, 0.0, 10.0, 1.0);
+    GD("next_replan +Inf", FF_ERR_NOT_FINITE, 1, 0.0, inf, 10.0, 1.0);
+    GD("t2 -Inf", FF_ERR_NOT_FINITE, 1, 0.0, 0.0, -inf, 1.0);
+    GD("min_replan_window NaN", FF_ERR_NOT_FINITE, 1, 0.0, 0.0, 10.0, nan);
+#define GT(input, want, n, th1, th2, th)                                                           \
+    ROW("ff_guidance_replan_steps", input, want, "replan_steps 0", (i1 = 7, ff_guidance_replan_steps((n), (th1), (th2), (th), &i1)), i1 == 0)
+    ROW("ff_guidance_replan_steps", "replan_steps NULL", FF_ERR_NULL_POINTER, "-", ff_guidance_replan_steps(64, 0.0, 1.0, 0.5, NULL), 1);
+    GT("steps < FF_GUIDANCE_MIN_STEPS", FF_ERR_STEPS_RANGE, FF_GUIDANCE_MIN_STEPS - 1, 0.0, 1.0, 0.5);
+    GT("steps > FF_MAX_STEPS", FF_ERR_STEPS_RANGE, FF_MAX_STEPS + 1, 0.0, 1.0, 0.5);
+    GT("theta NaN", FF_ERR_NOT_FINITE, 64, 0.0, 1.0, nan);
+    GT("theta1 -Inf", FF_ERR_NOT_FINITE, 64, -inf, 1.0, 0.5);
+    GT("|theta2| too large", FF_ERR_OUT_OF_RANGE, 64, 0.0, OOR_ANG, 0.5);
+    GT("theta2 = theta1", FF_ERR_ANGLE_ORDER, 64, 1.0, 1.0, 1.0);
+    GT("theta < theta1", FF_ERR_OUT_OF_RANGE, 64, 0.0, 1.0, -0.1);
+    GT("theta > theta2", FF_ERR_OUT_OF_RANGE, 64, 0.0, 1.0, 1.1);
+#undef GD
+#undef GT
+}
+
 int main(int argc, char **argv)
 {
     int i;
@@ -823,6 +849,7 @@ int main(int argc, char **argv)
     eo_rows();
     pmp_rows();
     guidance_rows();
+    guidance_rule_rows();
     if (markdown != 0) {
         (void)printf("\n%d rows\n", rows);
     }

@@ -261,6 +261,12 @@ API_LIST = [
         takes_orbit=False),
     Api("Guidance.next_replan_after", lambda k, o: _guidance().next_replan_after(k["t_s"]), dict(t_s=T1 + 200.0),
         takes_orbit=False),
+    Api("replan_due", lambda k, o: core.replan_due(k["have_plan"], k["t_s"], k["next_replan_s"], k["t2_s"],
+                                                   k["min_replan_window_s"]),
+        dict(have_plan=True, t_s=T1 + 100.0, next_replan_s=T1 + 400.0, t2_s=T2, min_replan_window_s=10.0),
+        other=("have_plan",), takes_orbit=False),
+    Api("replan_steps", lambda k, o: core.replan_steps(k["steps"], k["theta1_rad"], k["theta2_rad"], k["theta_rad"]),
+        dict(steps=STEPS, theta1_rad=0.5, theta2_rad=1.5, theta_rad=0.7), ints=("steps",), takes_orbit=False),
 ]
 API = {a.name: a for a in API_LIST}
 assert len(API) == len(API_LIST)
@@ -637,6 +643,19 @@ ROW_CASES: Dict[Tuple[str, str], Case] = {
     ("ff_guidance_replan_lvlhd_dt", "guidance not initialised (marker cleared)"):
         Case(None, argument="guidance", custom=lambda: _uninitialised_guidance().replan(T1, PMP_X0)),
     ("ff_guidance_next_replan_s", "t NaN"): C("Guidance.next_replan_after", "t_s", t_s=NAN),
+    ("ff_guidance_replan_due", "t NaN"): C("replan_due", "t_s", t_s=NAN),
+    ("ff_guidance_replan_due", "next_replan +Inf"): C("replan_due", "next_replan_s", next_replan_s=INF),
+    ("ff_guidance_replan_due", "t2 -Inf"): C("replan_due", "t2_s", t2_s=-INF),
+    ("ff_guidance_replan_due", "min_replan_window NaN"): C("replan_due", "min_replan_window_s", min_replan_window_s=NAN),
+    ("ff_guidance_replan_steps", "steps < FF_GUIDANCE_MIN_STEPS"): C("replan_steps", "steps", steps=core.GUIDANCE_MIN_STEPS - 1),
+    ("ff_guidance_replan_steps", "steps > FF_MAX_STEPS"): C("replan_steps", "steps", steps=core.MAX_STEPS + 1),
+    ("ff_guidance_replan_steps", "theta NaN"): C("replan_steps", "theta_rad", theta_rad=NAN),
+    ("ff_guidance_replan_steps", "theta1 -Inf"): C("replan_steps", "theta1_rad", theta1_rad=-INF),
+    ("ff_guidance_replan_steps", "|theta2| too large"): C("replan_steps", "theta2_rad", theta2_rad=OOR_ANG),
+    ("ff_guidance_replan_steps", "theta2 = theta1"): C("replan_steps", "theta2_rad", theta1_rad=1.0, theta2_rad=1.0,
+                                                       theta_rad=1.0),
+    ("ff_guidance_replan_steps", "theta < theta1"): C("replan_steps", "theta_rad", theta_rad=0.4),
+    ("ff_guidance_replan_steps", "theta > theta2"): C("replan_steps", "theta_rad", theta_rad=1.6),
     ("ff_guidance_next_replan_s", "guidance not initialised (marker cleared)"):
         Case(None, argument="guidance", custom=lambda: _uninitialised_guidance().next_replan_after(T1)),
 }
@@ -682,6 +701,10 @@ EXCLUDED = [
     (None, r"capacity", "the typed layer sizes every output buffer from N and n"),
     ("ff_orbit_check", r"^marker set, .*\(corrupted\)$",
      "Orbit exposes read-only properties: a corrupted FfOrbit needs raw cdata"),
+    ("ff_status_name", r"^status ", "the package reads the names of 0..FF_STATUS_COUNT-1 once, at import "
+                                    "(ffcore._errors; test_binding.py checks them against the table)"),
+    ("ff_guidance_replan_due", r"^have_plan not 0 or 1$", "have_plan is a bool in Python (replan_due; "
+                                                          "anything else is a TypeError): only 0/1 reach C"),
     ("ff_status_message", r"^status ", "status_message() of a code outside the enum returns 'unknown status' and "
                                        "error_for_status() the base FfcoreError (test_binding.py::"
                                        "test_status_mapping_is_robust)"),
