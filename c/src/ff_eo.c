@@ -209,11 +209,6 @@ static void ff_eo_to_pseudo(const FfOrbit *orbit, ff_real sin_th, ff_real cos_th
     }
 }
 
-/** Number of distinct non-zero entries of S' (zero pattern of eq. 33). */
-#define FF_EO_S_NNZ (13)
-/** Row-major index of each distinct entry (upper triangle): 11 12 14 15 22 24 25 33 36 44 45 55 66. */
-static const int ff_eo_s_index[FF_EO_S_NNZ] = {0, 1, 3, 4, 7, 9, 10, 14, 17, 21, 22, 28, 35};
-
 /** Mm = Phi~^-1(theta_m; theta_m) = C~^-1 Psi~^T(theta_m) with Omega = 0 (eq. 24). */
 static void ff_eo_local_basis(ff_real ecc, ff_real sin_m, ff_real cos_m, ff_real mb[FF_MAT6_LEN])
 {
@@ -238,8 +233,7 @@ static void ff_eo_local_basis(ff_real ecc, ff_real sin_m, ff_real cos_m, ff_real
 
 /**
  * S' = integral from E0 to E1 of (Phi~_A(theta; theta_m) Mm)^T (Phi~_A Mm) / rho^6 dtheta
- * by the composite Gauss-Legendre rule in E of ff_th_s_kernel() (same panels, the
- * same q^5 weight, compensated sum over panels). Omega is measured from E_m.
+ * by the rule of ff_quad.h (the rule of ff_th_s_kernel(), Omega measured from E_m).
  * At each node the local basis rows U = Phi~_A Mm use the block structure:
  * 24 multiplies in-plane (2x4 by 4x4, Phi~_A row 1 has a zero), 4 out-of-plane.
  */
@@ -248,13 +242,10 @@ static void ff_eo_s_local_kernel(ff_real ecc, ff_real eta, ff_real e0_rad, ff_re
                                  ff_real s[FF_MAT6_LEN])
 {
     static const int ip[4] = {0, 1, 3, 4};
-    const int panels = ff_int_panels(nodes, e1_rad - e0_rad);
-    const ff_real one_m_e2 = (FF_R(1.0) - ecc) * (FF_R(1.0) + ecc);
-    const ff_real h = (e1_rad - e0_rad) / (ff_real)panels;
-    const ff_real half_h = FF_R(0.5) * h;
-    const ff_real inv_eta3 = FF_R(1.0) / (eta * eta * eta);
-    const ff_real sin_em = FF_SIN(em_rad);
-    const ff_real d0m = e0_rad - em_rad;
+    FfQuad qd;
+    FfQuadNode nd;
+    FfQuadSum sum;
+    FfThPhiA a;
     ff_real m0[4];
     ff_real m1[4];
     ff_real m3[4];
@@ -263,37 +254,14 @@ static void ff_eo_s_local_kernel(ff_real ecc, ff_real eta, ff_real e0_rad, ff_re
     ff_real m25 = mb[17];
     ff_real m52 = mb[32];
     ff_real m55 = mb[35];
-    ff_real total[FF_EO_S_NNZ];
-    ff_real comp[FF_EO_S_NNZ];
-    ff_real part[FF_EO_S_NNZ];
+    ff_real acc[FF_QUAD_SUM_LEN(FF_QUAD_MAX_VALUES)];
     ff_real ux[4];
     ff_real uy[4];
     ff_real uz2;
     ff_real uz5;
-    ff_real scale;
-    ff_real d_e;
-    ff_real se;
-    ff_real ce;
-    ff_real q;
-    ff_real rho;
-    ff_real sth;
-    ff_real cth;
-    ff_real om;
     ff_real w;
-    ff_real a12;
-    ff_real a14;
-    ff_real a15;
-    ff_real a22;
-    ff_real a24;
-    ff_real a25;
-    ff_real xg;
-    ff_real wg;
-    ff_real y;
-    ff_real t;
-    int p;
-    int i;
     int j;
-    int idx;
+    int k;
 
     for (j = 0; j < 4; ++j) {
         m0[j] = mb[ip[j]];
@@ -301,72 +269,33 @@ static void ff_eo_s_local_kernel(ff_real ecc, ff_real eta, ff_real e0_rad, ff_re
         m3[j] = mb[(3 * FF_STATE_DIM) + ip[j]];
         m4[j] = mb[(4 * FF_STATE_DIM) + ip[j]];
     }
-    for (j = 0; j < FF_EO_S_NNZ; ++j) {
-        total[j] = FF_R(0.0);
-        comp[j] = FF_R(0.0);
-    }
-    for (p = 0; (p < FF_MAX_QUAD_PANELS) && (p < panels); ++p) {
-        for (j = 0; j < FF_EO_S_NNZ; ++j) {
-            part[j] = FF_R(0.0);
+    ff_quad_begin(&qd, ecc, eta, e0_rad, e1_rad, em_rad, nodes);
+    ff_quad_sum_init(&sum, FF_QUAD_MAX_VALUES, acc);
+    for (k = 0; (k < FF_QUAD_MAX_POINTS) && (k < qd.points); ++k) {
+        ff_quad_next(&qd, k, &sum, &nd);
+        ff_th_phi_a_rows(ecc, &nd, &a);
+        for (j = 0; j < 4; ++j) {
+            ux[j] = (a.a12 * m1[j]) + (a.a14 * m3[j]) + (a.a15 * m4[j]);
+            uy[j] = m0[j] + (a.a22 * m1[j]) + (a.a24 * m3[j]) + (a.a25 * m4[j]);
         }
-        for (i = 0; i < FF_GL_ORDER; ++i) {
-            ff_th_gl_node(i, &xg, &wg);
-            d_e = (h * ((ff_real)p + FF_R(0.5))) + (half_h * xg);
-            se = FF_SIN(e0_rad + d_e);
-            ce = FF_COS(e0_rad + d_e);
-            q = FF_R(1.0) - (ecc * ce);
-            rho = one_m_e2 / q;
-            cth = (ce - ecc) / q;
-            sth = (eta * se) / q;
-            /* Omega from theta_m: (E - Em - e (sin E - sin Em)) / eta^3 */
-            om = ((d0m + d_e) - (ecc * (se - sin_em))) * inv_eta3;
-            /* dtheta / rho^6 = eta q^5 / (1-e^2)^6 dE; constant part in scale */
-            w = wg * (q * q) * (q * q) * q;
-            /* Phi~_A (eq. 16 rows 1-3): a11 = 0, a21 = 1, a33 = cos th, a36 = sin th */
-            a12 = -rho * cth;
-            a14 = -rho * sth;
-            a15 = (FF_R(3.0) * ecc * rho * sth * om) - FF_R(2.0);
-            a22 = (rho * sth) + sth;
-            a24 = -((rho * cth) + cth);
-            a25 = FF_R(3.0) * rho * rho * om;
-            for (j = 0; j < 4; ++j) {
-                ux[j] = (a12 * m1[j]) + (a14 * m3[j]) + (a15 * m4[j]);
-                uy[j] = m0[j] + (a22 * m1[j]) + (a24 * m3[j]) + (a25 * m4[j]);
-            }
-            uz2 = (cth * m22) + (sth * m52);
-            uz5 = (cth * m25) + (sth * m55);
-            part[0] += w * ((ux[0] * ux[0]) + (uy[0] * uy[0]));  /* S'11 */
-            part[1] += w * ((ux[0] * ux[1]) + (uy[0] * uy[1]));  /* S'12 */
-            part[2] += w * ((ux[0] * ux[2]) + (uy[0] * uy[2]));  /* S'14 */
-            part[3] += w * ((ux[0] * ux[3]) + (uy[0] * uy[3]));  /* S'15 */
-            part[4] += w * ((ux[1] * ux[1]) + (uy[1] * uy[1]));  /* S'22 */
-            part[5] += w * ((ux[1] * ux[2]) + (uy[1] * uy[2]));  /* S'24 */
-            part[6] += w * ((ux[1] * ux[3]) + (uy[1] * uy[3]));  /* S'25 */
-            part[7] += w * (uz2 * uz2);                          /* S'33 */
-            part[8] += w * (uz2 * uz5);                          /* S'36 */
-            part[9] += w * ((ux[2] * ux[2]) + (uy[2] * uy[2]));  /* S'44 */
-            part[10] += w * ((ux[2] * ux[3]) + (uy[2] * uy[3])); /* S'45 */
-            part[11] += w * ((ux[3] * ux[3]) + (uy[3] * uy[3])); /* S'55 */
-            part[12] += w * (uz5 * uz5);                         /* S'66 */
-        }
-        /* compensated (Kahan) sum over panels, as ff_th_s_kernel() */
-        for (j = 0; j < FF_EO_S_NNZ; ++j) {
-            y = part[j] - comp[j];
-            t = total[j] + y;
-            comp[j] = (t - total[j]) - y;
-            total[j] = t;
-        }
+        uz2 = (nd.cos_th * m22) + (nd.sin_th * m52);
+        uz5 = (nd.cos_th * m25) + (nd.sin_th * m55);
+        w = nd.w_rho6;
+        ff_quad_add(&sum, 0, w * ((ux[0] * ux[0]) + (uy[0] * uy[0])));  /* S'11 */
+        ff_quad_add(&sum, 1, w * ((ux[0] * ux[1]) + (uy[0] * uy[1])));  /* S'12 */
+        ff_quad_add(&sum, 2, w * ((ux[0] * ux[2]) + (uy[0] * uy[2])));  /* S'14 */
+        ff_quad_add(&sum, 3, w * ((ux[0] * ux[3]) + (uy[0] * uy[3])));  /* S'15 */
+        ff_quad_add(&sum, 4, w * ((ux[1] * ux[1]) + (uy[1] * uy[1])));  /* S'22 */
+        ff_quad_add(&sum, 5, w * ((ux[1] * ux[2]) + (uy[1] * uy[2])));  /* S'24 */
+        ff_quad_add(&sum, 6, w * ((ux[1] * ux[3]) + (uy[1] * uy[3])));  /* S'25 */
+        ff_quad_add(&sum, 7, w * (uz2 * uz2));                          /* S'33 */
+        ff_quad_add(&sum, 8, w * (uz2 * uz5));                          /* S'36 */
+        ff_quad_add(&sum, 9, w * ((ux[2] * ux[2]) + (uy[2] * uy[2])));  /* S'44 */
+        ff_quad_add(&sum, 10, w * ((ux[2] * ux[3]) + (uy[2] * uy[3]))); /* S'45 */
+        ff_quad_add(&sum, 11, w * ((ux[3] * ux[3]) + (uy[3] * uy[3]))); /* S'55 */
+        ff_quad_add(&sum, 12, w * (uz5 * uz5));                         /* S'66 */
     }
-    /* scale = (h/2) eta / (1-e^2)^6 */
-    scale = (half_h * eta) / ((one_m_e2 * one_m_e2 * one_m_e2) * (one_m_e2 * one_m_e2 * one_m_e2));
-    for (j = 0; j < FF_MAT6_LEN; ++j) {
-        s[j] = FF_R(0.0);
-    }
-    for (j = 0; j < FF_EO_S_NNZ; ++j) {
-        idx = ff_eo_s_index[j];
-        s[idx] = scale * total[j];
-        s[((idx % FF_STATE_DIM) * FF_STATE_DIM) + (idx / FF_STATE_DIM)] = s[idx];
-    }
+    ff_quad_end_gramian(&qd, &sum, s);
 }
 
 /**
@@ -896,104 +825,46 @@ FfStatus ff_eo_thrust(const FfEoPlan *plan, ff_real theta_rad, ff_real thrust_rs
 
 /**
  * v = integral from E_lo to E_hi of Phi~_A^T (Phi~_A lam) / rho^6 dtheta, Omega measured
- * from E_ref, by the composite Gauss-Legendre rule in E of ff_th_s_kernel() (panels from
- * ff_int_panels(), the same q^5 weight, compensated sum over panels). This is S~ lam
- * integrated as a vector: Phi~_A lam (the costate, ~ the thrust) is formed at each node
- * first, so the entries of S~ (up to 1/rho^6 ~ 1e6 at e = 0.9) never multiply lam and
- * cancel. E_hi <= E_lo gives exactly 0 without evaluating a node.
+ * from E_ref, by the rule of ff_quad.h. This is S~ lam integrated as a vector: Phi~_A lam
+ * (the costate, ~ the thrust) is formed at each node first, so the entries of S~ (up to
+ * 1/rho^6 ~ 1e6 at e = 0.9) never multiply lam and cancel. E_hi <= E_lo gives exactly 0
+ * without evaluating a node.
  */
 static void ff_eo_costate_integral(ff_real ecc, ff_real eta, ff_real e_lo, ff_real e_hi,
                                    ff_real e_ref, int nodes, const ff_real lam[FF_STATE_DIM],
                                    ff_real v[FF_STATE_DIM])
 {
-    /* an empty span (the state at its own anchor) needs no quadrature */
-    const int panels = (e_hi > e_lo) ? ff_int_panels(nodes, e_hi - e_lo) : 0;
-    const ff_real one_m_e2 = (FF_R(1.0) - ecc) * (FF_R(1.0) + ecc);
-    const ff_real h = (panels > 0) ? ((e_hi - e_lo) / (ff_real)panels) : FF_R(0.0);
-    const ff_real half_h = FF_R(0.5) * h;
-    const ff_real inv_eta3 = FF_R(1.0) / (eta * eta * eta);
-    const ff_real sin_ref = FF_SIN(e_ref);
-    const ff_real d_lr = e_lo - e_ref;
-    ff_real total[FF_STATE_DIM];
-    ff_real comp[FF_STATE_DIM];
-    ff_real part[FF_STATE_DIM];
-    ff_real scale;
-    ff_real d_e;
-    ff_real se;
-    ff_real ce;
-    ff_real q;
-    ff_real rho;
-    ff_real sth;
-    ff_real cth;
-    ff_real om;
-    ff_real w;
-    ff_real a12;
-    ff_real a14;
-    ff_real a15;
-    ff_real a22;
-    ff_real a24;
-    ff_real a25;
+    FfQuad qd;
+    FfQuadNode nd;
+    FfQuadSum sum;
+    FfThPhiA a;
+    ff_real acc[FF_QUAD_SUM_LEN(FF_STATE_DIM)];
     ff_real ux;
     ff_real uy;
     ff_real uz;
-    ff_real xg;
-    ff_real wg;
-    ff_real y;
-    ff_real t;
-    int p;
-    int i;
-    int j;
+    int k;
 
-    for (j = 0; j < FF_STATE_DIM; ++j) {
-        total[j] = FF_R(0.0);
-        comp[j] = FF_R(0.0);
-    }
-    for (p = 0; (p < FF_MAX_QUAD_PANELS) && (p < panels); ++p) {
-        for (j = 0; j < FF_STATE_DIM; ++j) {
-            part[j] = FF_R(0.0);
+    if (e_hi > e_lo) {
+        ff_quad_begin(&qd, ecc, eta, e_lo, e_hi, e_ref, nodes);
+        ff_quad_sum_init(&sum, FF_STATE_DIM, acc);
+        for (k = 0; (k < FF_QUAD_MAX_POINTS) && (k < qd.points); ++k) {
+            ff_quad_next(&qd, k, &sum, &nd);
+            ff_th_phi_a_rows(ecc, &nd, &a);
+            /* u = Phi~_A lam (weighted), then Phi~_A^T u */
+            ux = nd.w_rho6 * ((a.a12 * lam[1]) + (a.a14 * lam[3]) + (a.a15 * lam[4]));
+            uy = nd.w_rho6 * (lam[0] + (a.a22 * lam[1]) + (a.a24 * lam[3]) + (a.a25 * lam[4]));
+            uz = nd.w_rho6 * ((nd.cos_th * lam[2]) + (nd.sin_th * lam[5]));
+            ff_quad_add(&sum, 0, uy);
+            ff_quad_add(&sum, 1, (a.a12 * ux) + (a.a22 * uy));
+            ff_quad_add(&sum, 2, nd.cos_th * uz);
+            ff_quad_add(&sum, 3, (a.a14 * ux) + (a.a24 * uy));
+            ff_quad_add(&sum, 4, (a.a15 * ux) + (a.a25 * uy));
+            ff_quad_add(&sum, 5, nd.sin_th * uz);
         }
-        for (i = 0; i < FF_GL_ORDER; ++i) {
-            ff_th_gl_node(i, &xg, &wg);
-            d_e = (h * ((ff_real)p + FF_R(0.5))) + (half_h * xg);
-            se = FF_SIN(e_lo + d_e);
-            ce = FF_COS(e_lo + d_e);
-            q = FF_R(1.0) - (ecc * ce);
-            rho = one_m_e2 / q;
-            cth = (ce - ecc) / q;
-            sth = (eta * se) / q;
-            om = ((d_lr + d_e) - (ecc * (se - sin_ref))) * inv_eta3;
-            /* dtheta / rho^6 = eta q^5 / (1-e^2)^6 dE; constant part in scale */
-            w = wg * (q * q) * (q * q) * q;
-            /* Phi~_A (eq. 16 rows 1-3): a11 = 0, a21 = 1, a33 = cos th, a36 = sin th */
-            a12 = -rho * cth;
-            a14 = -rho * sth;
-            a15 = (FF_R(3.0) * ecc * rho * sth * om) - FF_R(2.0);
-            a22 = (rho * sth) + sth;
-            a24 = -((rho * cth) + cth);
-            a25 = FF_R(3.0) * rho * rho * om;
-            /* u = Phi~_A lam, then Phi~_A^T u */
-            ux = w * ((a12 * lam[1]) + (a14 * lam[3]) + (a15 * lam[4]));
-            uy = w * (lam[0] + (a22 * lam[1]) + (a24 * lam[3]) + (a25 * lam[4]));
-            uz = w * ((cth * lam[2]) + (sth * lam[5]));
-            part[0] += uy;
-            part[1] += (a12 * ux) + (a22 * uy);
-            part[2] += cth * uz;
-            part[3] += (a14 * ux) + (a24 * uy);
-            part[4] += (a15 * ux) + (a25 * uy);
-            part[5] += sth * uz;
-        }
-        /* compensated (Kahan) sum over panels, as ff_th_s_kernel() */
-        for (j = 0; j < FF_STATE_DIM; ++j) {
-            y = part[j] - comp[j];
-            t = total[j] + y;
-            comp[j] = (t - total[j]) - y;
-            total[j] = t;
-        }
-    }
-    /* scale = (h/2) eta / (1-e^2)^6 (0 when the span is empty) */
-    scale = (half_h * eta) / ((one_m_e2 * one_m_e2 * one_m_e2) * (one_m_e2 * one_m_e2 * one_m_e2));
-    for (j = 0; j < FF_STATE_DIM; ++j) {
-        v[j] = scale * total[j];
+        ff_quad_end_rho6(&qd, &sum, v);
+    } else {
+        /* an empty span (the state at its own anchor) needs no quadrature */
+        ff_int_zero(v, FF_STATE_DIM);
     }
 }
 
@@ -1186,13 +1057,13 @@ FfStatus ff_eo_delta_v(const FfEoPlan *plan, int nodes, ff_real *delta_v_m_s)
         /* Omega from theta_m, as the plan's thrust_coef */
         sin_em = FF_SIN(plan->ecc_anomm_rad);
         d0m = e0 - plan->ecc_anomm_rad;
-        panels = ff_int_panels(nodes, plan->ecc_anomf_rad - e0);
+        panels = ff_quad_panels(nodes, plan->ecc_anomf_rad - e0);
         h = (plan->ecc_anomf_rad - e0) / (ff_real)panels;
         half_h = FF_R(0.5) * h;
         for (p = 0; (p < FF_MAX_QUAD_PANELS) && (p < panels); ++p) {
             part = FF_R(0.0);
             for (i = 0; i < FF_GL_ORDER; ++i) {
-                ff_th_gl_node(i, &xg, &wg);
+                ff_quad_gl_node(i, &xg, &wg);
                 d_e = (h * ((ff_real)p + FF_R(0.5))) + (half_h * xg);
                 se = FF_SIN(e0 + d_e);
                 ce = FF_COS(e0 + d_e);

@@ -12,6 +12,7 @@
 #include "ffcore/ff_orbit.h"
 #include "ffcore/ff_th.h"
 #include "ff_math.h"
+#include "ff_quad.h"
 
 /** Tolerance of the Kepler iteration in this build [rad]. */
 #if FF_REAL_IS_FLOAT
@@ -133,9 +134,6 @@ static inline void ff_int_mean_from_true(ff_real ecc, ff_real eta, ff_real theta
 ff_real ff_th_omega_kernel(ff_real ecc, ff_real eta, ff_real theta_rad, ff_real theta0_rad,
                            ff_real *sin_th, ff_real *cos_th);
 
-/** @brief Gauss-Legendre node i in [0, FF_GL_ORDER) on [-1, 1] (ascending) and its weight. */
-void ff_th_gl_node(int i, ff_real *x, ff_real *w);
-
 /** @brief Phi~ (eq. 16) from sin theta, cos theta and Omega. */
 void ff_th_phi_kernel(ff_real ecc, ff_real sin_th, ff_real cos_th, ff_real omega,
                       ff_real phi[FF_MAT6_LEN]);
@@ -155,6 +153,31 @@ void ff_th_c_inv_kernel(ff_real ecc, ff_real c_inv[FF_MAT6_LEN]);
 void ff_th_s_kernel(ff_real ecc, ff_real eta, ff_real e0_rad, ff_real e1_rad, int nodes,
                     ff_real s[FF_MAT6_LEN]);
 
+/** The entries of Phi~_A (rows 1-2 of eq. 16) that vary: a11 = 0, a21 = 1, a33 = cos th, a36 = sin th. */
+typedef struct {
+    ff_real a12; /**< -rho cos th */
+    ff_real a14; /**< -rho sin th */
+    ff_real a15; /**< 3 e rho sin th Omega - 2 */
+    ff_real a22; /**< (1 + rho) sin th */
+    ff_real a24; /**< -(1 + rho) cos th */
+    ff_real a25; /**< 3 rho^2 Omega */
+} FfThPhiA;
+
+/** @brief The varying entries of Phi~_A at a quadrature node (Omega from the rule's reference). */
+static inline void ff_th_phi_a_rows(ff_real ecc, const FfQuadNode *nd, FfThPhiA *a)
+{
+    const ff_real rho = nd->rho;
+    const ff_real sth = nd->sin_th;
+    const ff_real cth = nd->cos_th;
+    const ff_real om = nd->omega;
+    a->a12 = -rho * cth;
+    a->a14 = -rho * sth;
+    a->a15 = (FF_R(3.0) * ecc * rho * sth * om) - FF_R(2.0);
+    a->a22 = (rho * sth) + sth;
+    a->a24 = -((rho * cth) + cth);
+    a->a25 = FF_R(3.0) * rho * rho * om;
+}
+
 /** @brief Check a node count: a multiple of FF_GL_ORDER in [FF_GL_ORDER, FF_MAX_NODES]. */
 static inline FfStatus ff_int_check_nodes(int nodes)
 {
@@ -165,34 +188,6 @@ static inline FfStatus ff_int_check_nodes(int nodes)
         status = FF_OK;
     }
     return status;
-}
-
-/**
- * @brief Panel count of the composite rule for a span of eccentric anomaly:
- *        nodes / FF_GL_ORDER panels per revolution (2 pi) of E, and never fewer
- *        than that for spans under one revolution. A span within 1e-6 panel of
- *        a whole number of panels is not rounded up (so exactly one revolution
- *        costs nodes, not nodes + FF_GL_ORDER).
- */
-static inline int ff_int_panels(int nodes, ff_real span_e_rad)
-{
-    const int per_rev = nodes / FF_GL_ORDER;
-    ff_real x = ((ff_real)per_rev * span_e_rad) / FF_TWO_PI;
-    int panels = per_rev;
-    if (x > (ff_real)per_rev) {
-        /* ceil(x - 1e-6) */
-        panels = (int)(-FF_FLOOR(-(x - FF_R(1.0e-6))));
-    } else {
-        /* short arc: the per-revolution count is the minimum */
-    }
-    if (panels > FF_MAX_QUAD_PANELS) {
-        panels = FF_MAX_QUAD_PANELS;
-    } else if (panels < 1) {
-        panels = 1;
-    } else {
-        /* in range */
-    }
-    return panels;
 }
 
 /** out = a * b for 6x6 row-major matrices (out may not alias a or b). */

@@ -16,63 +16,6 @@
 #include "ff_internal.h"
 #include "ff_math.h"
 
-/*
- * Gauss-Legendre nodes and weights on [-1, 1], printed with "%.17e" from
- * numpy.polynomial.legendre.leggauss(FF_GL_ORDER) (numpy 2.x). Only the
- * non-negative half is stored (the rule is symmetric). tests/c/test_th.c
- * re-derives them by Newton's method on the Legendre three-term recurrence and
- * checks them to 1e-15.
- */
-#if FF_GL_ORDER == 8
-#define FF_GL_HALF (4)
-/** Non-negative GL nodes, numpy.polynomial.legendre.leggauss(8). */
-static const ff_real ff_gl_x[FF_GL_HALF] = {
-    FF_R(1.83434642495649780e-01), FF_R(5.25532409916328991e-01),
-    FF_R(7.96666477413626728e-01), FF_R(9.60289856497536176e-01)};
-/** Their weights, numpy.polynomial.legendre.leggauss(8). */
-static const ff_real ff_gl_w[FF_GL_HALF] = {
-    FF_R(3.62683783378361657e-01), FF_R(3.13706645877886880e-01),
-    FF_R(2.22381034453374427e-01), FF_R(1.01228536290377064e-01)};
-#elif FF_GL_ORDER == 16
-#define FF_GL_HALF (8)
-/** Non-negative GL nodes, numpy.polynomial.legendre.leggauss(16). */
-static const ff_real ff_gl_x[FF_GL_HALF] = {
-    FF_R(9.50125098376374405e-02), FF_R(2.81603550779258915e-01),
-    FF_R(4.58016777657227370e-01), FF_R(6.17876244402643771e-01),
-    FF_R(7.55404408355002999e-01), FF_R(8.65631202387831755e-01),
-    FF_R(9.44575023073232600e-01), FF_R(9.89400934991649939e-01)};
-/** Their weights, numpy.polynomial.legendre.leggauss(16). */
-static const ff_real ff_gl_w[FF_GL_HALF] = {
-    FF_R(1.89450610455068641e-01), FF_R(1.82603415044923639e-01),
-    FF_R(1.69156519395002647e-01), FF_R(1.49595988816576708e-01),
-    FF_R(1.24628971255534071e-01), FF_R(9.51585116824926053e-02),
-    FF_R(6.22535239386474565e-02), FF_R(2.71524594117541762e-02)};
-#else
-#error "FF_GL_ORDER must be 8 or 16 (tables in ff_th.c)"
-#endif
-
-/** Number of distinct non-zero entries of S~ (eq. 33). */
-#define FF_S_NNZ (13)
-/** Row-major index of each distinct entry (upper triangle): 11 12 14 15 22 24 25 33 36 44 45 55 66. */
-static const int ff_s_index[FF_S_NNZ] = {0, 1, 3, 4, 7, 9, 10, 14, 17, 21, 22, 28, 35};
-
-/** Node i in [0, FF_GL_ORDER) of the rule on [-1, 1], ascending, and its weight. */
-static inline void ff_th_gl_node_inline(int i, ff_real *x, ff_real *w)
-{
-    if (i < FF_GL_HALF) {
-        *x = -ff_gl_x[FF_GL_HALF - 1 - i];
-        *w = ff_gl_w[FF_GL_HALF - 1 - i];
-    } else {
-        *x = ff_gl_x[i - FF_GL_HALF];
-        *w = ff_gl_w[i - FF_GL_HALF];
-    }
-}
-
-void ff_th_gl_node(int i, ff_real *x, ff_real *w)
-{
-    ff_th_gl_node_inline(i, x, w);
-}
-
 /** Common checks of (orbit, theta, theta0). */
 static FfStatus ff_th_check_two_angles(const FfOrbit *orbit, ff_real theta_rad,
                                        ff_real theta0_rad)
@@ -225,106 +168,39 @@ void ff_th_c_inv_kernel(ff_real ecc, ff_real c_inv[FF_MAT6_LEN])
 void ff_th_s_kernel(ff_real ecc, ff_real eta, ff_real e0_rad, ff_real e1_rad, int nodes,
                     ff_real s[FF_MAT6_LEN])
 {
-    const int panels = ff_int_panels(nodes, e1_rad - e0_rad);
-    const ff_real one_m_e2 = (FF_R(1.0) - ecc) * (FF_R(1.0) + ecc);
-    const ff_real h = (e1_rad - e0_rad) / (ff_real)panels;
-    const ff_real half_h = FF_R(0.5) * h;
-    const ff_real inv_eta3 = FF_R(1.0) / (eta * eta * eta);
-    const ff_real sin_e0 = FF_SIN(e0_rad);
-    ff_real scale;
-    ff_real total[FF_S_NNZ];
-    ff_real comp[FF_S_NNZ];
-    ff_real part[FF_S_NNZ];
-    ff_real v[FF_S_NNZ];
-    ff_real d_e;
-    ff_real e_anom;
-    ff_real se;
-    ff_real ce;
-    ff_real q;
-    ff_real rho;
+    FfQuad qd;
+    FfQuadNode nd;
+    FfQuadSum sum;
+    FfThPhiA a;
+    ff_real acc[FF_QUAD_SUM_LEN(FF_QUAD_MAX_VALUES)];
+    ff_real w;
     ff_real sth;
     ff_real cth;
-    ff_real om;
-    ff_real w;
-    ff_real a12;
-    ff_real a14;
-    ff_real a15;
-    ff_real a22;
-    ff_real a24;
-    ff_real a25;
-    ff_real xg;
-    ff_real wg;
-    int p;
-    int i;
-    int j;
-    int idx;
+    int k;
 
-    for (j = 0; j < FF_S_NNZ; ++j) {
-        total[j] = FF_R(0.0);
-        comp[j] = FF_R(0.0);
+    ff_quad_begin(&qd, ecc, eta, e0_rad, e1_rad, e0_rad, nodes);
+    ff_quad_sum_init(&sum, FF_QUAD_MAX_VALUES, acc);
+    for (k = 0; (k < FF_QUAD_MAX_POINTS) && (k < qd.points); ++k) {
+        ff_quad_next(&qd, k, &sum, &nd);
+        ff_th_phi_a_rows(ecc, &nd, &a);
+        w = nd.w_rho6;
+        sth = nd.sin_th;
+        cth = nd.cos_th;
+        ff_quad_add(&sum, 0, w);                                        /* S11 (integrand 1) */
+        ff_quad_add(&sum, 1, w * a.a22);                                /* S12 */
+        ff_quad_add(&sum, 2, w * a.a24);                                /* S14 */
+        ff_quad_add(&sum, 3, w * a.a25);                                /* S15 */
+        ff_quad_add(&sum, 4, w * ((a.a12 * a.a12) + (a.a22 * a.a22)));  /* S22 */
+        ff_quad_add(&sum, 5, w * ((a.a12 * a.a14) + (a.a22 * a.a24)));  /* S24 */
+        ff_quad_add(&sum, 6, w * ((a.a12 * a.a15) + (a.a22 * a.a25)));  /* S25 */
+        ff_quad_add(&sum, 7, w * (cth * cth));                          /* S33 */
+        ff_quad_add(&sum, 8, w * (cth * sth));                          /* S36 */
+        ff_quad_add(&sum, 9, w * ((a.a14 * a.a14) + (a.a24 * a.a24)));  /* S44 */
+        ff_quad_add(&sum, 10, w * ((a.a14 * a.a15) + (a.a24 * a.a25))); /* S45 */
+        ff_quad_add(&sum, 11, w * ((a.a15 * a.a15) + (a.a25 * a.a25))); /* S55 */
+        ff_quad_add(&sum, 12, w * (sth * sth));                         /* S66 */
     }
-    for (p = 0; (p < FF_MAX_QUAD_PANELS) && (p < panels); ++p) {
-        for (j = 0; j < FF_S_NNZ; ++j) {
-            part[j] = FF_R(0.0);
-        }
-        for (i = 0; i < FF_GL_ORDER; ++i) {
-            ff_th_gl_node_inline(i, &xg, &wg);
-            d_e = (h * ((ff_real)p + FF_R(0.5))) + (half_h * xg);
-            e_anom = e0_rad + d_e;
-            se = FF_SIN(e_anom);
-            ce = FF_COS(e_anom);
-            q = FF_R(1.0) - (ecc * ce);
-            rho = one_m_e2 / q;
-            cth = (ce - ecc) / q;
-            sth = (eta * se) / q;
-            /* Omega = (M - M0)/eta^3 with M - M0 = dE - e (sin E - sin E0) */
-            om = (d_e - (ecc * (se - sin_e0))) * inv_eta3;
-            /* dtheta / rho^6 = eta q^5 / (1-e^2)^6 dE; constant part in scale */
-            w = wg * (q * q) * (q * q) * q;
-            /* Phi~_A entries (eq. 16 rows 1-3): a21 = 1, a33 = cos th, a36 = sin th */
-            a12 = -rho * cth;
-            a14 = -rho * sth;
-            a15 = (FF_R(3.0) * ecc * rho * sth * om) - FF_R(2.0);
-            a22 = (rho * sth) + sth;
-            a24 = -((rho * cth) + cth);
-            a25 = FF_R(3.0) * rho * rho * om;
-            v[0] = FF_R(1.0);                     /* S11 */
-            v[1] = a22;                           /* S12 */
-            v[2] = a24;                           /* S14 */
-            v[3] = a25;                           /* S15 */
-            v[4] = (a12 * a12) + (a22 * a22);     /* S22 */
-            v[5] = (a12 * a14) + (a22 * a24);     /* S24 */
-            v[6] = (a12 * a15) + (a22 * a25);     /* S25 */
-            v[7] = cth * cth;                     /* S33 */
-            v[8] = cth * sth;                     /* S36 */
-            v[9] = (a14 * a14) + (a24 * a24);     /* S44 */
-            v[10] = (a14 * a15) + (a24 * a25);    /* S45 */
-            v[11] = (a15 * a15) + (a25 * a25);    /* S55 */
-            v[12] = sth * sth;                    /* S66 */
-            for (j = 0; j < FF_S_NNZ; ++j) {
-                part[j] += w * v[j];
-            }
-        }
-        /* compensated (Kahan) sum over panels: long multi-revolution integrals
-           (thousands of panels) keep their accuracy */
-        for (j = 0; j < FF_S_NNZ; ++j) {
-            ff_real y = part[j] - comp[j];
-            ff_real t = total[j] + y;
-            comp[j] = (t - total[j]) - y;
-            total[j] = t;
-        }
-    }
-    /* scale = (h/2) eta / (1-e^2)^6 */
-    scale = (half_h * eta) / ((one_m_e2 * one_m_e2 * one_m_e2) * (one_m_e2 * one_m_e2 * one_m_e2));
-    for (j = 0; j < FF_MAT6_LEN; ++j) {
-        s[j] = FF_R(0.0);
-    }
-    for (j = 0; j < FF_S_NNZ; ++j) {
-        idx = ff_s_index[j];
-        s[idx] = scale * total[j];
-        /* symmetric fill: (r, c) -> (c, r) */
-        s[((idx % FF_STATE_DIM) * FF_STATE_DIM) + (idx / FF_STATE_DIM)] = s[idx];
-    }
+    ff_quad_end_gramian(&qd, &sum, s);
 }
 
 FfStatus ff_th_phi(const FfOrbit *orbit, ff_real theta_rad, ff_real theta0_rad,

@@ -106,7 +106,7 @@ static void test_gl_table(void)
                 break;
             }
         }
-        ff_th_gl_node(i, &xl, &wl);
+        ff_quad_gl_node(i, &xl, &wl);
         /* numpy's leggauss values, printed to 17 digits: agree to 1e-15 */
         FF_CHECK_NEAR(xl, x, 1e-15);
         FF_CHECK_NEAR(wl, 2.0 / ((1.0 - x * x) * dp * dp), 1e-15);
