@@ -1004,34 +1004,38 @@ FfStatus ff_eo_state(const FfEoPlan *plan, ff_real theta_rad, ff_real state_rsw[
     return status;
 }
 
+/**
+ * Delta-v of a checked plan: integral of |T| dt = |T| Gamma^2 / rho^2 dtheta, dtheta = eta / q dE,
+ * by the rule of ff_quad.h in dE from E0 to Ef (Omega from E_m, as the plan's thrust_coef).
+ */
+static ff_real ff_eo_delta_v_integral(const FfEoPlan *plan, int nodes)
+{
+    const ff_real eta = plan->orbit.eta;
+    const ff_real gam2 = plan->orbit.gamma_s05 * plan->orbit.gamma_s05;
+    FfQuad qd;
+    FfQuadNode nd;
+    FfQuadSum sum;
+    ff_real acc[FF_QUAD_SUM_LEN(1)];
+    ff_real t[3];
+    ff_real dv = FF_R(0.0);
+    int k;
+
+    ff_quad_begin(&qd, plan->orbit.ecc, eta, plan->ecc_anom0_rad, plan->ecc_anomf_rad,
+                  plan->ecc_anomm_rad, nodes);
+    ff_quad_sum_init(&sum, 1, acc);
+    for (k = 0; (k < FF_QUAD_MAX_POINTS) && (k < qd.points); ++k) {
+        ff_quad_next(&qd, k, &sum, &nd);
+        ff_eo_thrust_kernel(plan, nd.sin_th, nd.cos_th, nd.omega, t);
+        ff_quad_add(&sum, 0, nd.w_gl * FF_SQRT((t[0] * t[0]) + (t[1] * t[1]) + (t[2] * t[2])) *
+                                 ((gam2 / (nd.rho * nd.rho)) * (eta / nd.q)));
+    }
+    ff_quad_end_de(&qd, &sum, &dv);
+    return dv;
+}
+
 FfStatus ff_eo_delta_v(const FfEoPlan *plan, int nodes, ff_real *delta_v_m_s)
 {
     FfStatus status = FF_OK;
-    ff_real ecc;
-    ff_real eta;
-    ff_real e0;
-    ff_real h;
-    ff_real half_h;
-    ff_real sin_em;
-    ff_real d0m;
-    ff_real one_m_e2;
-    ff_real gam2;
-    ff_real total = FF_R(0.0);
-    ff_real part;
-    ff_real d_e;
-    ff_real se;
-    ff_real ce;
-    ff_real q;
-    ff_real rho;
-    ff_real sth;
-    ff_real cth;
-    ff_real om;
-    ff_real t[3];
-    ff_real xg;
-    ff_real wg;
-    int panels;
-    int p;
-    int i;
 
     if (delta_v_m_s != NULL) {
         *delta_v_m_s = FF_R(0.0);
@@ -1049,37 +1053,7 @@ FfStatus ff_eo_delta_v(const FfEoPlan *plan, int nodes, ff_real *delta_v_m_s)
         /* earlier error reported */
     }
     if (status == FF_OK) {
-        ecc = plan->orbit.ecc;
-        eta = plan->orbit.eta;
-        one_m_e2 = (FF_R(1.0) - ecc) * (FF_R(1.0) + ecc);
-        gam2 = plan->orbit.gamma_s05 * plan->orbit.gamma_s05;
-        e0 = plan->ecc_anom0_rad;
-        /* Omega from theta_m, as the plan's thrust_coef */
-        sin_em = FF_SIN(plan->ecc_anomm_rad);
-        d0m = e0 - plan->ecc_anomm_rad;
-        panels = ff_quad_panels(nodes, plan->ecc_anomf_rad - e0);
-        h = (plan->ecc_anomf_rad - e0) / (ff_real)panels;
-        half_h = FF_R(0.5) * h;
-        for (p = 0; (p < FF_MAX_QUAD_PANELS) && (p < panels); ++p) {
-            part = FF_R(0.0);
-            for (i = 0; i < FF_GL_ORDER; ++i) {
-                ff_quad_gl_node(i, &xg, &wg);
-                d_e = (h * ((ff_real)p + FF_R(0.5))) + (half_h * xg);
-                se = FF_SIN(e0 + d_e);
-                ce = FF_COS(e0 + d_e);
-                q = FF_R(1.0) - (ecc * ce);
-                rho = one_m_e2 / q;
-                cth = (ce - ecc) / q;
-                sth = (eta * se) / q;
-                om = ((d0m + d_e) - (ecc * (se - sin_em))) / (eta * eta * eta);
-                ff_eo_thrust_kernel(plan, sth, cth, om, t);
-                /* |T| dt = |T| Gamma^2/rho^2 dtheta, dtheta = eta/q dE */
-                part += wg * FF_SQRT((t[0] * t[0]) + (t[1] * t[1]) + (t[2] * t[2])) *
-                        ((gam2 / (rho * rho)) * (eta / q));
-            }
-            total += part;
-        }
-        *delta_v_m_s = half_h * total;
+        *delta_v_m_s = ff_eo_delta_v_integral(plan, nodes);
         if (ff_is_finite(*delta_v_m_s) == 0) {
             /* finite plan, overflowing integral of |T| */
             status = FF_ERR_NOT_FINITE;
