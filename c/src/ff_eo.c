@@ -37,9 +37,13 @@
 #include <stddef.h>
 
 #include "ffcore/ff_eo.h"
-#include "ff_internal.h"
+#include "ff_anomaly.h"
+#include "ff_check.h"
 #include "ff_lu.h"
+#include "ff_mat6.h"
 #include "ff_math.h"
+#include "ff_quad.h"
+#include "ff_th_kernel.h"
 
 /** Larger of two reals (a if b is NaN). */
 static ff_real ff_max(ff_real a, ff_real b)
@@ -51,15 +55,7 @@ static ff_real ff_max(ff_real a, ff_real b)
 static void ff_eo_zero_plan(FfEoPlan *plan)
 {
     int i;
-    plan->orbit.sma_m = FF_R(0.0);
-    plan->orbit.ecc = FF_R(0.0);
-    plan->orbit.mu_m3s2 = FF_R(0.0);
-    plan->orbit.n_rad_s = FF_R(0.0);
-    plan->orbit.p_m = FF_R(0.0);
-    plan->orbit.h_m2_s = FF_R(0.0);
-    plan->orbit.gamma_s05 = FF_R(0.0);
-    plan->orbit.eta = FF_R(0.0);
-    plan->orbit.valid_marker = 0u;
+    ff_int_zero_orbit(&plan->orbit);
     plan->theta0_rad = FF_R(0.0);
     plan->thetaf_rad = FF_R(0.0);
     plan->nodes = 0;
@@ -163,16 +159,6 @@ static FfStatus ff_eo_check_plan_args(const FfOrbit *orbit, ff_real theta0_rad,
     return status;
 }
 
-/** Unwrapped eccentric anomaly of a checked unwrapped true anomaly. */
-static ff_real ff_eo_ecc_anom(ff_real ecc, ff_real eta, ff_real theta_rad)
-{
-    ff_real th_p = FF_R(0.0);
-    ff_real k = FF_R(0.0);
-    ff_int_reduce(theta_rad, &th_p, &k);
-    return ff_int_ecc_from_true_principal(ecc, eta, FF_SIN(th_p), FF_COS(th_p)) +
-           (k * FF_TWO_PI);
-}
-
 /** Phi~^-1(theta; theta0) xi~ = C~^-1 (Psi~^T xi~) for checked arguments. */
 static void ff_eo_phi_inv_apply(ff_real ecc, ff_real sin_th, ff_real cos_th, ff_real omega,
                                 const ff_real xi_pseudo[FF_STATE_DIM], ff_real out[FF_STATE_DIM])
@@ -180,18 +166,9 @@ static void ff_eo_phi_inv_apply(ff_real ecc, ff_real sin_th, ff_real cos_th, ff_
     ff_real psi[FF_MAT6_LEN];
     ff_real c_inv[FF_MAT6_LEN];
     ff_real tmp[FF_STATE_DIM];
-    ff_real acc;
-    int i;
-    int k;
     ff_th_psi_kernel(ecc, sin_th, cos_th, omega, psi);
     ff_th_c_inv_kernel(ecc, c_inv);
-    for (i = 0; i < FF_STATE_DIM; ++i) {
-        acc = FF_R(0.0);
-        for (k = 0; k < FF_STATE_DIM; ++k) {
-            acc += psi[(k * FF_STATE_DIM) + i] * xi_pseudo[k];
-        }
-        tmp[i] = acc;
-    }
+    ff_int_mat6_tvec(psi, xi_pseudo, tmp);
     ff_int_mat6_vec(c_inv, tmp, out);
 }
 
@@ -206,28 +183,6 @@ static void ff_eo_to_pseudo(const FfOrbit *orbit, ff_real sin_th, ff_real cos_th
     for (i = 0; i < 3; ++i) {
         pseudo[i] = (rho / gam) * state_rsw[i];
         pseudo[i + 3] = ((gam / rho) * state_rsw[i + 3]) - ((esin / gam) * state_rsw[i]);
-    }
-}
-
-/** Mm = Phi~^-1(theta_m; theta_m) = C~^-1 Psi~^T(theta_m) with Omega = 0 (eq. 24). */
-static void ff_eo_local_basis(ff_real ecc, ff_real sin_m, ff_real cos_m, ff_real mb[FF_MAT6_LEN])
-{
-    ff_real psi[FF_MAT6_LEN];
-    ff_real c_inv[FF_MAT6_LEN];
-    ff_real acc;
-    int i;
-    int j;
-    int k;
-    ff_th_psi_kernel(ecc, sin_m, cos_m, FF_R(0.0), psi);
-    ff_th_c_inv_kernel(ecc, c_inv);
-    for (i = 0; i < FF_STATE_DIM; ++i) {
-        for (j = 0; j < FF_STATE_DIM; ++j) {
-            acc = FF_R(0.0);
-            for (k = 0; k < FF_STATE_DIM; ++k) {
-                acc += c_inv[(i * FF_STATE_DIM) + k] * psi[(j * FF_STATE_DIM) + k];
-            }
-            mb[(i * FF_STATE_DIM) + j] = acc;
-        }
     }
 }
 
@@ -364,12 +319,8 @@ static void ff_eo_solve_in_basis(const FfEoPlan *plan, const ff_real ck_c[FF_STA
     ff_eo_s_local_kernel(plan->orbit.ecc, plan->orbit.eta, plan->ecc_anom0_rad,
                          plan->ecc_anomf_rad, plan->ecc_anomm_rad, plan->nodes, cand->b,
                          cand->s);
+    ff_int_mat6_tvec(cand->b, ck_c, cand->rhs);
     for (i = 0; i < FF_STATE_DIM; ++i) {
-        acc = FF_R(0.0);
-        for (j = 0; j < FF_STATE_DIM; ++j) {
-            acc += cand->b[(j * FF_STATE_DIM) + i] * ck_c[j];
-        }
-        cand->rhs[i] = acc;
         cand->g[i] = FF_R(0.0);
         acc = cand->s[(i * FF_STATE_DIM) + i];
         if ((ff_is_finite(acc) == 0) || (acc <= FF_R(0.0))) {
@@ -548,8 +499,6 @@ FfStatus ff_eo_plan(const FfOrbit *orbit, ff_real theta0_rad, ff_real thetaf_rad
     ff_real miss = FF_R(0.0);
     int neg_cost = 0;
     int i;
-    int j;
-    int k;
 
     cand[0].cond = FF_R(0.0);
     cand[1].cond = FF_R(0.0);
@@ -588,9 +537,9 @@ FfStatus ff_eo_plan(const FfOrbit *orbit, ff_real theta0_rad, ff_real thetaf_rad
         /* Omega(theta0; theta_m) = -Omega(theta_m; theta0) */
         om_0m = ((m0_p - mm_p) + ((k0 - km) * FF_TWO_PI)) / eta3;
         d_om = -om_0m;
-        plan->ecc_anom0_rad = ff_eo_ecc_anom(orbit->ecc, orbit->eta, theta0_rad);
-        plan->ecc_anomf_rad = ff_eo_ecc_anom(orbit->ecc, orbit->eta, thetaf_rad);
-        plan->ecc_anomm_rad = ff_eo_ecc_anom(orbit->ecc, orbit->eta, plan->theta_m_rad);
+        plan->ecc_anom0_rad = ff_int_ecc_from_true(orbit->ecc, orbit->eta, theta0_rad);
+        plan->ecc_anomf_rad = ff_int_ecc_from_true(orbit->ecc, orbit->eta, thetaf_rad);
+        plan->ecc_anomm_rad = ff_int_ecc_from_true(orbit->ecc, orbit->eta, plan->theta_m_rad);
 
         /* paper basis: a0 = Phi~0^-1 xi~0 (Omega(theta0) = 0), af = Phi~f^-1 xi~f, K~ (eq. 30) */
         ff_eo_to_pseudo(orbit, s0, c0, xi0_rsw, pseudo);
@@ -614,7 +563,8 @@ FfStatus ff_eo_plan(const FfOrbit *orbit, ff_real theta0_rad, ff_real thetaf_rad
     if (status == FF_OK) {
         ff_int_mat6_vec(c_mat, k_c, ck_c);
         /* candidate 0: STM basis of the midpoint, B = Phi~^-1(theta_m; theta_m) */
-        ff_eo_local_basis(orbit->ecc, sm, cm, cand[0].b);
+        /* Mm = Phi~^-1(theta_m; theta_m) = C~^-1 Psi~^T(theta_m) with Omega = 0 (eq. 24) */
+        ff_th_phi_inv_kernel(orbit->ecc, sm, cm, FF_R(0.0), cand[0].b);
         ff_th_phi_kernel(orbit->ecc, sm, cm, FF_R(0.0), cand[0].b_inv);
         ff_eo_solve_in_basis(plan, ck_c, &cand[0], work);
         if ((cand[0].status == FF_OK) && (cand[0].cond <= FF_R(FF_EO_STM_BASIS_COND_OK))) {
@@ -692,15 +642,7 @@ FfStatus ff_eo_plan(const FfOrbit *orbit, ff_real theta0_rad, ff_real thetaf_rad
         }
         /* state map W = C~^-1 B^-T: xi~ = Phi~(theta; theta_m) [a0_mid + W S'(theta) g] */
         ff_th_c_inv_kernel(orbit->ecc, c_inv);
-        for (i = 0; i < FF_STATE_DIM; ++i) {
-            for (j = 0; j < FF_STATE_DIM; ++j) {
-                acc = FF_R(0.0);
-                for (k = 0; k < FF_STATE_DIM; ++k) {
-                    acc += c_inv[(i * FF_STATE_DIM) + k] * use->b_inv[(j * FF_STATE_DIM) + k];
-                }
-                plan->state_map[(i * FF_STATE_DIM) + j] = acc;
-            }
-        }
+        ff_int_mat6_mul_bt(c_inv, use->b_inv, plan->state_map);
         /* S~f in the paper basis for users: M^-T S' M^-1, M^-1 = B^-1 Phi~(theta_m; theta0)...
            = B^-1 N; formed as (B^-1 N)^T S' (B^-1 N) */
         ff_th_phi_kernel(orbit->ecc, sm, cm, d_om, phi_m0);
@@ -989,13 +931,8 @@ FfStatus ff_eo_state(const FfEoPlan *plan, ff_real theta_rad, ff_real state_rsw[
     }
     if (status == FF_OK) {
         ff_eo_state_eval(plan, theta_rad, FF_EO_HALF_AUTO, state_rsw);
-        if (ff_all_finite(state_rsw, FF_STATE_DIM) == 0) {
-            /* a valid plan whose trajectory overflows between its (finite) ends */
-            status = FF_ERR_NOT_FINITE;
-            ff_int_zero(state_rsw, FF_STATE_DIM);
-        } else {
-            /* finite state */
-        }
+        /* a valid plan's trajectory may overflow between its (finite) ends */
+        status = ff_int_check_result(state_rsw, FF_STATE_DIM);
     } else if (state_rsw != NULL) {
         ff_int_zero(state_rsw, FF_STATE_DIM);
     } else {

@@ -10,6 +10,7 @@
 #include <stddef.h>
 
 #include "ffcore/ff_lvlh.h"
+#include "ff_check.h"
 #include "ff_lvlh_kernel.h"
 #include "ff_math.h"
 
@@ -17,73 +18,13 @@
 /* public functions                                                          */
 /* ------------------------------------------------------------------------ */
 
-/** Check an unwrapped angle: finite and |theta| <= FF_MAX_ABS_ANGLE_RAD. */
-static FfStatus ff_lvlh_check_angle(ff_real theta_rad)
-{
-    FfStatus status = FF_OK;
-    if (ff_is_finite(theta_rad) == 0) {
-        status = FF_ERR_NOT_FINITE;
-    } else if (FF_FABS(theta_rad) > FF_R(FF_MAX_ABS_ANGLE_RAD)) {
-        status = FF_ERR_OUT_OF_RANGE;
-    } else {
-        status = FF_OK;
-    }
-    return status;
-}
-
-/** Zero n (<= FF_MAT6_LEN) reals if v is not NULL. */
-static void ff_lvlh_zero(ff_real *v, int n)
-{
-    int i;
-    if (v != NULL) {
-        for (i = 0; (i < FF_MAT6_LEN) && (i < n); ++i) {
-            v[i] = FF_R(0.0);
-        }
-    } else {
-        /* nothing to zero */
-    }
-}
-
-/**
- * FF_OK if all FF_STATE_DIM reals of a computed state are finite; else the state is zeroed
- * and FF_ERR_NOT_FINITE returned (finite input whose scaling by theta_dot overflowed).
- */
-static FfStatus ff_lvlh_check_result(ff_real *state)
-{
-    FfStatus status = FF_OK;
-    int i;
-    for (i = 0; i < FF_STATE_DIM; ++i) {
-        if (ff_is_finite(state[i]) == 0) {
-            status = FF_ERR_NOT_FINITE;
-        } else {
-            /* finite */
-        }
-    }
-    if (status != FF_OK) {
-        ff_lvlh_zero(state, FF_STATE_DIM);
-    } else {
-        /* result kept */
-    }
-    return status;
-}
-
 FfStatus ff_lvlh_input_scale(const FfOrbit *orbit, ff_real theta_rad, ff_real *scale_s2)
 {
     FfStatus status = FF_OK;
     ff_real rho;
     ff_real eta3;
 
-    if (scale_s2 == NULL) {
-        status = FF_ERR_NULL_POINTER;
-    } else {
-        *scale_s2 = FF_R(0.0);
-        status = ff_orbit_check(orbit);
-    }
-    if (status == FF_OK) {
-        status = ff_lvlh_check_angle(theta_rad);
-    } else {
-        /* pointer or orbit error reported */
-    }
+    status = ff_int_check_orbit_angle(orbit, theta_rad, scale_s2);
     if (status == FF_OK) {
         rho = FF_R(1.0) + (orbit->ecc * FF_COS(theta_rad));
         eta3 = orbit->eta * orbit->eta * orbit->eta;
@@ -105,13 +46,11 @@ FfStatus ff_lvlh_input_scale(const FfOrbit *orbit, ff_real theta_rad, ff_real *s
 /** Checks of (ecc, theta) for the A matrices. */
 static FfStatus ff_lvlh_check_ecc_angle(ff_real ecc, ff_real theta_rad)
 {
-    FfStatus status = FF_OK;
-    if (ff_is_finite(ecc) == 0) {
-        status = FF_ERR_NOT_FINITE;
-    } else if ((ecc < FF_R(0.0)) || (ecc >= FF_R(1.0))) {
-        status = FF_ERR_ECC_RANGE;
+    FfStatus status = ff_int_check_ecc(ecc);
+    if (status == FF_OK) {
+        status = ff_int_check_angle(theta_rad);
     } else {
-        status = ff_lvlh_check_angle(theta_rad);
+        /* eccentricity error reported */
     }
     return status;
 }
@@ -122,16 +61,16 @@ FfStatus ff_lvlh_a_blocks(ff_real ecc, ff_real theta_rad, ff_real a_xz[FF_MAT4_L
     FfStatus status = FF_OK;
 
     if ((a_xz == NULL) || (a_y == NULL)) {
-        ff_lvlh_zero(a_xz, FF_MAT4_LEN);
-        ff_lvlh_zero(a_y, FF_MAT2_LEN);
+        ff_int_zero(a_xz, FF_MAT4_LEN);
+        ff_int_zero(a_y, FF_MAT2_LEN);
         status = FF_ERR_NULL_POINTER;
     } else {
         status = ff_lvlh_check_ecc_angle(ecc, theta_rad);
         if (status == FF_OK) {
             ff_lvlh_kern_a(ecc, FF_SIN(theta_rad), FF_COS(theta_rad), a_xz, a_y);
         } else {
-            ff_lvlh_zero(a_xz, FF_MAT4_LEN);
-            ff_lvlh_zero(a_y, FF_MAT2_LEN);
+            ff_int_zero(a_xz, FF_MAT4_LEN);
+            ff_int_zero(a_y, FF_MAT2_LEN);
         }
     }
     return status;
@@ -170,7 +109,7 @@ FfStatus ff_lvlh_a_matrix(ff_real ecc, ff_real theta_rad, ff_real a[FF_MAT6_LEN]
         if (status == FF_OK) {
             ff_lvlh_blocks_to_6(a_xz, a_y, a);
         } else {
-            ff_lvlh_zero(a, FF_MAT6_LEN);
+            ff_int_zero(a, FF_MAT6_LEN);
         }
     }
     return status;
@@ -193,16 +132,16 @@ FfStatus ff_lvlh_stm(const FfOrbit *orbit, ff_real theta_rad, ff_real theta0_rad
     if (stm == NULL) {
         status = FF_ERR_NULL_POINTER;
     } else {
-        ff_lvlh_zero(stm, FF_MAT6_LEN);
+        ff_int_zero(stm, FF_MAT6_LEN);
         status = ff_orbit_check(orbit);
     }
     if (status == FF_OK) {
-        status = ff_lvlh_check_angle(theta_rad);
+        status = ff_int_check_angle(theta_rad);
     } else {
         /* earlier error reported */
     }
     if (status == FF_OK) {
-        status = ff_lvlh_check_angle(theta0_rad);
+        status = ff_int_check_angle(theta0_rad);
     } else {
         /* earlier error reported */
     }
@@ -226,11 +165,11 @@ FfStatus ff_lvlh_vec_from_rsw(const ff_real v_rsw[3], ff_real v_lvlhd_xyz[3])
     FfStatus status = FF_OK;
 
     if ((v_rsw == NULL) || (v_lvlhd_xyz == NULL)) {
-        ff_lvlh_zero(v_lvlhd_xyz, 3);
+        ff_int_zero(v_lvlhd_xyz, 3);
         status = FF_ERR_NULL_POINTER;
     } else if ((ff_is_finite(v_rsw[0]) == 0) || (ff_is_finite(v_rsw[1]) == 0) ||
                (ff_is_finite(v_rsw[2]) == 0)) {
-        ff_lvlh_zero(v_lvlhd_xyz, 3);
+        ff_int_zero(v_lvlhd_xyz, 3);
         status = FF_ERR_NOT_FINITE;
     } else {
         v_lvlhd_xyz[0] = v_rsw[1];
@@ -245,11 +184,11 @@ FfStatus ff_lvlh_vec_to_rsw(const ff_real v_lvlhd_xyz[3], ff_real v_rsw[3])
     FfStatus status = FF_OK;
 
     if ((v_rsw == NULL) || (v_lvlhd_xyz == NULL)) {
-        ff_lvlh_zero(v_rsw, 3);
+        ff_int_zero(v_rsw, 3);
         status = FF_ERR_NULL_POINTER;
     } else if ((ff_is_finite(v_lvlhd_xyz[0]) == 0) || (ff_is_finite(v_lvlhd_xyz[1]) == 0) ||
                (ff_is_finite(v_lvlhd_xyz[2]) == 0)) {
-        ff_lvlh_zero(v_rsw, 3);
+        ff_int_zero(v_rsw, 3);
         status = FF_ERR_NOT_FINITE;
     } else {
         v_rsw[0] = -v_lvlhd_xyz[2];
@@ -266,32 +205,10 @@ FfStatus ff_lvlh_vec_to_rsw(const ff_real v_lvlhd_xyz[3], ff_real v_rsw[3])
 static FfStatus ff_lvlh_check_state(const FfOrbit *orbit, ff_real theta_rad, const ff_real *in,
                                     ff_real *out, ff_real *theta_dot)
 {
-    FfStatus status = FF_OK;
+    FfStatus status = ff_int_check_state_args(orbit, theta_rad, in, out);
     ff_real rho;
-    int i;
 
     *theta_dot = FF_R(0.0);
-    if ((in == NULL) || (out == NULL)) {
-        status = FF_ERR_NULL_POINTER;
-    } else {
-        status = ff_orbit_check(orbit);
-    }
-    if (status == FF_OK) {
-        status = ff_lvlh_check_angle(theta_rad);
-    } else {
-        /* earlier error reported */
-    }
-    if (status == FF_OK) {
-        for (i = 0; i < FF_STATE_DIM; ++i) {
-            if (ff_is_finite(in[i]) == 0) {
-                status = FF_ERR_NOT_FINITE;
-            } else {
-                /* finite */
-            }
-        }
-    } else {
-        /* earlier error reported */
-    }
     if (status == FF_OK) {
         rho = FF_R(1.0) + (orbit->ecc * FF_COS(theta_rad));
         /* theta_dot = h rho^2 / p^2 (ordered so that p^2 cannot overflow) */
@@ -299,13 +216,13 @@ static FfStatus ff_lvlh_check_state(const FfOrbit *orbit, ff_real theta_rad, con
         if ((ff_is_finite(*theta_dot) == 0) || (*theta_dot <= FF_R(0.0))) {
             /* the rate over- or underflows (extreme orbit) */
             *theta_dot = FF_R(0.0);
-            ff_lvlh_zero(out, FF_STATE_DIM);
+            ff_int_zero(out, FF_STATE_DIM);
             status = FF_ERR_NOT_FINITE;
         } else {
             /* usable rate */
         }
     } else {
-        ff_lvlh_zero(out, FF_STATE_DIM);
+        ff_int_zero(out, FF_STATE_DIM);
     }
     return status;
 }
@@ -330,7 +247,7 @@ FfStatus ff_lvlh_state_from_rsw_dt(const FfOrbit *orbit, ff_real theta_rad,
         state_lvlhd_dth[FF_LVLHD_ZP] = -in[3] / td;
         state_lvlhd_dth[FF_LVLHD_Y] = -in[2];
         state_lvlhd_dth[FF_LVLHD_YP] = -in[5] / td;
-        status = ff_lvlh_check_result(state_lvlhd_dth);
+        status = ff_int_check_result(state_lvlhd_dth, FF_STATE_DIM);
     } else {
         /* output zeroed by the check */
     }
@@ -357,7 +274,7 @@ FfStatus ff_lvlh_state_to_rsw_dt(const FfOrbit *orbit, ff_real theta_rad,
         state_rsw_dt[3] = -in[FF_LVLHD_ZP] * td;
         state_rsw_dt[4] = in[FF_LVLHD_XP] * td;
         state_rsw_dt[5] = -in[FF_LVLHD_YP] * td;
-        status = ff_lvlh_check_result(state_rsw_dt);
+        status = ff_int_check_result(state_rsw_dt, FF_STATE_DIM);
     } else {
         /* output zeroed by the check */
     }
@@ -380,7 +297,7 @@ FfStatus ff_lvlh_state_dt_to_dth(const FfOrbit *orbit, ff_real theta_rad,
             state_lvlhd_dth[i] = pos;
             state_lvlhd_dth[i + 1] = vel / td;
         }
-        status = ff_lvlh_check_result(state_lvlhd_dth);
+        status = ff_int_check_result(state_lvlhd_dth, FF_STATE_DIM);
     } else {
         /* output zeroed by the check */
     }
@@ -403,7 +320,7 @@ FfStatus ff_lvlh_state_dth_to_dt(const FfOrbit *orbit, ff_real theta_rad,
             state_lvlhd_dt[i] = pos;
             state_lvlhd_dt[i + 1] = vel * td;
         }
-        status = ff_lvlh_check_result(state_lvlhd_dt);
+        status = ff_int_check_result(state_lvlhd_dt, FF_STATE_DIM);
     } else {
         /* output zeroed by the check */
     }

@@ -12,8 +12,16 @@
 #include <stddef.h>
 
 #include "ffcore/ff_orbit.h"
-#include "ff_internal.h"
+#include "ff_anomaly.h"
+#include "ff_check.h"
 #include "ff_math.h"
+
+/** Tolerance of the Kepler iteration in this build [rad]. */
+#if FF_REAL_IS_FLOAT
+#define FF_KEPLER_TOL_BUILD_RAD (FF_R(4.0) * FF_EPS * FF_PI)
+#else
+#define FF_KEPLER_TOL_BUILD_RAD FF_R(FF_KEPLER_TOL_RAD)
+#endif
 
 /** Eccentricity from which the Kepler starter is Danby's instead of M + e sin M. */
 #define FF_KEPLER_HIGH_ECC FF_R(0.8)
@@ -65,6 +73,19 @@ static FfStatus ff_orbit_check_ecc_angle(ff_real ecc, ff_real angle_rad)
     return status;
 }
 
+/** Start of a conversion of one angle: out NULL, else *out zeroed and (ecc, angle) checked. */
+static FfStatus ff_orbit_start(ff_real ecc, ff_real angle_rad, ff_real *out)
+{
+    FfStatus status = FF_OK;
+    if (out == NULL) {
+        status = FF_ERR_NULL_POINTER;
+    } else {
+        *out = FF_R(0.0);
+        status = ff_orbit_check_ecc_angle(ecc, angle_rad);
+    }
+    return status;
+}
+
 FfStatus ff_orbit_init(FfOrbit *orbit, ff_real sma_m, ff_real ecc, ff_real mu_m3s2)
 {
     FfStatus status = FF_OK;
@@ -76,15 +97,7 @@ FfStatus ff_orbit_init(FfOrbit *orbit, ff_real sma_m, ff_real ecc, ff_real mu_m3
     if (orbit == NULL) {
         status = FF_ERR_NULL_POINTER;
     } else {
-        orbit->sma_m = FF_R(0.0);
-        orbit->ecc = FF_R(0.0);
-        orbit->mu_m3s2 = FF_R(0.0);
-        orbit->n_rad_s = FF_R(0.0);
-        orbit->p_m = FF_R(0.0);
-        orbit->h_m2_s = FF_R(0.0);
-        orbit->gamma_s05 = FF_R(0.0);
-        orbit->eta = FF_R(0.0);
-        orbit->valid_marker = 0u;
+        ff_int_zero_orbit(orbit);
         if ((ff_is_finite(sma_m) == 0) || (ff_is_finite(ecc) == 0) ||
             (ff_is_finite(mu_m3s2) == 0)) {
             status = FF_ERR_NOT_FINITE;
@@ -147,22 +160,11 @@ FfStatus ff_orbit_check(const FfOrbit *orbit)
 
 FfStatus ff_true_to_eccentric(ff_real ecc, ff_real theta_rad, ff_real *ecc_anom_rad)
 {
-    FfStatus status = FF_OK;
-    ff_real th_p = FF_R(0.0);
-    ff_real k = FF_R(0.0);
-    ff_real eta;
+    FfStatus status = ff_orbit_start(ecc, theta_rad, ecc_anom_rad);
 
-    if (ecc_anom_rad == NULL) {
-        status = FF_ERR_NULL_POINTER;
-    } else {
-        *ecc_anom_rad = FF_R(0.0);
-        status = ff_orbit_check_ecc_angle(ecc, theta_rad);
-    }
     if (status == FF_OK) {
-        eta = FF_SQRT((FF_R(1.0) - ecc) * (FF_R(1.0) + ecc));
-        ff_int_reduce(theta_rad, &th_p, &k);
-        *ecc_anom_rad = ff_int_ecc_from_true_principal(ecc, eta, FF_SIN(th_p), FF_COS(th_p)) +
-                        (k * FF_TWO_PI);
+        *ecc_anom_rad =
+            ff_int_ecc_from_true(ecc, FF_SQRT((FF_R(1.0) - ecc) * (FF_R(1.0) + ecc)), theta_rad);
     } else {
         /* output zeroed above (when not NULL) */
     }
@@ -176,12 +178,7 @@ FfStatus ff_eccentric_to_true(ff_real ecc, ff_real ecc_anom_rad, ff_real *theta_
     ff_real k = FF_R(0.0);
     ff_real eta;
 
-    if (theta_rad == NULL) {
-        status = FF_ERR_NULL_POINTER;
-    } else {
-        *theta_rad = FF_R(0.0);
-        status = ff_orbit_check_ecc_angle(ecc, ecc_anom_rad);
-    }
+    status = ff_orbit_start(ecc, ecc_anom_rad, theta_rad);
     if (status == FF_OK) {
         eta = FF_SQRT((FF_R(1.0) - ecc) * (FF_R(1.0) + ecc));
         ff_int_reduce(ecc_anom_rad, &e_p, &k);
@@ -199,12 +196,7 @@ FfStatus ff_eccentric_to_mean(ff_real ecc, ff_real ecc_anom_rad, ff_real *mean_a
     ff_real e_p = FF_R(0.0);
     ff_real k = FF_R(0.0);
 
-    if (mean_anom_rad == NULL) {
-        status = FF_ERR_NULL_POINTER;
-    } else {
-        *mean_anom_rad = FF_R(0.0);
-        status = ff_orbit_check_ecc_angle(ecc, ecc_anom_rad);
-    }
+    status = ff_orbit_start(ecc, ecc_anom_rad, mean_anom_rad);
     if (status == FF_OK) {
         ff_int_reduce(ecc_anom_rad, &e_p, &k);
         *mean_anom_rad = (e_p - (ecc * FF_SIN(e_p))) + (k * FF_TWO_PI);
@@ -299,12 +291,7 @@ FfStatus ff_mean_to_eccentric(ff_real ecc, ff_real mean_anom_rad, ff_real *ecc_a
     } else {
         /* iteration count not wanted */
     }
-    if (ecc_anom_rad == NULL) {
-        status = FF_ERR_NULL_POINTER;
-    } else {
-        *ecc_anom_rad = FF_R(0.0);
-        status = ff_orbit_check_ecc_angle(ecc, mean_anom_rad);
-    }
+    status = ff_orbit_start(ecc, mean_anom_rad, ecc_anom_rad);
     if (status == FF_OK) {
         ff_int_reduce(mean_anom_rad, &m_p, &k);
         status = ff_kepler_principal(ecc, m_p, &e_p, &it);
@@ -329,12 +316,7 @@ FfStatus ff_true_to_mean(ff_real ecc, ff_real theta_rad, ff_real *mean_anom_rad)
     ff_real s = FF_R(0.0);
     ff_real c = FF_R(0.0);
 
-    if (mean_anom_rad == NULL) {
-        status = FF_ERR_NULL_POINTER;
-    } else {
-        *mean_anom_rad = FF_R(0.0);
-        status = ff_orbit_check_ecc_angle(ecc, theta_rad);
-    }
+    status = ff_orbit_start(ecc, theta_rad, mean_anom_rad);
     if (status == FF_OK) {
         ff_int_mean_from_true(ecc, FF_SQRT((FF_R(1.0) - ecc) * (FF_R(1.0) + ecc)), theta_rad,
                               &m_p, &k, &s, &c);
@@ -429,17 +411,7 @@ FfStatus ff_true_anomaly_rate(const FfOrbit *orbit, ff_real theta_rad, ff_real *
     FfStatus status = FF_OK;
     ff_real rho;
 
-    if (theta_dot_rad_s == NULL) {
-        status = FF_ERR_NULL_POINTER;
-    } else {
-        *theta_dot_rad_s = FF_R(0.0);
-        status = ff_orbit_check(orbit);
-    }
-    if (status == FF_OK) {
-        status = ff_int_check_angle(theta_rad);
-    } else {
-        /* pointer or orbit error reported */
-    }
+    status = ff_int_check_orbit_angle(orbit, theta_rad, theta_dot_rad_s);
     if (status == FF_OK) {
         rho = FF_R(1.0) + (orbit->ecc * FF_COS(theta_rad));
         /* theta_dot = h rho^2 / p^2, ordered so that p^2 cannot overflow */

@@ -44,7 +44,8 @@ static const ff_real ff_quad_gl_w[FF_QUAD_GL_HALF] = {
 static const int ff_quad_gramian_index[FF_QUAD_MAX_VALUES] = {0,  1,  3,  4,  7,  9, 10,
                                                               14, 17, 21, 22, 28, 35};
 
-int ff_quad_panels(int nodes, ff_real span_e_rad)
+/** Panel count of the rule for a span of eccentric anomaly (ff_quad_begin()). */
+static int ff_quad_panels(int nodes, ff_real span_e_rad)
 {
     const int per_rev = nodes / FF_GL_ORDER;
     ff_real x = ((ff_real)per_rev * span_e_rad) / FF_TWO_PI;

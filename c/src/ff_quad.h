@@ -82,20 +82,18 @@ typedef struct {
 } FfQuadSum;
 
 /**
- * @brief Panel count for a span of eccentric anomaly: nodes / FF_GL_ORDER panels per
- *        revolution (2 pi) of E, and never fewer than that for spans under one revolution.
- *        A span within 1e-6 panel of a whole number of panels is not rounded up (so exactly
- *        one revolution costs nodes, not nodes + FF_GL_ORDER).
+ * @brief Gauss-Legendre node i in [0, FF_GL_ORDER) on [-1, 1] (ascending) and its weight
+ *        (external for tests/c/test_th.c, which re-derives the rule).
  */
-int ff_quad_panels(int nodes, ff_real span_e_rad);
-
-/** @brief Gauss-Legendre node i in [0, FF_GL_ORDER) on [-1, 1] (ascending) and its weight. */
 void ff_quad_gl_node(int i, ff_real *x, ff_real *w);
 
 /**
  * @brief The rule of one integral from e_lo_rad to e_hi_rad (unwrapped eccentric anomalies,
  *        e_hi_rad >= e_lo_rad; equal ends put every node at e_lo_rad with a zero scale),
- *        Omega measured from e_ref_rad; nodes is a checked count per revolution of E.
+ *        Omega measured from e_ref_rad; nodes is a checked count per revolution of E:
+ *        nodes / FF_GL_ORDER panels per revolution (2 pi) of E, never fewer than that for
+ *        spans under one revolution, and a span within 1e-6 panel of a whole number of
+ *        panels is not rounded up (exactly one revolution costs nodes, not nodes + FF_GL_ORDER).
  */
 void ff_quad_begin(FfQuad *qd, ff_real ecc, ff_real eta, ff_real e_lo_rad, ff_real e_hi_rad,
                    ff_real e_ref_rad, int nodes);

@@ -13,8 +13,12 @@
 #include <stddef.h>
 
 #include "ffcore/ff_th.h"
-#include "ff_internal.h"
+#include "ff_anomaly.h"
+#include "ff_check.h"
+#include "ff_mat6.h"
 #include "ff_math.h"
+#include "ff_quad.h"
+#include "ff_th_kernel.h"
 
 /** Common checks of (orbit, theta, theta0). */
 static FfStatus ff_th_check_two_angles(const FfOrbit *orbit, ff_real theta_rad,
@@ -38,8 +42,12 @@ static FfStatus ff_th_check_two_angles(const FfOrbit *orbit, ff_real theta_rad,
     return status;
 }
 
-ff_real ff_th_omega_kernel(ff_real ecc, ff_real eta, ff_real theta_rad, ff_real theta0_rad,
-                           ff_real *sin_th, ff_real *cos_th)
+/**
+ * Omega(theta; theta0) = (M(theta) - M(theta0)) / (1 - e^2)^(3/2) (eq. 17), unwrapped; also
+ * returns sin and cos of theta.
+ */
+static ff_real ff_th_omega_kernel(ff_real ecc, ff_real eta, ff_real theta_rad,
+                                  ff_real theta0_rad, ff_real *sin_th, ff_real *cos_th)
 {
     ff_real m_p = FF_R(0.0);
     ff_real k = FF_R(0.0);
@@ -51,6 +59,30 @@ ff_real ff_th_omega_kernel(ff_real ecc, ff_real eta, ff_real theta_rad, ff_real 
     ff_int_mean_from_true(ecc, eta, theta0_rad, &m0_p, &k0, &s0, &c0);
     /* principal parts and revolution counts subtracted separately (no large-number cancellation) */
     return ((m_p - m0_p) + ((k - k0) * FF_TWO_PI)) / (eta * eta * eta);
+}
+
+/**
+ * Common start of the fundamental-family functions: out NULL (FF_ERR_NULL_POINTER), else out
+ * (FF_MAT6_LEN reals) zeroed and (orbit, theta, theta0) checked; on FF_OK, sin and cos of
+ * theta and Omega(theta; theta0).
+ */
+static FfStatus ff_th_start(const FfOrbit *orbit, ff_real theta_rad, ff_real theta0_rad,
+                            ff_real *out, ff_real *sin_th, ff_real *cos_th, ff_real *omega)
+{
+    FfStatus status = FF_OK;
+    if (out == NULL) {
+        status = FF_ERR_NULL_POINTER;
+    } else {
+        ff_int_zero(out, FF_MAT6_LEN);
+        status = ff_th_check_two_angles(orbit, theta_rad, theta0_rad);
+    }
+    if (status == FF_OK) {
+        *omega = ff_th_omega_kernel(orbit->ecc, orbit->eta, theta_rad, theta0_rad, sin_th,
+                                    cos_th);
+    } else {
+        /* out zeroed (when not NULL) */
+    }
+    return status;
 }
 
 void ff_th_phi_kernel(ff_real ecc, ff_real sin_th, ff_real cos_th, ff_real omega,
@@ -165,8 +197,13 @@ void ff_th_c_inv_kernel(ff_real ecc, ff_real c_inv[FF_MAT6_LEN])
     c_inv[32] = FF_R(1.0);
 }
 
-void ff_th_s_kernel(ff_real ecc, ff_real eta, ff_real e0_rad, ff_real e1_rad, int nodes,
-                    ff_real s[FF_MAT6_LEN])
+/**
+ * S~ (eq. 29) by the rule of ff_quad.h from e0_rad to e1_rad (unwrapped eccentric anomalies;
+ * Omega measured from e0_rad), nodes a checked count; the 13 distinct entries of eq. (33)
+ * are integrated and the result filled symmetrically. e1_rad == e0_rad gives the zero matrix.
+ */
+static void ff_th_s_kernel(ff_real ecc, ff_real eta, ff_real e0_rad, ff_real e1_rad, int nodes,
+                           ff_real s[FF_MAT6_LEN])
 {
     FfQuad qd;
     FfQuadNode nd;
@@ -206,22 +243,15 @@ void ff_th_s_kernel(ff_real ecc, ff_real eta, ff_real e0_rad, ff_real e1_rad, in
 FfStatus ff_th_phi(const FfOrbit *orbit, ff_real theta_rad, ff_real theta0_rad,
                    ff_real phi[FF_MAT6_LEN])
 {
-    FfStatus status = FF_OK;
     ff_real sth = FF_R(0.0);
     ff_real cth = FF_R(0.0);
-    ff_real om;
+    ff_real om = FF_R(0.0);
+    FfStatus status = ff_th_start(orbit, theta_rad, theta0_rad, phi, &sth, &cth, &om);
 
-    if (phi == NULL) {
-        status = FF_ERR_NULL_POINTER;
-    } else {
-        ff_int_zero(phi, FF_MAT6_LEN);
-        status = ff_th_check_two_angles(orbit, theta_rad, theta0_rad);
-    }
     if (status == FF_OK) {
-        om = ff_th_omega_kernel(orbit->ecc, orbit->eta, theta_rad, theta0_rad, &sth, &cth);
         ff_th_phi_kernel(orbit->ecc, sth, cth, om, phi);
     } else {
-        /* phi zeroed above (when not NULL) */
+        /* phi zeroed (when not NULL) */
     }
     return status;
 }
@@ -229,22 +259,15 @@ FfStatus ff_th_phi(const FfOrbit *orbit, ff_real theta_rad, ff_real theta0_rad,
 FfStatus ff_th_psi(const FfOrbit *orbit, ff_real theta_rad, ff_real theta0_rad,
                    ff_real psi[FF_MAT6_LEN])
 {
-    FfStatus status = FF_OK;
     ff_real sth = FF_R(0.0);
     ff_real cth = FF_R(0.0);
-    ff_real om;
+    ff_real om = FF_R(0.0);
+    FfStatus status = ff_th_start(orbit, theta_rad, theta0_rad, psi, &sth, &cth, &om);
 
-    if (psi == NULL) {
-        status = FF_ERR_NULL_POINTER;
-    } else {
-        ff_int_zero(psi, FF_MAT6_LEN);
-        status = ff_th_check_two_angles(orbit, theta_rad, theta0_rad);
-    }
     if (status == FF_OK) {
-        om = ff_th_omega_kernel(orbit->ecc, orbit->eta, theta_rad, theta0_rad, &sth, &cth);
         ff_th_psi_kernel(orbit->ecc, sth, cth, om, psi);
     } else {
-        /* psi zeroed above (when not NULL) */
+        /* psi zeroed (when not NULL) */
     }
     return status;
 }
@@ -293,49 +316,29 @@ FfStatus ff_th_c_inv(ff_real ecc, ff_real c_inv[FF_MAT6_LEN])
     return status;
 }
 
-/** Phi~^-1 = C~^-1 Psi~^T (eq. 24) from checked arguments. */
-static void ff_th_phi_inv_kernel(ff_real ecc, ff_real sin_th, ff_real cos_th, ff_real omega,
-                                 ff_real phi_inv[FF_MAT6_LEN])
+void ff_th_phi_inv_kernel(ff_real ecc, ff_real sin_th, ff_real cos_th, ff_real omega,
+                          ff_real phi_inv[FF_MAT6_LEN])
 {
     ff_real psi[FF_MAT6_LEN];
     ff_real c_inv[FF_MAT6_LEN];
-    ff_real acc;
-    int i;
-    int j;
-    int k;
     ff_th_psi_kernel(ecc, sin_th, cos_th, omega, psi);
     ff_th_c_inv_kernel(ecc, c_inv);
-    for (i = 0; i < FF_STATE_DIM; ++i) {
-        for (j = 0; j < FF_STATE_DIM; ++j) {
-            acc = FF_R(0.0);
-            for (k = 0; k < FF_STATE_DIM; ++k) {
-                /* (Psi~^T)_{kj} = Psi~_{jk} */
-                acc += c_inv[(i * FF_STATE_DIM) + k] * psi[(j * FF_STATE_DIM) + k];
-            }
-            phi_inv[(i * FF_STATE_DIM) + j] = acc;
-        }
-    }
+    /* (Psi~^T)_{kj} = Psi~_{jk} */
+    ff_int_mat6_mul_bt(c_inv, psi, phi_inv);
 }
 
 FfStatus ff_th_phi_inv(const FfOrbit *orbit, ff_real theta_rad, ff_real theta0_rad,
                        ff_real phi_inv[FF_MAT6_LEN])
 {
-    FfStatus status = FF_OK;
     ff_real sth = FF_R(0.0);
     ff_real cth = FF_R(0.0);
-    ff_real om;
+    ff_real om = FF_R(0.0);
+    FfStatus status = ff_th_start(orbit, theta_rad, theta0_rad, phi_inv, &sth, &cth, &om);
 
-    if (phi_inv == NULL) {
-        status = FF_ERR_NULL_POINTER;
-    } else {
-        ff_int_zero(phi_inv, FF_MAT6_LEN);
-        status = ff_th_check_two_angles(orbit, theta_rad, theta0_rad);
-    }
     if (status == FF_OK) {
-        om = ff_th_omega_kernel(orbit->ecc, orbit->eta, theta_rad, theta0_rad, &sth, &cth);
         ff_th_phi_inv_kernel(orbit->ecc, sth, cth, om, phi_inv);
     } else {
-        /* phi_inv zeroed above (when not NULL) */
+        /* phi_inv zeroed (when not NULL) */
     }
     return status;
 }
@@ -343,55 +346,21 @@ FfStatus ff_th_phi_inv(const FfOrbit *orbit, ff_real theta_rad, ff_real theta0_r
 FfStatus ff_th_stm(const FfOrbit *orbit, ff_real theta_rad, ff_real theta0_rad,
                    ff_real stm[FF_MAT6_LEN])
 {
-    FfStatus status = FF_OK;
     ff_real phi[FF_MAT6_LEN];
     ff_real phi0_inv[FF_MAT6_LEN];
     ff_real sth = FF_R(0.0);
     ff_real cth = FF_R(0.0);
-    ff_real om;
+    ff_real om = FF_R(0.0);
+    FfStatus status = ff_th_start(orbit, theta_rad, theta0_rad, stm, &sth, &cth, &om);
 
-    if (stm == NULL) {
-        status = FF_ERR_NULL_POINTER;
-    } else {
-        ff_int_zero(stm, FF_MAT6_LEN);
-        status = ff_th_check_two_angles(orbit, theta_rad, theta0_rad);
-    }
     if (status == FF_OK) {
         /* Phi~(theta; theta0) Phi~^-1(theta0; theta0), Omega(theta0) = 0 */
-        om = ff_th_omega_kernel(orbit->ecc, orbit->eta, theta_rad, theta0_rad, &sth, &cth);
         ff_th_phi_kernel(orbit->ecc, sth, cth, om, phi);
         ff_th_phi_inv_kernel(orbit->ecc, FF_SIN(theta0_rad), FF_COS(theta0_rad), FF_R(0.0),
                              phi0_inv);
         ff_int_mat6_mul(phi, phi0_inv, stm);
     } else {
-        /* stm zeroed above (when not NULL) */
-    }
-    return status;
-}
-
-/** Common checks of the eq. (6) transforms. */
-static FfStatus ff_th_check_transform(const FfOrbit *orbit, ff_real theta_rad,
-                                      const ff_real *in, const ff_real *out)
-{
-    FfStatus status = FF_OK;
-    if ((in == NULL) || (out == NULL)) {
-        status = FF_ERR_NULL_POINTER;
-    } else {
-        status = ff_orbit_check(orbit);
-    }
-    if (status == FF_OK) {
-        status = ff_int_check_angle(theta_rad);
-    } else {
-        /* pointer or orbit error reported */
-    }
-    if (status == FF_OK) {
-        if (ff_all_finite(in, FF_STATE_DIM) == 0) {
-            status = FF_ERR_NOT_FINITE;
-        } else {
-            status = FF_OK;
-        }
-    } else {
-        /* earlier error reported */
+        /* stm zeroed (when not NULL) */
     }
     return status;
 }
@@ -400,7 +369,7 @@ FfStatus ff_th_physical_to_pseudo(const FfOrbit *orbit, ff_real theta_rad,
                                   const ff_real state_rsw[FF_STATE_DIM],
                                   ff_real pseudo[FF_STATE_DIM])
 {
-    FfStatus status = ff_th_check_transform(orbit, theta_rad, state_rsw, pseudo);
+    FfStatus status = ff_int_check_state_args(orbit, theta_rad, state_rsw, pseudo);
     ff_real rho;
     ff_real gam;
     ff_real esin;
@@ -417,13 +386,8 @@ FfStatus ff_th_physical_to_pseudo(const FfOrbit *orbit, ff_real theta_rad,
             pseudo[i] = (rho / gam) * r;
             pseudo[i + 3] = ((gam / rho) * v) - ((esin / gam) * r);
         }
-        if (ff_all_finite(pseudo, FF_STATE_DIM) == 0) {
-            /* finite input, overflowing scaling (extreme state or orbit) */
-            ff_int_zero(pseudo, FF_STATE_DIM);
-            status = FF_ERR_NOT_FINITE;
-        } else {
-            /* finite result */
-        }
+        /* finite input; the scaling may overflow (extreme state or orbit) */
+        status = ff_int_check_result(pseudo, FF_STATE_DIM);
     } else {
         ff_int_zero(pseudo, FF_STATE_DIM);
     }
@@ -434,7 +398,7 @@ FfStatus ff_th_pseudo_to_physical(const FfOrbit *orbit, ff_real theta_rad,
                                   const ff_real pseudo[FF_STATE_DIM],
                                   ff_real state_rsw[FF_STATE_DIM])
 {
-    FfStatus status = ff_th_check_transform(orbit, theta_rad, pseudo, state_rsw);
+    FfStatus status = ff_int_check_state_args(orbit, theta_rad, pseudo, state_rsw);
     ff_real rho;
     ff_real gam;
     ff_real esin;
@@ -451,13 +415,8 @@ FfStatus ff_th_pseudo_to_physical(const FfOrbit *orbit, ff_real theta_rad,
             state_rsw[i] = (gam / rho) * rt;
             state_rsw[i + 3] = ((esin / gam) * rt) + ((rho / gam) * vt);
         }
-        if (ff_all_finite(state_rsw, FF_STATE_DIM) == 0) {
-            /* finite input, overflowing scaling (extreme state or orbit) */
-            ff_int_zero(state_rsw, FF_STATE_DIM);
-            status = FF_ERR_NOT_FINITE;
-        } else {
-            /* finite result */
-        }
+        /* finite input; the scaling may overflow (extreme state or orbit) */
+        status = ff_int_check_result(state_rsw, FF_STATE_DIM);
     } else {
         ff_int_zero(state_rsw, FF_STATE_DIM);
     }
