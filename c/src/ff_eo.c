@@ -459,237 +459,305 @@ static int ff_eo_better(const FfEoCandidate *a, const FfEoCandidate *b)
     return better;
 }
 
-FfStatus ff_eo_plan(const FfOrbit *orbit, ff_real theta0_rad, ff_real thetaf_rad,
-                    const ff_real xi0_rsw[FF_STATE_DIM], const ff_real xif_rsw[FF_STATE_DIM],
-                    int nodes, FfEoPlan *plan, FfEoWork *work)
+/** What the stages of ff_eo_plan() hand on to each other (the plan holds the rest). */
+typedef struct {
+    FfEoCandidate cand[2]; /* the STM basis (0) and the element basis (1) */
+    int use;               /* index of the candidate used */
+    ff_real ck_c[FF_STATE_DIM]; /* C~ K_c, K_c = N K~ (Omega from theta_m) */
+    ff_real sin_m;         /* sin(theta_m) */
+    ff_real cos_m;         /* cos(theta_m) */
+    ff_real d_om;          /* Omega(theta_m; theta0) */
+    ff_real miss;          /* self-check miss (0 until it runs) */
+    int neg_cost;          /* 1 if J < 0 beyond the rounding of its terms */
+} FfEoPlanRun;
+
+/**
+ * Stage 1 of ff_eo_plan(), the boundary data: the arguments copied into the plan, the
+ * anomalies of theta0, theta_m, thetaf, a0 = Phi~0^-1 xi~0, K~ (eq. 30) in the paper basis,
+ * the anchors a0_mid and af_end, and C~ K_c for the solve.
+ */
+static FfStatus ff_eo_plan_boundaries(const FfOrbit *orbit, ff_real theta0_rad,
+                                      ff_real thetaf_rad, const ff_real xi0_rsw[FF_STATE_DIM],
+                                      const ff_real xif_rsw[FF_STATE_DIM], int nodes,
+                                      FfEoPlan *plan, FfEoPlanRun *run)
 {
+    const ff_real eta3 = orbit->eta * orbit->eta * orbit->eta;
     FfStatus status = FF_OK;
-    FfEoCandidate cand[2];
-    const FfEoCandidate *use = &cand[0];
     ff_real s0 = FF_R(0.0);
     ff_real c0 = FF_R(0.0);
     ff_real sf = FF_R(0.0);
     ff_real cf = FF_R(0.0);
-    ff_real sm = FF_R(0.0);
-    ff_real cm = FF_R(0.0);
     ff_real m0_p = FF_R(0.0);
     ff_real k0 = FF_R(0.0);
     ff_real mm_p = FF_R(0.0);
     ff_real km = FF_R(0.0);
     ff_real mf_p = FF_R(0.0);
     ff_real kf = FF_R(0.0);
-    ff_real eta3 = FF_R(1.0);
     ff_real omega_f;
     ff_real om_0m;
     ff_real om_fm;
-    ff_real d_om = FF_R(0.0);
     ff_real pseudo[FF_STATE_DIM];
     ff_real af[FF_STATE_DIM];
     ff_real af_c[FF_STATE_DIM];
     ff_real k_c[FF_STATE_DIM];
-    ff_real ck_c[FF_STATE_DIM];
-    ff_real nu[FF_STATE_DIM];
     ff_real c_mat[FF_MAT6_LEN];
-    ff_real c_inv[FF_MAT6_LEN];
-    ff_real phi_m0[FF_MAT6_LEN];
-    ff_real gam6;
-    ff_real gam3;
-    ff_real acc;
-    ff_real acc_abs;
-    ff_real miss = FF_R(0.0);
-    int neg_cost = 0;
     int i;
 
-    cand[0].cond = FF_R(0.0);
-    cand[1].cond = FF_R(0.0);
-    status = ff_eo_check_plan_args(orbit, theta0_rad, thetaf_rad, xi0_rsw, xif_rsw, nodes,
-                                   plan, work);
-    if (plan != NULL) {
-        ff_eo_zero_plan(plan);
-    } else {
-        /* nothing to zero */
+    plan->orbit = *orbit;
+    plan->theta0_rad = theta0_rad;
+    plan->thetaf_rad = thetaf_rad;
+    plan->nodes = nodes;
+    for (i = 0; i < FF_STATE_DIM; ++i) {
+        plan->xi0_rsw[i] = xi0_rsw[i];
+        plan->xif_rsw[i] = xif_rsw[i];
     }
+    /* M(theta0), M(theta_m) split; sin/cos of theta0, theta_m, thetaf */
+    ff_int_mean_from_true(orbit->ecc, orbit->eta, theta0_rad, &m0_p, &k0, &s0, &c0);
+    plan->mean0_principal_rad = m0_p;
+    plan->mean0_rev = k0;
+    plan->theta_m_rad = theta0_rad + (FF_R(0.5) * (thetaf_rad - theta0_rad));
+    ff_int_mean_from_true(orbit->ecc, orbit->eta, plan->theta_m_rad, &mm_p, &km, &run->sin_m,
+                          &run->cos_m);
+    plan->meanm_principal_rad = mm_p;
+    plan->meanm_rev = km;
+    ff_int_mean_from_true(orbit->ecc, orbit->eta, thetaf_rad, &mf_p, &kf, &sf, &cf);
+    plan->meanf_principal_rad = mf_p;
+    plan->meanf_rev = kf;
+    /* Omega(thetaf; theta0), Omega(thetaf; theta_m) (as ff_th_omega_kernel()) */
+    omega_f = ((mf_p - m0_p) + ((kf - k0) * FF_TWO_PI)) / eta3;
+    om_fm = ((mf_p - mm_p) + ((kf - km) * FF_TWO_PI)) / eta3;
+    /* Omega(theta0; theta_m) = -Omega(theta_m; theta0) */
+    om_0m = ((m0_p - mm_p) + ((k0 - km) * FF_TWO_PI)) / eta3;
+    run->d_om = -om_0m;
+    plan->ecc_anom0_rad = ff_int_ecc_from_true(orbit->ecc, orbit->eta, theta0_rad);
+    plan->ecc_anomf_rad = ff_int_ecc_from_true(orbit->ecc, orbit->eta, thetaf_rad);
+    plan->ecc_anomm_rad = ff_int_ecc_from_true(orbit->ecc, orbit->eta, plan->theta_m_rad);
 
-    if (status == FF_OK) {
-        plan->orbit = *orbit;
-        plan->theta0_rad = theta0_rad;
-        plan->thetaf_rad = thetaf_rad;
-        plan->nodes = nodes;
-        for (i = 0; i < FF_STATE_DIM; ++i) {
-            plan->xi0_rsw[i] = xi0_rsw[i];
-            plan->xif_rsw[i] = xif_rsw[i];
-        }
-        eta3 = orbit->eta * orbit->eta * orbit->eta;
-        /* M(theta0), M(theta_m) split; sin/cos of theta0, theta_m, thetaf */
-        ff_int_mean_from_true(orbit->ecc, orbit->eta, theta0_rad, &m0_p, &k0, &s0, &c0);
-        plan->mean0_principal_rad = m0_p;
-        plan->mean0_rev = k0;
-        plan->theta_m_rad = theta0_rad + (FF_R(0.5) * (thetaf_rad - theta0_rad));
-        ff_int_mean_from_true(orbit->ecc, orbit->eta, plan->theta_m_rad, &mm_p, &km, &sm, &cm);
-        plan->meanm_principal_rad = mm_p;
-        plan->meanm_rev = km;
-        ff_int_mean_from_true(orbit->ecc, orbit->eta, thetaf_rad, &mf_p, &kf, &sf, &cf);
-        plan->meanf_principal_rad = mf_p;
-        plan->meanf_rev = kf;
-        /* Omega(thetaf; theta0), Omega(thetaf; theta_m) (as ff_th_omega_kernel()) */
-        omega_f = ((mf_p - m0_p) + ((kf - k0) * FF_TWO_PI)) / eta3;
-        om_fm = ((mf_p - mm_p) + ((kf - km) * FF_TWO_PI)) / eta3;
-        /* Omega(theta0; theta_m) = -Omega(theta_m; theta0) */
-        om_0m = ((m0_p - mm_p) + ((k0 - km) * FF_TWO_PI)) / eta3;
-        d_om = -om_0m;
-        plan->ecc_anom0_rad = ff_int_ecc_from_true(orbit->ecc, orbit->eta, theta0_rad);
-        plan->ecc_anomf_rad = ff_int_ecc_from_true(orbit->ecc, orbit->eta, thetaf_rad);
-        plan->ecc_anomm_rad = ff_int_ecc_from_true(orbit->ecc, orbit->eta, plan->theta_m_rad);
-
-        /* paper basis: a0 = Phi~0^-1 xi~0 (Omega(theta0) = 0), af = Phi~f^-1 xi~f, K~ (eq. 30) */
-        ff_eo_to_pseudo(orbit, s0, c0, xi0_rsw, pseudo);
-        ff_eo_phi_inv_apply(orbit->ecc, s0, c0, FF_R(0.0), pseudo, plan->a0);
-        ff_eo_phi_inv_apply(orbit->ecc, s0, c0, om_0m, pseudo, plan->a0_mid);
-        ff_eo_to_pseudo(orbit, sf, cf, xif_rsw, pseudo);
-        ff_eo_phi_inv_apply(orbit->ecc, sf, cf, omega_f, pseudo, af);
-        ff_eo_phi_inv_apply(orbit->ecc, sf, cf, om_fm, pseudo, af_c);
-        /* anchor of the state on the second half: Omega from thetaf */
-        ff_eo_phi_inv_apply(orbit->ecc, sf, cf, FF_R(0.0), pseudo, plan->af_end);
-        for (i = 0; i < FF_STATE_DIM; ++i) {
-            plan->k[i] = af[i] - plan->a0[i];
-            /* K_c = N K~: the same difference with Omega from theta_m */
-            k_c[i] = af_c[i] - plan->a0_mid[i];
-        }
-        status = ff_th_c(orbit->ecc, c_mat);
-    } else {
-        /* argument error: plan zeroed */
+    /* paper basis: a0 = Phi~0^-1 xi~0 (Omega(theta0) = 0), af = Phi~f^-1 xi~f, K~ (eq. 30) */
+    ff_eo_to_pseudo(orbit, s0, c0, xi0_rsw, pseudo);
+    ff_eo_phi_inv_apply(orbit->ecc, s0, c0, FF_R(0.0), pseudo, plan->a0);
+    ff_eo_phi_inv_apply(orbit->ecc, s0, c0, om_0m, pseudo, plan->a0_mid);
+    ff_eo_to_pseudo(orbit, sf, cf, xif_rsw, pseudo);
+    ff_eo_phi_inv_apply(orbit->ecc, sf, cf, omega_f, pseudo, af);
+    ff_eo_phi_inv_apply(orbit->ecc, sf, cf, om_fm, pseudo, af_c);
+    /* anchor of the state on the second half: Omega from thetaf */
+    ff_eo_phi_inv_apply(orbit->ecc, sf, cf, FF_R(0.0), pseudo, plan->af_end);
+    for (i = 0; i < FF_STATE_DIM; ++i) {
+        plan->k[i] = af[i] - plan->a0[i];
+        /* K_c = N K~: the same difference with Omega from theta_m */
+        k_c[i] = af_c[i] - plan->a0_mid[i];
     }
-
+    status = ff_th_c(orbit->ecc, c_mat);
     if (status == FF_OK) {
-        ff_int_mat6_vec(c_mat, k_c, ck_c);
-        /* candidate 0: STM basis of the midpoint, B = Phi~^-1(theta_m; theta_m) */
-        /* Mm = Phi~^-1(theta_m; theta_m) = C~^-1 Psi~^T(theta_m) with Omega = 0 (eq. 24) */
-        ff_th_phi_inv_kernel(orbit->ecc, sm, cm, FF_R(0.0), cand[0].b);
-        ff_th_phi_kernel(orbit->ecc, sm, cm, FF_R(0.0), cand[0].b_inv);
-        ff_eo_solve_in_basis(plan, ck_c, &cand[0], work);
-        if ((cand[0].status == FF_OK) && (cand[0].cond <= FF_R(FF_EO_STM_BASIS_COND_OK))) {
-            use = &cand[0];
-        } else {
-            /* candidate 1: element basis with Omega from theta_m, B = I; keep the better */
-            for (i = 0; i < FF_MAT6_LEN; ++i) {
-                cand[1].b[i] = ((i % (FF_STATE_DIM + 1)) == 0) ? FF_R(1.0) : FF_R(0.0);
-                cand[1].b_inv[i] = cand[1].b[i];
-            }
-            ff_eo_solve_in_basis(plan, ck_c, &cand[1], work);
-            if (ff_eo_better(&cand[1], &cand[0]) != 0) {
-                use = &cand[1];
-            } else if (cand[0].status == FF_OK) {
-                use = &cand[0];
-            } else {
-                /* both refused: report the better-conditioned refusal */
-                use = ((cand[1].status == FF_ERR_ILL_CONDITIONED) &&
-                       ((cand[0].status != FF_ERR_ILL_CONDITIONED) ||
-                        (cand[1].cond < cand[0].cond)))
-                          ? &cand[1]
-                          : &cand[0];
-            }
-        }
-        status = use->status;
-        if ((status == FF_OK) && (use->cond > FF_R(FF_EO_COND_MAX))) {
-            /* solvable but beyond the envelope the plan is vouched for (docs/envelope.md) */
-            status = FF_ERR_ILL_CONDITIONED;
-        } else {
-            /* accepted, or refused by the solve */
-        }
+        ff_int_mat6_vec(c_mat, k_c, run->ck_c);
     } else {
-        /* earlier error reported */
+        /* reported */
     }
+    return status;
+}
 
-    if (status == FF_OK) {
-        plan->basis_kind = (use == &cand[0]) ? FF_EO_BASIS_MIDPOINT_STM
-                                             : FF_EO_BASIS_MIDPOINT_ELEMENTS;
-        gam3 = orbit->gamma_s05 * orbit->gamma_s05 * orbit->gamma_s05;
-        gam6 = gam3 * gam3;
-        acc = FF_R(0.0);
-        acc_abs = FF_R(0.0);
-        for (i = 0; i < FF_STATE_DIM; ++i) {
-            plan->mu_local[i] = -use->g[i] / gam6;
-            acc += use->rhs[i] * use->g[i];
-            acc_abs += FF_FABS(use->rhs[i] * use->g[i]);
-        }
+/**
+ * Stage 2 of ff_eo_plan(), the solve: the STM basis of the midpoint first, kept when its
+ * cond_estimate <= FF_EO_STM_BASIS_COND_OK; else the element basis too, and the better
+ * conditioned kept (or, both refused, the better-conditioned refusal reported).
+ */
+static FfStatus ff_eo_plan_solve(const FfEoPlan *plan, FfEoPlanRun *run, FfEoWork *work)
+{
+    FfEoCandidate *cand = run->cand;
+    FfStatus status = FF_OK;
+    int i;
+
+    /* candidate 0: STM basis of the midpoint, B = Phi~^-1(theta_m; theta_m) = Mm:
+       C~^-1 Psi~^T(theta_m) with Omega = 0 (eq. 24) */
+    ff_th_phi_inv_kernel(plan->orbit.ecc, run->sin_m, run->cos_m, FF_R(0.0), cand[0].b);
+    ff_th_phi_kernel(plan->orbit.ecc, run->sin_m, run->cos_m, FF_R(0.0), cand[0].b_inv);
+    ff_eo_solve_in_basis(plan, run->ck_c, &cand[0], work);
+    if ((cand[0].status == FF_OK) && (cand[0].cond <= FF_R(FF_EO_STM_BASIS_COND_OK))) {
+        run->use = 0;
+    } else {
+        /* candidate 1: element basis with Omega from theta_m, B = I; keep the better */
         for (i = 0; i < FF_MAT6_LEN; ++i) {
-            plan->basis_m[i] = use->b[i];
-            plan->s_local[i] = use->s[i];
+            cand[1].b[i] = ((i % (FF_STATE_DIM + 1)) == 0) ? FF_R(1.0) : FF_R(0.0);
+            cand[1].b_inv[i] = cand[1].b[i];
         }
-        /* J = (M^T C~ K~)^T S'^-1 (M^T C~ K~) / (2 Gamma^6) (eq. 31) */
-        plan->cost_j = acc / (FF_R(2.0) * gam6);
-        /* J is a positive semi-definite form (eq. 31): a negative sum within the rounding of its
-           terms (fuzz_eo-d4196c28c1: -3e-300 with subnormal states) is a vanishing J, 0; beyond
-           that rounding the plan cannot be vouched for */
-        if ((acc < FF_R(0.0)) && (-acc <= (FF_R(64.0) * FF_EPS * acc_abs))) {
-            plan->cost_j = FF_R(0.0);
-        } else if (acc < FF_R(0.0)) {
-            neg_cost = 1; /* refused below */
+        ff_eo_solve_in_basis(plan, run->ck_c, &cand[1], work);
+        if (ff_eo_better(&cand[1], &cand[0]) != 0) {
+            run->use = 1;
+        } else if (cand[0].status == FF_OK) {
+            run->use = 0;
+        } else if ((cand[1].status == FF_ERR_ILL_CONDITIONED) &&
+                   ((cand[0].status != FF_ERR_ILL_CONDITIONED) || (cand[1].cond < cand[0].cond))) {
+            /* both refused: report the better-conditioned refusal */
+            run->use = 1;
         } else {
-            /* J >= 0 */
+            run->use = 0;
         }
-        /* nu = B mu (costate coefficients, Omega from theta_m): T = -Gamma^3 Phi~_A nu / rho^3 */
-        ff_int_mat6_vec(use->b, plan->mu_local, nu);
-        for (i = 0; i < FF_STATE_DIM; ++i) {
-            plan->thrust_coef[i] = -gam3 * nu[i];
-            plan->lambda0[i] = nu[i];
-        }
-        /* Lambda~0 = M mu = N^-1 nu: Omega origin moved from theta_m back to theta0 */
-        plan->lambda0[0] = nu[0] - (FF_R(3.0) * d_om * nu[4]);
-        plan->lambda0[3] = nu[3] + (FF_R(3.0) * orbit->ecc * d_om * nu[4]);
-        for (i = 0; i < FF_STATE_DIM; ++i) {
-            plan->sf_inv_ck[i] = -gam6 * plan->lambda0[i];
-        }
-        /* state map W = C~^-1 B^-T: xi~ = Phi~(theta; theta_m) [a0_mid + W S'(theta) g] */
-        ff_th_c_inv_kernel(orbit->ecc, c_inv);
-        ff_int_mat6_mul_bt(c_inv, use->b_inv, plan->state_map);
-        /* S~f in the paper basis for users: M^-T S' M^-1, M^-1 = B^-1 Phi~(theta_m; theta0)...
-           = B^-1 N; formed as (B^-1 N)^T S' (B^-1 N) */
-        ff_th_phi_kernel(orbit->ecc, sm, cm, d_om, phi_m0);
-        if (use == &cand[0]) {
-            /* B^-1 N = Phi~(theta_m; theta_m) N = Phi~(theta_m; theta0) */
-            ff_eo_paper_gramian(phi_m0, plan->s_local, plan->s_f);
-        } else {
-            /* B = I: M^-1 = N = Phi~^-1(theta_m; theta_m) Phi~(theta_m; theta0) */
-            ff_int_mat6_mul(cand[0].b, phi_m0, c_inv);
-            ff_eo_paper_gramian(c_inv, plan->s_local, plan->s_f);
-        }
-        plan->cond_estimate = use->cond;
-        if (neg_cost != 0) {
-            /* J < 0 beyond the rounding of its terms: not a plan to vouch for */
-            ff_eo_zero_plan(plan);
+    }
+    status = cand[run->use].status;
+    if ((status == FF_OK) && (cand[run->use].cond > FF_R(FF_EO_COND_MAX))) {
+        /* solvable but beyond the envelope the plan is vouched for (docs/envelope.md) */
+        status = FF_ERR_ILL_CONDITIONED;
+    } else {
+        /* accepted, or refused by the solve */
+    }
+    return status;
+}
+
+/**
+ * Stage 3 of ff_eo_plan(), the coefficients of the solved basis: mu, J (eq. 31), the thrust
+ * coefficients, Lambda~0 (eq. 28) and S~f^-1 C~ K~ in the paper basis, the state map, and
+ * S~f = M^-T S' M^-1 for users.
+ */
+static void ff_eo_plan_coefficients(FfEoPlan *plan, FfEoPlanRun *run)
+{
+    const FfEoCandidate *use = &run->cand[run->use];
+    const ff_real ecc = plan->orbit.ecc;
+    const ff_real gam3 = plan->orbit.gamma_s05 * plan->orbit.gamma_s05 * plan->orbit.gamma_s05;
+    const ff_real gam6 = gam3 * gam3;
+    ff_real nu[FF_STATE_DIM];
+    ff_real c_inv[FF_MAT6_LEN];
+    ff_real phi_m0[FF_MAT6_LEN];
+    ff_real acc = FF_R(0.0);
+    ff_real acc_abs = FF_R(0.0);
+    int i;
+
+    plan->basis_kind = (run->use == 0) ? FF_EO_BASIS_MIDPOINT_STM : FF_EO_BASIS_MIDPOINT_ELEMENTS;
+    for (i = 0; i < FF_STATE_DIM; ++i) {
+        plan->mu_local[i] = -use->g[i] / gam6;
+        acc += use->rhs[i] * use->g[i];
+        acc_abs += FF_FABS(use->rhs[i] * use->g[i]);
+    }
+    for (i = 0; i < FF_MAT6_LEN; ++i) {
+        plan->basis_m[i] = use->b[i];
+        plan->s_local[i] = use->s[i];
+    }
+    /* J = (M^T C~ K~)^T S'^-1 (M^T C~ K~) / (2 Gamma^6) (eq. 31) */
+    plan->cost_j = acc / (FF_R(2.0) * gam6);
+    /* J is a positive semi-definite form (eq. 31): a negative sum within the rounding of its
+       terms (fuzz_eo-d4196c28c1: -3e-300 with subnormal states) is a vanishing J, 0; beyond
+       that rounding the plan cannot be vouched for */
+    if ((acc < FF_R(0.0)) && (-acc <= (FF_R(64.0) * FF_EPS * acc_abs))) {
+        plan->cost_j = FF_R(0.0);
+    } else if (acc < FF_R(0.0)) {
+        run->neg_cost = 1; /* refused by the finish */
+    } else {
+        /* J >= 0 */
+    }
+    /* nu = B mu (costate coefficients, Omega from theta_m): T = -Gamma^3 Phi~_A nu / rho^3 */
+    ff_int_mat6_vec(use->b, plan->mu_local, nu);
+    for (i = 0; i < FF_STATE_DIM; ++i) {
+        plan->thrust_coef[i] = -gam3 * nu[i];
+        plan->lambda0[i] = nu[i];
+    }
+    /* Lambda~0 = M mu = N^-1 nu: Omega origin moved from theta_m back to theta0 */
+    plan->lambda0[0] = nu[0] - (FF_R(3.0) * run->d_om * nu[4]);
+    plan->lambda0[3] = nu[3] + (FF_R(3.0) * ecc * run->d_om * nu[4]);
+    for (i = 0; i < FF_STATE_DIM; ++i) {
+        plan->sf_inv_ck[i] = -gam6 * plan->lambda0[i];
+    }
+    /* state map W = C~^-1 B^-T: xi~ = Phi~(theta; theta_m) [a0_mid + W S'(theta) g] */
+    ff_th_c_inv_kernel(ecc, c_inv);
+    ff_int_mat6_mul_bt(c_inv, use->b_inv, plan->state_map);
+    /* S~f in the paper basis for users: M^-T S' M^-1, M^-1 = B^-1 Phi~(theta_m; theta0)...
+       = B^-1 N; formed as (B^-1 N)^T S' (B^-1 N) */
+    ff_th_phi_kernel(ecc, run->sin_m, run->cos_m, run->d_om, phi_m0);
+    if (run->use == 0) {
+        /* B^-1 N = Phi~(theta_m; theta_m) N = Phi~(theta_m; theta0) */
+        ff_eo_paper_gramian(phi_m0, plan->s_local, plan->s_f);
+    } else {
+        /* B = I: M^-1 = N = Phi~^-1(theta_m; theta_m) Phi~(theta_m; theta0) */
+        ff_int_mat6_mul(run->cand[0].b, phi_m0, c_inv);
+        ff_eo_paper_gramian(c_inv, plan->s_local, plan->s_f);
+    }
+    plan->cond_estimate = use->cond;
+}
+
+/**
+ * Stage 4 of ff_eo_plan(), the finish: a computed plan is refused if J < 0 beyond rounding
+ * (FF_ERR_ILL_CONDITIONED), if a field overflowed (FF_ERR_NOT_FINITE) or if its self-check
+ * misses (FF_ERR_ILL_CONDITIONED, ff_eo.h FF_EO_MISS_REL), else marked valid. Any refused
+ * plan is zeroed; an FF_ERR_ILL_CONDITIONED one keeps its condition estimate and miss.
+ */
+static FfStatus ff_eo_plan_finish(FfEoPlan *plan, FfStatus solved, FfEoPlanRun *run)
+{
+    const ff_real cond = run->cand[run->use].cond;
+    FfStatus status = solved;
+    if (status != FF_OK) {
+        /* refused by an earlier stage */
+    } else if (run->neg_cost != 0) {
+        /* J < 0 beyond the rounding of its terms: not a plan to vouch for */
+        status = FF_ERR_ILL_CONDITIONED;
+    } else if (ff_eo_plan_finite(plan) != 0) {
+        plan->valid_marker = FF_EO_PLAN_VALID_MARKER;
+        /* self-check: the planned thrust carries xi0 to xif (ff_eo.h, FF_EO_MISS_REL) */
+        run->miss = ff_eo_self_check(plan);
+        plan->miss_rel = run->miss;
+        if (!(run->miss <= (FF_R(FF_EO_MISS_REL) + (FF_R(FF_EO_MISS_COND_FACTOR) * cond * FF_EPS)))) {
             status = FF_ERR_ILL_CONDITIONED;
-        } else if (ff_eo_plan_finite(plan) != 0) {
-            plan->valid_marker = FF_EO_PLAN_VALID_MARKER;
-            /* self-check: the planned thrust carries xi0 to xif (ff_eo.h, FF_EO_MISS_REL) */
-            miss = ff_eo_self_check(plan);
-            plan->miss_rel = miss;
-            if (!(miss <= (FF_R(FF_EO_MISS_REL) +
-                           (FF_R(FF_EO_MISS_COND_FACTOR) * use->cond * FF_EPS)))) {
-                ff_eo_zero_plan(plan);
-                status = FF_ERR_ILL_CONDITIONED;
-            } else {
-                /* plan vouched for */
-            }
         } else {
-            /* finite inputs whose plan overflowed (extreme states or Gamma^6): refused */
-            ff_eo_zero_plan(plan);
-            status = FF_ERR_NOT_FINITE;
+            /* plan vouched for */
         }
-    } else if (plan != NULL) {
+    } else {
+        /* finite inputs whose plan overflowed (extreme states or Gamma^6): refused */
+        status = FF_ERR_NOT_FINITE;
+    }
+    if (status != FF_OK) {
         ff_eo_zero_plan(plan);
     } else {
-        /* no plan to zero */
+        /* plan kept */
     }
-    if ((plan != NULL) && (status == FF_ERR_ILL_CONDITIONED)) {
+    if (status == FF_ERR_ILL_CONDITIONED) {
         /* documented: the estimate (and the self-check's miss, if it ran) are kept */
-        plan->cond_estimate = use->cond;
-        plan->miss_rel = miss;
+        plan->cond_estimate = cond;
+        plan->miss_rel = run->miss;
     } else {
         /* nothing kept */
     }
     return status;
 }
+
+FfStatus ff_eo_plan(const FfOrbit *orbit, ff_real theta0_rad, ff_real thetaf_rad,
+                    const ff_real xi0_rsw[FF_STATE_DIM], const ff_real xif_rsw[FF_STATE_DIM],
+                    int nodes, FfEoPlan *plan, FfEoWork *work)
+{
+    FfEoPlanRun run;
+    FfStatus status = ff_eo_check_plan_args(orbit, theta0_rad, thetaf_rad, xi0_rsw, xif_rsw,
+                                            nodes, plan, work);
+    run.cand[0].cond = FF_R(0.0);
+    run.cand[1].cond = FF_R(0.0);
+    run.use = 0;
+    run.d_om = FF_R(0.0);
+    run.miss = FF_R(0.0);
+    run.neg_cost = 0;
+    if (plan != NULL) {
+        ff_eo_zero_plan(plan);
+    } else {
+        /* nothing to zero */
+    }
+    if (status == FF_OK) {
+        status = ff_eo_plan_boundaries(orbit, theta0_rad, thetaf_rad, xi0_rsw, xif_rsw, nodes,
+                                       plan, &run);
+    } else {
+        /* argument error: plan zeroed */
+    }
+    if (status == FF_OK) {
+        status = ff_eo_plan_solve(plan, &run, work);
+    } else {
+        /* earlier error reported */
+    }
+    if (status == FF_OK) {
+        ff_eo_plan_coefficients(plan, &run);
+    } else {
+        /* earlier error reported */
+    }
+    if (plan != NULL) {
+        status = ff_eo_plan_finish(plan, status, &run);
+    } else {
+        /* NULL plan reported by the checks */
+    }
+    return status;
+}
+
 /** Check a plan and an evaluation angle in [theta0, thetaf]. */
 static FfStatus ff_eo_check_eval(const FfEoPlan *plan, ff_real theta_rad)
 {
@@ -810,6 +878,42 @@ static void ff_eo_costate_integral(ff_real ecc, ff_real eta, ff_real e_lo, ff_re
     }
 }
 
+/** The anomalies of an evaluation angle theta of the planned state. */
+typedef struct {
+    ff_real sin_th; /* sin(theta) */
+    ff_real cos_th; /* cos(theta) */
+    ff_real rho;    /* 1 + e cos(theta) */
+    ff_real e_rad;  /* unwrapped E (the plan's own at theta0 and thetaf) */
+    ff_real m_p;    /* principal part of M(theta) */
+    ff_real rev;    /* revolution index of M(theta) */
+} FfEoAt;
+
+/** sin/cos theta, unwrapped E and M(theta) from one reduction of a checked theta. */
+static void ff_eo_state_at(const FfEoPlan *plan, ff_real theta_rad, FfEoAt *at)
+{
+    const ff_real ecc = plan->orbit.ecc;
+    const ff_real eta = plan->orbit.eta;
+    ff_real th_p = FF_R(0.0);
+    ff_real k = FF_R(0.0);
+    ff_real e_anom;
+    ff_int_reduce(theta_rad, &th_p, &k);
+    at->sin_th = FF_SIN(th_p);
+    at->cos_th = FF_COS(th_p);
+    at->rho = FF_R(1.0) + (ecc * at->cos_th);
+    e_anom = ff_int_ecc_from_true_principal(ecc, eta, at->sin_th, at->cos_th);
+    at->m_p = e_anom - (ecc * ((eta * at->sin_th) / at->rho));
+    at->rev = k;
+    e_anom += k * FF_TWO_PI;
+    if (theta_rad == plan->theta0_rad) {
+        e_anom = plan->ecc_anom0_rad;
+    } else if (theta_rad == plan->thetaf_rad) {
+        e_anom = plan->ecc_anomf_rad;
+    } else {
+        /* E from the reduction above */
+    }
+    at->e_rad = e_anom;
+}
+
 /**
  * Planned state at a checked theta in [theta0, thetaf] (the body of ff_eo_state()):
  * half FF_EO_HALF_AUTO integrates from the nearer end (E split at (E0 + Ef)/2), FIRST
@@ -818,26 +922,22 @@ static void ff_eo_costate_integral(ff_real ecc, ff_real eta, ff_real e_lo, ff_re
 static void ff_eo_state_eval(const FfEoPlan *plan, ff_real theta_rad, int half,
                              ff_real state_rsw[FF_STATE_DIM])
 {
+    const ff_real ecc = plan->orbit.ecc;
+    const ff_real eta = plan->orbit.eta;
+    const ff_real gam = plan->orbit.gamma_s05;
+    const ff_real gam3 = gam * gam * gam;
+    const ff_real inv_eta3 = FF_R(1.0) / (eta * eta * eta);
+    /* split at the midpoint of E: each half is anchored at its own boundary state */
+    const ff_real e_split =
+        plan->ecc_anom0_rad + (FF_R(0.5) * (plan->ecc_anomf_rad - plan->ecc_anom0_rad));
+    FfEoAt at;
     ff_real c_inv[FF_MAT6_LEN];
     ff_real phi[FF_MAT6_LEN];
     ff_real v[FF_STATE_DIM];
     ff_real tmp[FF_STATE_DIM];
     ff_real loc[FF_STATE_DIM];
     ff_real pseudo[FF_STATE_DIM];
-    ff_real th_p = FF_R(0.0);
-    ff_real k = FF_R(0.0);
-    ff_real sth = FF_R(0.0);
-    ff_real cth = FF_R(0.0);
-    ff_real ecc;
-    ff_real eta;
-    ff_real rho;
-    ff_real e_anom;
-    ff_real e_split;
-    ff_real m_p;
     ff_real om;
-    ff_real gam;
-    ff_real gam3;
-    ff_real inv_eta3;
     ff_real d_om;
     ff_real sgn;
     ff_real esin;
@@ -845,79 +945,56 @@ static void ff_eo_state_eval(const FfEoPlan *plan, ff_real theta_rad, int half,
     int use_first;
     int i;
 
-    {
-        ecc = plan->orbit.ecc;
-        eta = plan->orbit.eta;
-        gam = plan->orbit.gamma_s05;
-        gam3 = gam * gam * gam;
-        inv_eta3 = FF_R(1.0) / (eta * eta * eta);
-        /* sin/cos theta, unwrapped E and M(theta) from one reduction */
-        ff_int_reduce(theta_rad, &th_p, &k);
-        sth = FF_SIN(th_p);
-        cth = FF_COS(th_p);
-        rho = FF_R(1.0) + (ecc * cth);
-        e_anom = ff_int_ecc_from_true_principal(ecc, eta, sth, cth);
-        m_p = e_anom - (ecc * ((eta * sth) / rho));
-        e_anom += k * FF_TWO_PI;
-        if (theta_rad == plan->theta0_rad) {
-            e_anom = plan->ecc_anom0_rad;
-        } else if (theta_rad == plan->thetaf_rad) {
-            e_anom = plan->ecc_anomf_rad;
-        } else {
-            /* E from the reduction above */
-        }
-        /* split at the midpoint of E: each half is anchored at its own boundary state */
-        e_split = plan->ecc_anom0_rad + (FF_R(0.5) * (plan->ecc_anomf_rad - plan->ecc_anom0_rad));
-        ff_th_c_inv_kernel(ecc, c_inv);
-        if (half == FF_EO_HALF_FIRST) {
-            use_first = 1;
-        } else if (half == FF_EO_HALF_SECOND) {
-            use_first = 0;
-        } else if (e_anom <= e_split) {
-            use_first = 1; /* FF_EO_HALF_AUTO: the half of the nearer anchor */
-        } else {
-            use_first = 0;
-        }
-        if (use_first != 0) {
-            /* first half, eq. (32) from theta0: xi~ = Phi~(theta; theta0) [a0 + Gamma^3 N0 C~^-1 v],
-               v = int_theta0^theta Phi~_A^T (Phi~_A thrust_coef) / rho^6 (Omega from theta_m),
-               N0 = N(Omega(theta0; theta_m)) carries the element change to Omega from theta0 */
-            ff_eo_costate_integral(ecc, eta, plan->ecc_anom0_rad, e_anom, plan->ecc_anomm_rad,
-                                   plan->nodes, plan->thrust_coef, v);
-            d_om = ((plan->mean0_principal_rad - plan->meanm_principal_rad) +
-                    ((plan->mean0_rev - plan->meanm_rev) * FF_TWO_PI)) * inv_eta3;
-            anchor = plan->a0;
-            sgn = FF_R(1.0);
-            om = ((m_p - plan->mean0_principal_rad) + ((k - plan->mean0_rev) * FF_TWO_PI)) *
-                 inv_eta3;
-        } else {
-            /* second half, eq. (32) run back from thetaf:
-               xi~ = Phi~(theta; thetaf) [af_end - Gamma^3 Nf C~^-1 int_theta^thetaf (...)] */
-            ff_eo_costate_integral(ecc, eta, e_anom, plan->ecc_anomf_rad, plan->ecc_anomm_rad,
-                                   plan->nodes, plan->thrust_coef, v);
-            d_om = ((plan->meanf_principal_rad - plan->meanm_principal_rad) +
-                    ((plan->meanf_rev - plan->meanm_rev) * FF_TWO_PI)) * inv_eta3;
-            anchor = plan->af_end;
-            sgn = FF_R(-1.0);
-            om = ((m_p - plan->meanf_principal_rad) + ((k - plan->meanf_rev) * FF_TWO_PI)) *
-                 inv_eta3;
-        }
-        /* element change in the Omega-from-theta_m basis: Gamma^6 C~^-1 S nu = -Gamma^3 C~^-1 v */
-        ff_int_mat6_vec(c_inv, v, tmp);
-        /* N = I + d_om (3 e1 - 3e e4) e5^T: Phi~(.; theta_m) = Phi~(.; theta_ref) N */
-        tmp[0] += FF_R(3.0) * d_om * tmp[4];
-        tmp[3] -= FF_R(3.0) * ecc * d_om * tmp[4];
-        for (i = 0; i < FF_STATE_DIM; ++i) {
-            loc[i] = anchor[i] + (sgn * gam3 * tmp[i]);
-        }
-        ff_th_phi_kernel(ecc, sth, cth, om, phi);
-        ff_int_mat6_vec(phi, loc, pseudo);
-        /* eq. (6) / errata of eq. (32): v = (e sin th/Gamma) r~ + (rho/Gamma) r~' */
-        esin = ecc * sth;
-        for (i = 0; i < 3; ++i) {
-            state_rsw[i] = (gam / rho) * pseudo[i];
-            state_rsw[i + 3] = ((esin / gam) * pseudo[i]) + ((rho / gam) * pseudo[i + 3]);
-        }
+    ff_eo_state_at(plan, theta_rad, &at);
+    ff_th_c_inv_kernel(ecc, c_inv);
+    if (half == FF_EO_HALF_FIRST) {
+        use_first = 1;
+    } else if (half == FF_EO_HALF_SECOND) {
+        use_first = 0;
+    } else if (at.e_rad <= e_split) {
+        use_first = 1; /* FF_EO_HALF_AUTO: the half of the nearer anchor */
+    } else {
+        use_first = 0;
+    }
+    if (use_first != 0) {
+        /* first half, eq. (32) from theta0: xi~ = Phi~(theta; theta0) [a0 + Gamma^3 N0 C~^-1 v],
+           v = int_theta0^theta Phi~_A^T (Phi~_A thrust_coef) / rho^6 (Omega from theta_m),
+           N0 = N(Omega(theta0; theta_m)) carries the element change to Omega from theta0 */
+        ff_eo_costate_integral(ecc, eta, plan->ecc_anom0_rad, at.e_rad, plan->ecc_anomm_rad,
+                               plan->nodes, plan->thrust_coef, v);
+        d_om = ((plan->mean0_principal_rad - plan->meanm_principal_rad) +
+                ((plan->mean0_rev - plan->meanm_rev) * FF_TWO_PI)) * inv_eta3;
+        anchor = plan->a0;
+        sgn = FF_R(1.0);
+        om = ((at.m_p - plan->mean0_principal_rad) + ((at.rev - plan->mean0_rev) * FF_TWO_PI)) *
+             inv_eta3;
+    } else {
+        /* second half, eq. (32) run back from thetaf:
+           xi~ = Phi~(theta; thetaf) [af_end - Gamma^3 Nf C~^-1 int_theta^thetaf (...)] */
+        ff_eo_costate_integral(ecc, eta, at.e_rad, plan->ecc_anomf_rad, plan->ecc_anomm_rad,
+                               plan->nodes, plan->thrust_coef, v);
+        d_om = ((plan->meanf_principal_rad - plan->meanm_principal_rad) +
+                ((plan->meanf_rev - plan->meanm_rev) * FF_TWO_PI)) * inv_eta3;
+        anchor = plan->af_end;
+        sgn = FF_R(-1.0);
+        om = ((at.m_p - plan->meanf_principal_rad) + ((at.rev - plan->meanf_rev) * FF_TWO_PI)) *
+             inv_eta3;
+    }
+    /* element change in the Omega-from-theta_m basis: Gamma^6 C~^-1 S nu = -Gamma^3 C~^-1 v */
+    ff_int_mat6_vec(c_inv, v, tmp);
+    /* N = I + d_om (3 e1 - 3e e4) e5^T: Phi~(.; theta_m) = Phi~(.; theta_ref) N */
+    tmp[0] += FF_R(3.0) * d_om * tmp[4];
+    tmp[3] -= FF_R(3.0) * ecc * d_om * tmp[4];
+    for (i = 0; i < FF_STATE_DIM; ++i) {
+        loc[i] = anchor[i] + (sgn * gam3 * tmp[i]);
+    }
+    ff_th_phi_kernel(ecc, at.sin_th, at.cos_th, om, phi);
+    ff_int_mat6_vec(phi, loc, pseudo);
+    /* eq. (6) / errata of eq. (32): v = (e sin th/Gamma) r~ + (rho/Gamma) r~' */
+    esin = ecc * at.sin_th;
+    for (i = 0; i < 3; ++i) {
+        state_rsw[i] = (gam / at.rho) * pseudo[i];
+        state_rsw[i + 3] = ((esin / gam) * pseudo[i]) + ((at.rho / gam) * pseudo[i + 3]);
     }
 }
 
