@@ -25,14 +25,16 @@
  *   otherwise:        xi~ = Phi~(theta; thetaf) [af_end - Gamma^3 Nf C~^-1 v(theta -> thetaf)],
  * v = integral of Phi~_A^T (Phi~_A thrust_coef) / rho^6 with Omega from theta_m (the very
  * thrust that ff_eo_thrust() returns, integrated as a vector), N0/Nf the shift of the Omega
- * origin from theta_m to theta0/thetaf. Integrating from theta0 across the whole arc (as
- * before) carried the plan's cond*eps error of the thrust coefficients through the free
- * motion of the whole arc: at e = 0.875 over 4.5 rad the terms of the bracket were ~70 where
- * the result is ~0 and |Phi~(thetaf)| ~ 300, so the state missed xif by 1.7e-9 m on a 50 m
- * trajectory (2e-10 of its scale); from the nearer end it is <= 4e-12 and the ends are met
- * to round-off (docs/quadrature.md, "Accuracy of the planned state").
+ * origin from theta_m to theta0/thetaf. Anchoring each half at its own end keeps the plan's
+ * cond*eps rounding of the thrust coefficients from being carried through the free motion
+ * of the whole arc (docs/quadrature.md, "Accuracy of the planned state").
  * Phi~, Psi~, C~^-1 and Mm are block diagonal in in-plane {x,y,x',y'} = {0,1,3,4}
  * and out-of-plane {z,z'} = {2,5}; the quadrature uses that structure.
+ *
+ * Every integral (S', the state's costate integral, the delta-v) runs the one composite
+ * Gauss-Legendre rule in E of ff_quad.h. ff_eo_plan() is a sequence of stages: argument
+ * checks, boundary data (K~), solve (S' and the basis choice), coefficients (J, Lambda~0,
+ * thrust), finish (self-check and refusals).
  */
 #include <stddef.h>
 

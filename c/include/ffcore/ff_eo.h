@@ -42,9 +42,9 @@ extern "C" {
  * of a trajectory whose mid-arc velocity grows like 1/span. Measured against the
  * extended reference (docs/envelope.md, relative to the trajectory scale, random
  * states and starts): worst 5.6e-9 at 1e-6 rad (e = 0), 1.6e-7 (e = 0.9), 1.3e-4
- * (e = 0.99); 9e-11 at 1e-2 rad (e <= 0.95). The fuzz finding of docs/errors.md
- * (2.7e-4 at 1e-6 rad) led to raising this from 1e-6 to 1e-2 rad, in double as in
- * float. Shorter arcs are refused with ::FF_ERR_SPAN_RANGE.
+ * (e = 0.99); 9e-11 at 1e-2 rad (e <= 0.95); at 1e-6 rad the fuzzer found 2.7e-4 with
+ * cond_estimate 1 (docs/errors.md). The same bound holds in double and float. Shorter arcs
+ * are refused with ::FF_ERR_SPAN_RANGE.
  */
 #define FF_EO_MIN_SPAN_RAD (1.0e-2)
 
@@ -61,8 +61,8 @@ extern "C" {
  * above it ::FF_ERR_ILL_CONDITIONED. The error of J and of the anchored state grows like
  * cond_estimate * eps (0.1..1 times it up to 1.3e10 against the extended reference), but
  * the planned thrust flown over the whole arc misses by up to ~1e4 cond eps (DOP853 and
- * the self-check, docs/envelope.md): with 1e7, e = 0.99 plans over 10 revolutions from
- * perigee (cond 7.9e6) were accepted while their flown thrust missed xif by 6.7e-7 of the
+ * the self-check, docs/envelope.md): a bound of 1e7 would accept e = 0.99 plans over 10
+ * revolutions from perigee (cond 7.9e6) whose flown thrust misses xif by 6.7e-7 of the
  * trajectory scale. At 1e6 every FF_OK plan of the sweep is within the bound
  * FF_EO_MISS_REL + 64 cond eps <= 2.4e-8. No case of the sweep at e <= 0.95 reaches it
  * (largest 1.5e5); e = 0.97..0.99 arcs of 1 rad to 10 revolutions do. Float builds keep
@@ -100,8 +100,16 @@ extern "C" {
 #define FF_EO_PLAN_VALID_MARKER (0x0FFE0A11u)
 
 /**
- * @brief An energy-optimal plan. Filled only by ff_eo_plan(); read its fields
- *        freely, never write them.
+ * @brief An energy-optimal plan. Filled only by ff_eo_plan(); never write its fields.
+ *
+ * Fields a caller may read (documented outputs, the ones the Python binding exposes, plus
+ * basis_kind and sf_inv_ck): orbit, theta0_rad, thetaf_rad, nodes, xi0_rsw, xif_rsw (the
+ * inputs); k, s_f, lambda0, a0, sf_inv_ck (the paper's quantities, eqs. 28-32); cost_j,
+ * cond_estimate, miss_rel, basis_kind (the result and its diagnostics); valid_marker.
+ * Every field marked "(internal)" below is solver state (read by ff_eo_thrust(),
+ * ff_eo_state() and ff_eo_delta_v(), or kept as an identity of the solve): its meaning may
+ * change between versions (the layout
+ * does not: fields are never reordered or removed, for the ABI and the Python cdef).
  *
  * Two bases appear. The PAPER basis (Omega measured from theta0, Phi~(theta;
  * theta0) of eq. 16) gives lambda0, k, s_f, a0, sf_inv_ck, comparable with the
@@ -128,30 +136,30 @@ typedef struct {
     ff_real cost_j;                 /**< J [m^2/s^4] (eq. 31), >= 0 (a negative sum within 64 eps of its terms is 0; beyond, FF_ERR_ILL_CONDITIONED) */
     ff_real cond_estimate;          /**< 1-norm condition estimate of the equilibrated S' solve */
     ff_real sf_inv_ck[FF_STATE_DIM];   /**< S~f^-1 C~ K~ = -Gamma^6 Lambda~0 (bracket of eq. 32) */
-    ff_real thrust_coef[FF_STATE_DIM]; /**< -Gamma^3 basis_m mu_local [s^(3/2)]:
+    ff_real thrust_coef[FF_STATE_DIM]; /**< (internal) -Gamma^3 basis_m mu_local [s^(3/2)]:
                                             T = Phi~_A(theta; theta_m) thrust_coef / rho^3 (eq. 25,
                                             Omega from theta_m) */
-    ff_real ecc_anom0_rad;          /**< unwrapped eccentric anomaly at theta0 [rad] */
-    ff_real ecc_anomf_rad;          /**< unwrapped eccentric anomaly at thetaf [rad] */
-    ff_real mean0_principal_rad;    /**< M(theta0) = mean0_principal_rad + 2 pi mean0_rev [rad] */
-    ff_real mean0_rev;              /**< revolution index of M(theta0) (integer-valued) */
-    ff_real theta_m_rad;            /**< arc midpoint (theta0 + thetaf)/2 [rad], origin of the local basis */
-    ff_real ecc_anomm_rad;          /**< unwrapped eccentric anomaly at theta_m [rad] */
-    ff_real meanm_principal_rad;    /**< M(theta_m) = meanm_principal_rad + 2 pi meanm_rev [rad] */
-    ff_real meanm_rev;              /**< revolution index of M(theta_m) (integer-valued) */
+    ff_real ecc_anom0_rad;          /**< (internal) unwrapped eccentric anomaly at theta0 [rad] */
+    ff_real ecc_anomf_rad;          /**< (internal) unwrapped eccentric anomaly at thetaf [rad] */
+    ff_real mean0_principal_rad;    /**< (internal) M(theta0) = mean0_principal_rad + 2 pi mean0_rev [rad] */
+    ff_real mean0_rev;              /**< (internal) revolution index of M(theta0) (integer-valued) */
+    ff_real theta_m_rad;            /**< (internal) arc midpoint (theta0 + thetaf)/2 [rad], origin of the local basis */
+    ff_real ecc_anomm_rad;          /**< (internal) unwrapped eccentric anomaly at theta_m [rad] */
+    ff_real meanm_principal_rad;    /**< (internal) M(theta_m) = meanm_principal_rad + 2 pi meanm_rev [rad] */
+    ff_real meanm_rev;              /**< (internal) revolution index of M(theta_m) (integer-valued) */
     int basis_kind;                 /**< FF_EO_BASIS_MIDPOINT_STM or FF_EO_BASIS_MIDPOINT_ELEMENTS */
-    ff_real basis_m[FF_MAT6_LEN];   /**< B: the solve's columns are Phi~_A(theta; theta_m) B (Omega
+    ff_real basis_m[FF_MAT6_LEN];   /**< (internal) B: the solve's columns are Phi~_A(theta; theta_m) B (Omega
                                          from theta_m); Phi~^-1(theta_m; theta_m) or the identity */
-    ff_real s_local[FF_MAT6_LEN];   /**< S' = M^T S~f M = integral of (Phi~_A M)^T (Phi~_A M) / rho^6,
+    ff_real s_local[FF_MAT6_LEN];   /**< (internal) S' = M^T S~f M = integral of (Phi~_A M)^T (Phi~_A M) / rho^6,
                                          M = N^-1 B = Phi~^-1(theta_m; theta0) for the STM basis */
-    ff_real mu_local[FF_STATE_DIM]; /**< mu = -S'^-1 M^T C~ K~ / Gamma^6, Lambda~0 = M mu */
-    ff_real a0_mid[FF_STATE_DIM];   /**< Phi~^-1(theta0; theta_m) xi~0 (a0 with Omega from theta_m) */
-    ff_real state_map[FF_MAT6_LEN]; /**< W = C~^-1 B^-T: xi~ = Phi~(theta; theta_m) [a0_mid - Gamma^6 W S'(theta) mu]
+    ff_real mu_local[FF_STATE_DIM]; /**< (internal) mu = -S'^-1 M^T C~ K~ / Gamma^6, Lambda~0 = M mu */
+    ff_real a0_mid[FF_STATE_DIM];   /**< (internal) Phi~^-1(theta0; theta_m) xi~0 (a0 with Omega from theta_m) */
+    ff_real state_map[FF_MAT6_LEN]; /**< (internal) W = C~^-1 B^-T: xi~ = Phi~(theta; theta_m) [a0_mid - Gamma^6 W S'(theta) mu]
                                          (an identity of the solve; ff_eo_state() does not use it) */
-    ff_real af_end[FF_STATE_DIM];   /**< Phi~^-1(thetaf; thetaf) xi~f: af with Omega measured from thetaf,
+    ff_real af_end[FF_STATE_DIM];   /**< (internal) Phi~^-1(thetaf; thetaf) xi~f: af with Omega measured from thetaf,
                                          the anchor of ff_eo_state() on the second half of the arc */
-    ff_real meanf_principal_rad;    /**< M(thetaf) = meanf_principal_rad + 2 pi meanf_rev [rad] */
-    ff_real meanf_rev;              /**< revolution index of M(thetaf) (integer-valued) */
+    ff_real meanf_principal_rad;    /**< (internal) M(thetaf) = meanf_principal_rad + 2 pi meanf_rev [rad] */
+    ff_real meanf_rev;              /**< (internal) revolution index of M(thetaf) (integer-valued) */
     ff_real miss_rel;               /**< self-check miss (see FF_EO_MISS_REL), relative; kept on
                                          the FF_ERR_ILL_CONDITIONED refusal of the self-check */
     unsigned int valid_marker;      /**< FF_EO_PLAN_VALID_MARKER once planned */
@@ -247,10 +255,10 @@ FfStatus ff_eo_thrust(const FfEoPlan *plan, ff_real theta_rad, ff_real thrust_rs
  * scale) and, against 40-digit mpmath and the extended-precision reference, the state is
  * within 4e-12 of the trajectory's position and velocity scales on arcs to 3 revolutions
  * at e <= 0.9 (docs/quadrature.md, "Accuracy of the planned state"). The two halves meet at
- * the split to the same level (not bit-continuous).
+ * the split to the same level (not bit-continuous) from FF_DEFAULT_NODES nodes per
+ * revolution on; with fewer the quadrature error dominates (up to ~4e-8 of the scale at 16
+ * nodes).
  * @param[in]  theta_rad in [theta0, thetaf]
- * The two halves meet at the split to that level from FF_DEFAULT_NODES nodes per revolution
- * on; with fewer the quadrature error dominates (up to ~4e-8 of the scale at 16 nodes).
  * @param[out] state_rsw zeroed on error
  * @return as ff_eo_thrust(), and ::FF_ERR_NOT_FINITE also when the state overflows at theta
  *         (finite ends, extreme states: docs/errors.md finding 9).
@@ -259,7 +267,8 @@ FfStatus ff_eo_state(const FfEoPlan *plan, ff_real theta_rad, ff_real state_rsw[
 
 /**
  * @brief Delta-v of the plan, integral of |T| dt from theta0 to thetaf [m/s],
- *        by composite Gauss-Legendre in the eccentric anomaly.
+ *        by composite Gauss-Legendre in the eccentric anomaly (the rule of S~, with
+ *        compensated summation over panels).
  * @param[in]  nodes nodes per revolution of E as for ff_th_s_matrix() (|T| has kinks
  *                   where T = 0: use several times the plan's count for 1e-8 accuracy)
  * @param[out] delta_v_m_s 0 on error
