@@ -53,14 +53,11 @@ static ff_real ff_clamp_norm3(const ff_real u[FF_CLAMP_DIM])
     return result;
 }
 
-FfStatus ff_clamp_thrust(FfClampMode mode, const ff_real u_in[3], ff_real u_min, ff_real u_max,
-                         ff_real u_out[3], int *clamped)
+/** The argument checks of ff_clamp_thrust(), in the order of ff_clamp.h's @return list. */
+static FfStatus ff_clamp_check(FfClampMode mode, const ff_real u_in[3], ff_real u_min, ff_real u_max,
+                               const ff_real u_out[3])
 {
     FfStatus status = FF_OK;
-    ff_real v[FF_CLAMP_DIM] = {FF_R(0.0), FF_R(0.0), FF_R(0.0)};
-    int changed = 0;
-    int i;
-
     if ((u_in == NULL) || (u_out == NULL)) {
         status = FF_ERR_NULL_POINTER;
     } else if ((mode != FF_CLAMP_PER_AXIS) && (mode != FF_CLAMP_NORM)) {
@@ -75,6 +72,84 @@ FfStatus ff_clamp_thrust(FfClampMode mode, const ff_real u_in[3], ff_real u_min,
     } else {
         /* valid arguments */
     }
+    return status;
+}
+
+/** Per axis: a component below u_min in magnitude is zeroed, one above u_max saturated. */
+static void ff_clamp_per_axis(ff_real v[FF_CLAMP_DIM], ff_real u_min, ff_real u_max)
+{
+    int i;
+    for (i = 0; i < FF_CLAMP_DIM; i++) {
+        ff_real a = FF_FABS(v[i]);
+        if (a < u_min) {
+            v[i] = FF_R(0.0);
+        } else if (a > u_max) {
+            v[i] = (v[i] > FF_R(0.0)) ? u_max : -u_max;
+        } else {
+            /* inside [u_min, u_max]: unchanged */
+        }
+    }
+}
+
+/**
+ * Norm above u_max: scaled onto the sphere |v| = u_max, direction kept. Scale first by
+ * s = max|u_i| (w = u/s, 1 <= |w| <= sqrt 3), then by u_max/|w| in [u_max/sqrt 3, u_max]: a
+ * factor u_max/|u| itself would be subnormal (imprecise) for |u| near DBL_MAX or a tiny u_max.
+ */
+static void ff_clamp_to_norm(ff_real v[FF_CLAMP_DIM], ff_real u_max)
+{
+    ff_real s = FF_R(0.0);
+    ff_real wnorm;
+    ff_real scale;
+    int it;
+    int i;
+    for (i = 0; i < FF_CLAMP_DIM; i++) {
+        s = (FF_FABS(v[i]) > s) ? FF_FABS(v[i]) : s;
+    }
+    for (i = 0; i < FF_CLAMP_DIM; i++) {
+        v[i] = v[i] / s; /* s > 0 since norm > u_max >= 0 */
+    }
+    wnorm = ff_clamp_norm3(v);
+    scale = u_max / wnorm;
+    for (i = 0; i < FF_CLAMP_DIM; i++) {
+        v[i] = v[i] * scale;
+    }
+    /* rounding may leave the computed |v| an ulp or two above u_max: shrink by
+       one eps (bounded) until it is <= u_max; 1 - eps is exact in ff_real */
+    for (it = 0; it < FF_CLAMP_SHRINK_MAX; it++) {
+        if (ff_clamp_norm3(v) > u_max) {
+            for (i = 0; i < FF_CLAMP_DIM; i++) {
+                v[i] = v[i] * (FF_R(1.0) - FF_CLAMP_EPS);
+            }
+        } else {
+            /* within the limit: nothing more to shrink */
+        }
+    }
+}
+
+/** Norm mode: zero below u_min, onto the sphere above u_max, unchanged in between. */
+static void ff_clamp_norm_mode(ff_real v[FF_CLAMP_DIM], ff_real u_min, ff_real u_max)
+{
+    ff_real norm = ff_clamp_norm3(v);
+    int i;
+    if (norm < u_min) {
+        for (i = 0; i < FF_CLAMP_DIM; i++) {
+            v[i] = FF_R(0.0);
+        }
+    } else if (norm > u_max) {
+        ff_clamp_to_norm(v, u_max);
+    } else {
+        /* inside [u_min, u_max]: unchanged */
+    }
+}
+
+FfStatus ff_clamp_thrust(FfClampMode mode, const ff_real u_in[3], ff_real u_min, ff_real u_max,
+                         ff_real u_out[3], int *clamped)
+{
+    const FfStatus status = ff_clamp_check(mode, u_in, u_min, u_max, u_out);
+    ff_real v[FF_CLAMP_DIM] = {FF_R(0.0), FF_R(0.0), FF_R(0.0)};
+    int changed = 0;
+    int i;
 
     if (status == FF_OK) {
         /* work on a copy: u_out may alias u_in */
@@ -82,55 +157,9 @@ FfStatus ff_clamp_thrust(FfClampMode mode, const ff_real u_in[3], ff_real u_min,
             v[i] = u_in[i];
         }
         if (mode == FF_CLAMP_PER_AXIS) {
-            for (i = 0; i < FF_CLAMP_DIM; i++) {
-                ff_real a = FF_FABS(v[i]);
-                if (a < u_min) {
-                    v[i] = FF_R(0.0);
-                } else if (a > u_max) {
-                    v[i] = (v[i] > FF_R(0.0)) ? u_max : -u_max;
-                } else {
-                    /* inside [u_min, u_max]: unchanged */
-                }
-            }
+            ff_clamp_per_axis(v, u_min, u_max);
         } else {
-            ff_real norm = ff_clamp_norm3(v);
-            if (norm < u_min) {
-                for (i = 0; i < FF_CLAMP_DIM; i++) {
-                    v[i] = FF_R(0.0);
-                }
-            } else if (norm > u_max) {
-                /* direction kept. Scale first by s = max|u_i| (w = u/s, 1 <= |w| <= sqrt 3),
-                   then by u_max/|w| in [u_max/sqrt 3, u_max]: a factor u_max/|u| itself would be
-                   subnormal (imprecise) for |u| near DBL_MAX or a tiny u_max */
-                ff_real s = FF_R(0.0);
-                ff_real wnorm;
-                ff_real scale;
-                int it;
-                for (i = 0; i < FF_CLAMP_DIM; i++) {
-                    s = (FF_FABS(v[i]) > s) ? FF_FABS(v[i]) : s;
-                }
-                for (i = 0; i < FF_CLAMP_DIM; i++) {
-                    v[i] = v[i] / s; /* s > 0 since norm > u_max >= 0 */
-                }
-                wnorm = ff_clamp_norm3(v);
-                scale = u_max / wnorm;
-                for (i = 0; i < FF_CLAMP_DIM; i++) {
-                    v[i] = v[i] * scale;
-                }
-                /* rounding may leave the computed |v| an ulp or two above u_max: shrink by
-                   one eps (bounded) until it is <= u_max; 1 - eps is exact in ff_real */
-                for (it = 0; it < FF_CLAMP_SHRINK_MAX; it++) {
-                    if (ff_clamp_norm3(v) > u_max) {
-                        for (i = 0; i < FF_CLAMP_DIM; i++) {
-                            v[i] = v[i] * (FF_R(1.0) - FF_CLAMP_EPS);
-                        }
-                    } else {
-                        /* within the limit: nothing more to shrink */
-                    }
-                }
-            } else {
-                /* inside [u_min, u_max]: unchanged */
-            }
+            ff_clamp_norm_mode(v, u_min, u_max);
         }
         for (i = 0; i < FF_CLAMP_DIM; i++) {
             /* compare before writing: u_in may be u_out */
