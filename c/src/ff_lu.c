@@ -135,6 +135,33 @@ static ff_real ff_lu_sign(ff_real v)
 }
 
 /**
+ * The final test vector of ff_lu_inverse_norm1_estimate(): v_i = (-1)^i (1 + i/(n-1)),
+ * ||v||_1 = 3n/2, scaled to unit 1-norm before A^-1 is applied (dlacn2 scales after:
+ * ||A^-1 v||_1 can overflow while the estimate 2 ||A^-1 v||_1 / (3n) does not, e.g.
+ * A = 1e-308 I, whose kappa_1 is 1). Returns the larger of @p est and that estimate (n >= 2).
+ */
+static ff_real ff_lu_est_alternating(int n, const ff_real *lu, const int *perm, ff_real est,
+                                     ff_real *xv, ff_real *yv)
+{
+    ff_real alt = FF_R(2.0) / (FF_R(3.0) * (ff_real)n);
+    ff_real est_new;
+    ff_real result = est;
+    int i;
+    for (i = 0; (i < FF_MAX_SOLVE_DIM) && (i < n); i++) {
+        xv[i] = alt * (FF_R(1.0) + ((ff_real)i / ((ff_real)n - FF_R(1.0))));
+        alt = -alt;
+    }
+    ff_lu_apply_inverse(n, lu, perm, xv, yv);
+    est_new = ff_lu_norm1(n, yv);
+    if ((est_new > est) || (ff_is_finite(est_new) == 0)) {
+        result = est_new;
+    } else {
+        /* keep est */
+    }
+    return result;
+}
+
+/**
  * Estimate ||A^-1||_1 from the factors (Higham 1988, Algorithm 4.1; the
  * control flow of LAPACK dlacn2 with ITMAX = FF_LU_EST_ITMAX, including its
  * final alternating-sign test vector). Every estimate is ||A^-1 v||_1 for a
@@ -146,7 +173,6 @@ static ff_real ff_lu_inverse_norm1_estimate(int n, const ff_real *lu, const int 
 {
     ff_real est;
     ff_real est_new;
-    ff_real alt;
     int i;
     int iter;
     int j;
@@ -225,21 +251,7 @@ static ff_real ff_lu_inverse_norm1_estimate(int n, const ff_real *lu, const int 
     }
 
     if ((stop != 2) && (ff_is_finite(est) != 0)) {
-        /* alternating-sign vector v_i = (-1)^i (1 + i/(n-1)), ||v||_1 = 3n/2, scaled to unit
-         * 1-norm before A^-1 is applied (dlacn2 scales after: ||A^-1 v||_1 can overflow while
-         * the estimate 2 ||A^-1 v||_1 / (3n) does not, e.g. A = 1e-308 I, whose kappa_1 is 1) */
-        alt = FF_R(2.0) / (FF_R(3.0) * (ff_real)n);
-        for (i = 0; (i < FF_MAX_SOLVE_DIM) && (i < n); i++) {
-            xv[i] = alt * (FF_R(1.0) + ((ff_real)i / ((ff_real)n - FF_R(1.0))));
-            alt = -alt;
-        }
-        ff_lu_apply_inverse(n, lu, perm, xv, yv);
-        est_new = ff_lu_norm1(n, yv);
-        if ((est_new > est) || (ff_is_finite(est_new) == 0)) {
-            est = est_new;
-        } else {
-            /* keep est */
-        }
+        est = ff_lu_est_alternating(n, lu, perm, est, xv, yv);
     } else {
         /* n == 1 (exact) or overflow: nothing to add */
     }
