@@ -5,6 +5,10 @@ modules import each other, directly or through others.
 The graph is read from the source (every ``import``/``from`` statement of python/ffcore/*.py,
 also those inside functions, which run later but still tie the modules together), so a lazy
 ``from .cli import ...`` in campaign.py counts as much as a top-level one.
+
+The independent reference (ffcore.reference and its parts, python/ffcore/_reference/*.py) may
+import only a few standard modules, numpy, scipy and osqp, and otherwise only its own parts,
+relatively (tests/python/test_reference.py also loads it by path and checks what came with it).
 """
 import ast
 import importlib
@@ -17,6 +21,10 @@ PKG_DIR = Path(__file__).resolve().parents[2] / "python" / "ffcore"
 MODULES = sorted(p.stem for p in PKG_DIR.glob("*.py"))
 #: Entry points that may import the command line: the ``python -m ffcore`` shim.
 ENTRY_POINTS = {"__main__"}
+#: The reference's parts and what they may import besides each other.
+REFERENCE_DIR = PKG_DIR / "_reference"
+REFERENCE_PARTS = sorted(p.stem for p in REFERENCE_DIR.glob("*.py") if p.stem != "__init__")
+REFERENCE_MAY_IMPORT = {"__future__", "dataclasses", "functools", "time", "typing", "numpy", "scipy", "osqp"}
 
 
 def _targets(node: ast.AST, module: str) -> List[str]:
@@ -69,7 +77,8 @@ def find_cycle(graph: Dict[str, Set[str]]):
     return None
 
 
-@pytest.mark.parametrize("name", [m for m in MODULES if m not in ("__main__", "_build_ffi")])
+@pytest.mark.parametrize("name", [m for m in MODULES if m not in ("__main__", "_build_ffi")]
+                         + ["_reference." + p for p in REFERENCE_PARTS])
 def test_every_module_imports(name):
     importlib.import_module("ffcore" if name == "__init__" else "ffcore." + name)
 
@@ -95,3 +104,34 @@ def test_the_checks_see_what_they_must_refuse():
     assert find_cycle({"a": {"b"}, "b": set()}) is None
     graph = import_graph()
     assert "core" in graph["closedloop"] and "_cmdline" in graph["campaign"] and "campaign" in graph["cli"]
+
+
+def reference_imports(path: Path):
+    """(absolute top-level modules, relative imports as (level, module)) of one source file."""
+    absolute, relative = set(), set()
+    for node in ast.walk(ast.parse(path.read_text(encoding="utf-8"))):
+        if isinstance(node, ast.Import):
+            absolute |= {a.name.split(".")[0] for a in node.names}
+        elif isinstance(node, ast.ImportFrom) and node.level == 0:
+            absolute.add(node.module.split(".")[0])
+        elif isinstance(node, ast.ImportFrom):
+            relative.add((node.level, node.module or ""))
+    return absolute, relative
+
+
+def reference_graph() -> Dict[str, Set[str]]:
+    """part -> the parts it imports (``from .part import ...``) inside python/ffcore/_reference."""
+    return {name: {m.split(".")[0] for _, m in reference_imports(REFERENCE_DIR / (name + ".py"))[1]}
+            for name in REFERENCE_PARTS}
+
+
+def test_the_reference_imports_nothing_else_of_the_package():
+    absolute, relative = reference_imports(PKG_DIR / "reference.py")
+    assert absolute - REFERENCE_MAY_IMPORT == set()
+    assert {m.split(".")[0] for _, m in relative} == {"_reference"} and {lv for lv, _ in relative} == {1}
+    for name in REFERENCE_PARTS + ["__init__"]:
+        absolute, relative = reference_imports(REFERENCE_DIR / (name + ".py"))
+        assert absolute - REFERENCE_MAY_IMPORT == set(), "%s imports %s" % (name, absolute - REFERENCE_MAY_IMPORT)
+        outside = {(lv, m) for lv, m in relative if lv != 1 or m.split(".")[0] not in REFERENCE_PARTS}
+        assert outside == set(), "_reference.%s imports %s" % (name, outside)
+    assert find_cycle(reference_graph()) is None

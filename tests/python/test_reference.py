@@ -5,24 +5,37 @@ printed numbers (Cho, Park & Choi 2008, section 3) and the checked notes of
 /work/shared/papers/README.md, mathematical identities (Psi~^T Phi~ = C~, Phi~' = A~ Phi~),
 adaptive scipy quadrature, DOP853 integration of the physical equations, solve_bvp, OSQP.
 
-The module is loaded by file path so that these tests run whether or not the C extension is
-built (python/ffcore/__init__.py belongs to the binding and may import it).
+The reference (python/ffcore/reference.py and the parts it gathers, python/ffcore/_reference/)
+is loaded by file path, inside a synthetic package over python/ffcore whose __init__ (the
+binding's, which may import the C extension) is not run, so that these tests run whether or not
+the extension is built and prove that the reference loads nothing else of the package.
 """
 from __future__ import annotations
 
-import importlib.util
+import importlib
 import sys
+import types
 from pathlib import Path
 
 import numpy as np
 import pytest
 from scipy import integrate, optimize
 
-_PATH = Path(__file__).resolve().parents[2] / "python" / "ffcore" / "reference.py"
-_spec = importlib.util.spec_from_file_location("_ffcore_reference_under_test", _PATH)
-R = importlib.util.module_from_spec(_spec)
-sys.modules[_spec.name] = R  # dataclasses need the module registered
-_spec.loader.exec_module(R)
+_PKG_DIR = Path(__file__).resolve().parents[2] / "python" / "ffcore"
+_PKG = "_ffcore_reference_under_test"
+
+
+def _load_reference():
+    """(the reference module, the names of the modules its loading added to sys.modules)."""
+    pkg = types.ModuleType(_PKG)
+    pkg.__path__ = [str(_PKG_DIR)]
+    sys.modules[_PKG] = pkg
+    before = set(sys.modules)
+    module = importlib.import_module(_PKG + ".reference")
+    return module, sorted(set(sys.modules) - before)
+
+
+R, _LOADED = _load_reference()
 
 MU = 3.986004418e14
 # Paper case, eq. (34)
@@ -56,6 +69,16 @@ OTHER_CASES = [
 
 def case_states(sma, ecc, th0, thf):
     return periodic_state(sma, ecc, 250.0, 300.0, th0), periodic_state(sma, ecc, 400.0, -200.0, thf)
+
+
+def test_reference_loads_nothing_else_of_the_package():
+    # Expected: loading the facade brings in exactly itself, its subpackage and every part of
+    # it (python/ffcore/_reference/*.py), and no ffcore module (neither through the synthetic
+    # package nor by an absolute import).
+    parts = sorted(p.stem for p in (_PKG_DIR / "_reference").glob("*.py") if p.stem != "__init__")
+    expected = [_PKG + ".reference", _PKG + "._reference"] + [_PKG + "._reference." + p for p in parts]
+    assert [m for m in _LOADED if m.startswith(_PKG + ".")] == sorted(expected)
+    assert [m for m in _LOADED if m == "ffcore" or m.startswith("ffcore.")] == []
 
 
 # ----------------------------------------------------------------------------------------------
