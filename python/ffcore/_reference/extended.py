@@ -15,7 +15,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from .anomalies import mean_to_true, true_to_mean
-from .pseudo import _phi_core
+from .pseudo import _phi_core, _psi_core
 
 _LD = np.longdouble
 _EXT_NODES, _EXT_PANEL_FRAC = 24, 8  # 24 GL nodes per panel of at most pi/8 of E
@@ -125,21 +125,7 @@ def _phi_inverse_ld(th, th0, e):
 
 def _psi_ld(th, th0, e):
     """Psi~ (eq. 22, the printed numeric matrix, as :func:`psi`) in longdouble."""
-    ct, st = np.cos(th), np.sin(th)
-    Om = _omega_ld(th, th0, e)
-    rho = 1 + e * ct
-    s = rho * st
-    P = np.zeros(np.shape(th) + (6, 6), dtype=_LD)
-    P[..., 0, 0] = 2
-    P[..., 0, 1] = 3 * st
-    P[..., 0, 3] = -e - 3 * ct
-    P[..., 0, 4] = 3 * Om * (3 * rho + e * e - 1) - 3 * e * s / (rho * rho)
-    P[..., 1, 1] = e
-    P[..., 1, 4] = 1
-    P[..., 2, 2] = st
-    P[..., 2, 5] = -ct
-    P[..., 3:6, :] = _phi_core(ct, st, Om, e, rows=3)
-    return P
+    return _psi_core(np.cos(th), np.sin(th), _omega_ld(th, th0, e), e)
 
 
 def _to_pseudo_ld(th, xi, e, G):

@@ -84,12 +84,15 @@ def psi(theta, theta0, ecc):
     Returns (6, 6) or (K, 6, 6)."""
     e = _check_ecc(ecc)
     th = np.asarray(theta, dtype=float)
-    ct, st = np.cos(th), np.sin(th)
-    Om = omega(th, theta0, e)
+    return _psi_core(np.cos(th), np.sin(th), omega(th, theta0, e), e)
+
+
+def _psi_core(ct, st, Om, ecc):
+    """Psi~ (eq. 22) from cos(theta), sin(theta) and Omega (same shapes, dtype kept)."""
+    e = ecc
     rho = 1.0 + e * ct
     s = rho * st
-    c = rho * ct
-    P = np.zeros(th.shape + (6, 6))
+    P = np.zeros(np.shape(ct) + (6, 6), dtype=np.result_type(ct, Om))  # longdouble in, longdouble out
     P[..., 0, 0] = 2.0
     P[..., 0, 1] = 3.0 * st  # 3 s / rho
     P[..., 0, 3] = -e - 3.0 * ct  # -e - 3 c / rho
