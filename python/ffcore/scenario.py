@@ -346,18 +346,38 @@ def _vec6(v, where):
 
 def from_dict(d) -> Scenario:
     """Validate a parsed scenario (the JSON structure) and build a :class:`Scenario`.
-    Raises :class:`ScenarioError` naming the first offending field."""
+    Raises :class:`ScenarioError` naming the first offending field (the fields are checked in
+    the order below)."""
     d = _obj(d, "(top level)")
     _no_unknown(d, ("name", "mu", "orbit", "window", "frame", "spacecraft", "thrust", "avoidance",
                     "guidance", "truth", "navigation"), "")
-    v, w = _get(d, "name", "")
+    name = _name(*_get(d, "name", ""))
+    v, w = _get(d, "mu", "", DEFAULT_MU)
+    mu = _number(v, w, gt=0.0)
+    orbit = _orbit(*_get(d, "orbit", ""))
+    window = _window(*_get(d, "window", ""))
+    v, w = _get(d, "frame", "")
+    frame = _string(v, w, ("lvlh", "rsw"))
+    scs = _spacecraft(*_get(d, "spacecraft", ""))
+    thrust = _thrust(*_get(d, "thrust", ""))
+    avoidance = _avoidance(*_get(d, "avoidance", "", None), scs)
+    guidance = _guidance(*_get(d, "guidance", "", {}), window)
+    truth = _truth(*_get(d, "truth", "", {}))
+    nav = _navigation(*_get(d, "navigation", "", {}))
+    return Scenario(name=name, orbit=orbit, window=window, frame=frame, spacecraft=tuple(scs),
+                    thrust=thrust, mu=mu, avoidance=avoidance, guidance=guidance, truth=truth,
+                    navigation=nav)
+
+
+def _name(v, w):
     name = _string(v, w)
     if not name.strip():
         raise ScenarioError(w, "must not be empty")
-    v, w = _get(d, "mu", "", DEFAULT_MU)
-    mu = _number(v, w, gt=0.0)
+    return name
 
-    v, w = _get(d, "orbit", "")
+
+def _orbit(v, w) -> Orbit:
+    """The "orbit" field: the chief's elements, its perigee above the Earth's surface."""
     o = _obj(v, w)
     _no_unknown(o, ("sma", "ecc", "inc_deg", "raan_deg", "argp_deg"), "orbit")
     sma = _number(_get(o, "sma", "orbit")[0], "orbit.sma", gt=0.0)
@@ -368,20 +388,21 @@ def from_dict(d) -> Scenario:
     inc = _number(_get(o, "inc_deg", "orbit")[0], "orbit.inc_deg", ge=0.0, le=180.0)
     raan = _number(_get(o, "raan_deg", "orbit")[0], "orbit.raan_deg", ge=-360.0, le=360.0)
     argp = _number(_get(o, "argp_deg", "orbit")[0], "orbit.argp_deg", ge=-360.0, le=360.0)
-    orbit = Orbit(sma, ecc, inc, raan, argp)
+    return Orbit(sma, ecc, inc, raan, argp)
 
-    v, w = _get(d, "window", "")
+
+def _window(v, w) -> Window:
     wd = _obj(v, w)
     _no_unknown(wd, ("t1", "t2"), "window")
     t1 = _number(_get(wd, "t1", "window")[0], "window.t1")
     t2 = _number(_get(wd, "t2", "window")[0], "window.t2")
     if not t2 > t1:
         raise ScenarioError("window.t2", f"must be later than window.t1 = {t1:g} s, got {t2:g} s")
+    return Window(t1, t2)
 
-    v, w = _get(d, "frame", "")
-    frame = _string(v, w, ("lvlh", "rsw"))
 
-    v, w = _get(d, "spacecraft", "")
+def _spacecraft(v, w) -> list:
+    """The "spacecraft" field: a non-empty list, names unique."""
     if not isinstance(v, list):
         raise ScenarioError(w, f"expected a list of spacecraft, got {_type_name(v)}")
     if not v:
@@ -389,52 +410,63 @@ def from_dict(d) -> Scenario:
     scs = []
     names = set()
     for k, item in enumerate(v):
-        p = f"spacecraft[{k}]"
-        s = _obj(item, p)
-        _no_unknown(s, ("name", "mass", "initial", "final"), p)
-        nm = _string(_get(s, "name", p)[0], f"{p}.name")
-        if not nm.strip():
-            raise ScenarioError(f"{p}.name", "must not be empty")
-        if nm in names:
-            raise ScenarioError(f"{p}.name", f"duplicate spacecraft name {nm!r}")
-        names.add(nm)
-        mass = _number(_get(s, "mass", p)[0], f"{p}.mass", gt=0.0)
-        ini = _vec6(_get(s, "initial", p)[0], f"{p}.initial")
-        fin = _vec6(_get(s, "final", p)[0], f"{p}.final")
-        scs.append(SpacecraftSpec(nm, mass, ini, fin))
+        scs.append(_one_spacecraft(item, f"spacecraft[{k}]", names))
+        names.add(scs[-1].name)
+    return scs
 
-    v, w = _get(d, "thrust", "")
+
+def _one_spacecraft(item, p, names) -> SpacecraftSpec:
+    """One element of "spacecraft" at path ``p``; ``names`` those of the elements before it."""
+    s = _obj(item, p)
+    _no_unknown(s, ("name", "mass", "initial", "final"), p)
+    nm = _string(_get(s, "name", p)[0], f"{p}.name")
+    if not nm.strip():
+        raise ScenarioError(f"{p}.name", "must not be empty")
+    if nm in names:
+        raise ScenarioError(f"{p}.name", f"duplicate spacecraft name {nm!r}")
+    mass = _number(_get(s, "mass", p)[0], f"{p}.mass", gt=0.0)
+    ini = _vec6(_get(s, "initial", p)[0], f"{p}.initial")
+    fin = _vec6(_get(s, "final", p)[0], f"{p}.final")
+    return SpacecraftSpec(nm, mass, ini, fin)
+
+
+def _thrust(v, w) -> Thrust:
     th = _obj(v, w)
     _no_unknown(th, ("u_min", "u_max"), "thrust")
     u_min = _number(_get(th, "u_min", "thrust")[0], "thrust.u_min", ge=0.0)
     u_max = _number(_get(th, "u_max", "thrust")[0], "thrust.u_max", gt=0.0)
     if u_min > u_max:
         raise ScenarioError("thrust.u_min", f"must not exceed thrust.u_max = {u_max:g} N, got {u_min:g} N")
-    thrust = Thrust(u_min, u_max)
+    return Thrust(u_min, u_max)
 
-    v, w = _get(d, "avoidance", "", None)
-    avoidance = None
-    if v is not None:
-        a = _obj(v, w)
-        _no_unknown(a, ("rho_min", "weight"), "avoidance")
-        rho = _number(_get(a, "rho_min", "avoidance")[0], "avoidance.rho_min", gt=0.0)
-        wt, ww = _get(a, "weight", "avoidance")
-        if isinstance(wt, str):
-            _string(wt, ww, ("auto",))
-        else:
-            wt = _number(wt, ww, gt=0.0)
-        # the targets themselves must not sit inside the penalty zone
-        fin = np.array([s.final for s in scs])[:, :3]
-        for i in range(len(scs)):
-            for j in range(i + 1, len(scs)):
-                dist = float(np.linalg.norm(fin[i] - fin[j]))
-                if dist < rho:
-                    raise ScenarioError("avoidance.rho_min",
-                                        f"{rho:g} m exceeds the distance {dist:.6g} m between the final "
-                                        f"states of {scs[i].name!r} and {scs[j].name!r}")
-        avoidance = Avoidance(rho, wt)
 
-    v, w = _get(d, "guidance", "", {})
+def _avoidance(v, w, scs):
+    """The "avoidance" field (optional: None when absent); the targets themselves must not sit inside
+    the penalty zone."""
+    if v is None:
+        return None
+    a = _obj(v, w)
+    _no_unknown(a, ("rho_min", "weight"), "avoidance")
+    rho = _number(_get(a, "rho_min", "avoidance")[0], "avoidance.rho_min", gt=0.0)
+    wt, ww = _get(a, "weight", "avoidance")
+    if isinstance(wt, str):
+        _string(wt, ww, ("auto",))
+    else:
+        wt = _number(wt, ww, gt=0.0)
+    fin = np.array([s.final for s in scs])[:, :3]
+    for i in range(len(scs)):
+        for j in range(i + 1, len(scs)):
+            dist = float(np.linalg.norm(fin[i] - fin[j]))
+            if dist < rho:
+                raise ScenarioError("avoidance.rho_min",
+                                    f"{rho:g} m exceeds the distance {dist:.6g} m between the final "
+                                    f"states of {scs[i].name!r} and {scs[j].name!r}")
+    return Avoidance(rho, wt)
+
+
+def _guidance(v, w, window) -> Guidance:
+    """The "guidance" field (optional fields, DEFAULT_GUIDANCE's when absent); the final window fits in
+    the scenario's window."""
     g = _obj(v, w)
     _no_unknown(g, ("steps", "discretization", "replan_every", "final_replan_every", "final_window"), "guidance")
     G0 = DEFAULT_GUIDANCE
@@ -442,17 +474,20 @@ def from_dict(d) -> Scenario:
     disc = _string(g.get("discretization", G0.discretization), "guidance.discretization", ("exact", "euler"))
     rep = _number(g.get("replan_every", G0.replan_every), "guidance.replan_every", gt=0.0)
     frep = _number(g.get("final_replan_every", G0.final_replan_every), "guidance.final_replan_every", gt=0.0)
-    fwin = _number(g.get("final_window", G0.final_window), "guidance.final_window", ge=0.0, le=t2 - t1)
-    guidance = Guidance(steps, disc, rep, frep, fwin)
+    fwin = _number(g.get("final_window", G0.final_window), "guidance.final_window", ge=0.0,
+                   le=window.t2 - window.t1)
+    return Guidance(steps, disc, rep, frep, fwin)
 
-    v, w = _get(d, "truth", "", {})
+
+def _truth(v, w) -> TruthConfig:
+    """The "truth" field (optional fields, DEFAULT_TRUTH's when absent)."""
     t = _obj(v, w)
     _no_unknown(t, ("gravity_degree", "third_body", "srp", "drag", "micrometeoroids", "seed"), "truth")
     T0 = DEFAULT_TRUTH
     gdeg = _integer(t.get("gravity_degree", T0.gravity_degree), "truth.gravity_degree", ge=0, le=120)
     if gdeg == 1:
         raise ScenarioError("truth.gravity_degree", "must be 0 (point mass) or 2..120 (degree 1 is not a field)")
-    truth = TruthConfig(
+    return TruthConfig(
         gdeg,
         _boolean(t.get("third_body", T0.third_body), "truth.third_body"),
         _boolean(t.get("srp", T0.srp), "truth.srp"),
@@ -461,17 +496,16 @@ def from_dict(d) -> Scenario:
         _integer(t.get("seed", T0.seed), "truth.seed", ge=0),
     )
 
-    v, w = _get(d, "navigation", "", {})
+
+def _navigation(v, w) -> Navigation:
+    """The "navigation" field (optional fields, DEFAULT_NAVIGATION's when absent)."""
     nv = _obj(v, w)
     _no_unknown(nv, ("position_sigma", "velocity_sigma"), "navigation")
     N0 = DEFAULT_NAVIGATION
-    nav = Navigation(
+    return Navigation(
         _number(nv.get("position_sigma", N0.position_sigma), "navigation.position_sigma", ge=0.0),
         _number(nv.get("velocity_sigma", N0.velocity_sigma), "navigation.velocity_sigma", ge=0.0),
     )
-    return Scenario(name=name, orbit=orbit, window=Window(t1, t2), frame=frame, spacecraft=tuple(scs),
-                    thrust=thrust, mu=mu, avoidance=avoidance, guidance=guidance, truth=truth,
-                    navigation=nav)
 
 
 def loads(text: str) -> Scenario:
