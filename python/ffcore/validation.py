@@ -122,119 +122,144 @@ CHO2008 = {
 
 
 def _run_cho2008(plots_dir: Optional[str]) -> CaseResult:
+    """The worked example planned by the C core, checked against the paper, identities and the
+    independent reference (each stage below is one group of checks, in this order)."""
     from . import core, reference
 
     case = CHO2008
     res = CaseResult("cho2008", "Cho, Park & Choi (2008) worked example: a = 7780 km, e = 0.1, one revolution")
     orbit = core.Orbit(case["sma"], case["ecc"], case["mu"])
-    th0, thf = case["theta0"], case["thetaf"]
     xi0, xif = np.array(case["xi0"]), np.array(case["xif"])
-    plan = core.plan(orbit, th0, thf, xi0, xif)
-    paper = "paper"
+    plan = core.plan(orbit, case["theta0"], case["thetaf"], xi0, xif)
+    thetas = np.linspace(case["theta0"], case["thetaf"], 401)
+    thrust_c = plan.thrust(thetas)
+    res.checks += _cho2008_paper_values(plan)
+    res.checks += _cho2008_periodic_states(core, orbit, xi0, xif)
+    res.checks += _cho2008_boundary_conditions(plan, xi0, xif)
+    res.checks += _cho2008_integrated(reference, plan, xi0, xif)
+    res.checks += _cho2008_vs_reference(reference, plan, xi0, xif, thetas, thrust_c)
+    bvp = reference.solve_ocp_bvp(case["sma"], case["ecc"], case["mu"], case["theta0"], case["thetaf"], xi0, xif)
+    thrust_bvp = np.asarray(bvp.thrust(thetas), dtype=float)
+    res.checks += _cho2008_vs_bvp(thrust_c, thrust_bvp)
+    if plots_dir is not None:
+        res.plots += _cho2008_plots(plots_dir, core, orbit, plan, xi0, xif, thetas, thrust_c, thrust_bvp)
+    return res
 
-    # 1. The paper's printed values. Printed to 6 digits: 1e-5 relative. lambda2
-    #    and lambda5 are small differences sensitive to the rounding of ydot0 in
-    #    eq. (34a) (papers/README.md): 1e-3. lambda3 is 0 (z decouples): checked
-    #    in absolute terms against 1e-12 max|lambda0|, i.e. zero to rounding.
-    res.checks.append(Check("J [m^2/s^4]", paper, case["cost"], plan.cost, 1e-5))
+
+def _cho2008_paper_values(plan) -> List[Check]:
+    """The paper's printed values. Printed to 6 digits: 1e-5 relative. lambda2 and lambda5 are
+    small differences sensitive to the rounding of ydot0 in eq. (34a) (papers/README.md): 1e-3.
+    lambda3 is 0 (z decouples): checked in absolute terms against 1e-12 max|lambda0|, i.e. zero
+    to rounding."""
+    case, paper = CHO2008, "paper"
+    checks = [Check("J [m^2/s^4]", paper, case["cost"], plan.cost, 1e-5)]
     lam_scale = max(abs(v) for v in case["lambda0"])
     lam_tol = [1e-5, 1e-3, 1e-12, 1e-5, 1e-3, 1e-5]
     for i in range(6):
         if case["lambda0"][i] == 0.0:
-            res.checks.append(Check("lambda~%d" % (i + 1), paper, 0.0, float(plan.lambda0[i]), lam_tol[i],
-                                    kind="abs", scale=lam_scale, note="|value| / max|lambda~0|"))
+            checks.append(Check("lambda~%d" % (i + 1), paper, 0.0, float(plan.lambda0[i]), lam_tol[i],
+                                kind="abs", scale=lam_scale, note="|value| / max|lambda~0|"))
         else:
-            res.checks.append(Check("lambda~%d" % (i + 1), paper, case["lambda0"][i],
-                                    float(plan.lambda0[i]), lam_tol[i]))
+            checks.append(Check("lambda~%d" % (i + 1), paper, case["lambda0"][i],
+                                float(plan.lambda0[i]), lam_tol[i]))
+    return checks
 
-    # 2. The paper's states are periodic relative orbits (README: ydot0 =
-    #    -x0 n (2+e)/sqrt((1+e)(1-e)^3) at perigee), printed to 6 digits. The
-    #    formula gives -0.5393848 and -1.0787696: the paper's -1.07876 is one
-    #    unit off in its last digit, hence 2 units of the 6th digit, 2e-5 relative.
+
+def _cho2008_periodic_states(core, orbit, xi0, xif) -> List[Check]:
+    """The paper's states are periodic relative orbits (README: ydot0 =
+    -x0 n (2+e)/sqrt((1+e)(1-e)^3) at perigee), printed to 6 digits. The formula gives
+    -0.5393848 and -1.0787696: the paper's -1.07876 is one unit off in its last digit, hence 2
+    units of the 6th digit, 2e-5 relative. The exactly periodic state returns to itself after
+    one revolution under the ffcore STM: a closed form, so rounding level; 1e-10 relative to
+    |x0|."""
+    th0 = CHO2008["theta0"]
     ydot_factor = -orbit.n * (2.0 + orbit.ecc) / math.sqrt((1.0 + orbit.ecc) * (1.0 - orbit.ecc) ** 3)
-    res.checks.append(Check("periodic ydot0 [m/s]", "x0 n(2+e)/sqrt((1+e)(1-e)^3)", ydot_factor * xi0[0],
-                            xi0[4], 2e-5))
-    res.checks.append(Check("periodic ydotf [m/s]", "x0 n(2+e)/sqrt((1+e)(1-e)^3)", ydot_factor * xif[0],
-                            xif[4], 2e-5))
-    # The exactly periodic state returns to itself after one revolution under
-    # the ffcore STM: a closed form, so rounding level; 1e-10 relative to |x0|.
+    checks = [Check("periodic ydot0 [m/s]", "x0 n(2+e)/sqrt((1+e)(1-e)^3)", ydot_factor * xi0[0], xi0[4], 2e-5),
+              Check("periodic ydotf [m/s]", "x0 n(2+e)/sqrt((1+e)(1-e)^3)", ydot_factor * xif[0], xif[4], 2e-5)]
     xi0_exact = xi0.copy()
     xi0_exact[4] = ydot_factor * xi0[0]
     back = _propagate_uncontrolled(core, orbit, th0, xi0_exact, [th0 + 2.0 * math.pi])[0]
-    res.checks.append(Check("STM one-rev return [m]", "periodic state", 0.0,
-                            float(np.max(np.abs(back[:3] - xi0_exact[:3]))), 1e-10, kind="abs",
-                            scale=float(np.linalg.norm(xi0_exact[:3])), note="/ |r0|"))
+    checks.append(Check("STM one-rev return [m]", "periodic state", 0.0,
+                        float(np.max(np.abs(back[:3] - xi0_exact[:3]))), 1e-10, kind="abs",
+                        scale=float(np.linalg.norm(xi0_exact[:3])), note="/ |r0|"))
+    return checks
 
-    # 3. Boundary conditions met by the planned state (eq. 32): quadrature and
-    #    solve accuracy; 1e-9 relative to the state size.
-    for label, th, target in (("state(theta0)", th0, xi0), ("state(thetaf)", thf, xif)):
+
+def _cho2008_boundary_conditions(plan, xi0, xif) -> List[Check]:
+    """Boundary conditions met by the planned state (eq. 32): quadrature and solve accuracy;
+    1e-9 relative to the state size."""
+    checks = []
+    for label, th, target in (("state(theta0)", CHO2008["theta0"], xi0), ("state(thetaf)", CHO2008["thetaf"], xif)):
         got = plan.state(th)
-        res.checks.append(Check(label + " position [m]", "boundary condition", 0.0,
-                                float(np.max(np.abs(got[:3] - target[:3]))), 1e-9, kind="abs",
-                                scale=float(np.max(np.abs(target[:3]))), note="/ max|r|"))
-        res.checks.append(Check(label + " velocity [m/s]", "boundary condition", 0.0,
-                                float(np.max(np.abs(got[3:] - target[3:]))), 1e-9, kind="abs",
-                                scale=float(np.max(np.abs(target[3:]))), note="/ max|v|"))
+        checks.append(Check(label + " position [m]", "boundary condition", 0.0,
+                            float(np.max(np.abs(got[:3] - target[:3]))), 1e-9, kind="abs",
+                            scale=float(np.max(np.abs(target[:3]))), note="/ max|r|"))
+        checks.append(Check(label + " velocity [m/s]", "boundary condition", 0.0,
+                            float(np.max(np.abs(got[3:] - target[3:]))), 1e-9, kind="abs",
+                            scale=float(np.max(np.abs(target[3:]))), note="/ max|v|"))
+    return checks
 
-    # 4. Independent: integrate the Tschauner-Hempel equations numerically
-    #    (reference.integrate_th, scipy ODE solver) with the C thrust from xi0
-    #    and compare with xif. Tolerance 1e-9 relative to the state size: the
-    #    integrator runs at rtol 1e-12 (DOP853), and over one revolution its
-    #    global error stays within a few hundred times that.
-    final = np.asarray(reference.integrate_th(case["sma"], case["ecc"], case["mu"], th0, thf, xi0,
-                                              plan.thrust), dtype=float)
-    res.checks.append(Check("integrated miss position [m]", "reference.integrate_th", 0.0,
-                            float(np.max(np.abs(final[:3] - xif[:3]))), 1e-9, kind="abs",
-                            scale=float(np.max(np.abs(xif[:3]))), note="/ max|r_f|"))
-    res.checks.append(Check("integrated miss velocity [m/s]", "reference.integrate_th", 0.0,
-                            float(np.max(np.abs(final[3:] - xif[3:]))), 1e-9, kind="abs",
-                            scale=float(np.max(np.abs(xif[3:]))), note="/ max|v_f|"))
 
-    # 5. Independent numpy/scipy implementation of the same closed form:
-    #    double rounding only, 1e-10 relative.
-    ref = reference.plan(case["sma"], case["ecc"], case["mu"], th0, thf, xi0, xif)
-    res.checks.append(Check("J vs reference", "reference.plan", float(ref.cost), plan.cost, 1e-10))
+def _cho2008_integrated(reference, plan, xi0, xif) -> List[Check]:
+    """Independent: integrate the Tschauner-Hempel equations numerically (reference.integrate_th,
+    scipy ODE solver) with the C thrust from xi0 and compare with xif. Tolerance 1e-9 relative
+    to the state size: the integrator runs at rtol 1e-12 (DOP853), and over one revolution its
+    global error stays within a few hundred times that."""
+    case = CHO2008
+    final = np.asarray(reference.integrate_th(case["sma"], case["ecc"], case["mu"], case["theta0"], case["thetaf"],
+                                              xi0, plan.thrust), dtype=float)
+    return [Check("integrated miss position [m]", "reference.integrate_th", 0.0,
+                  float(np.max(np.abs(final[:3] - xif[:3]))), 1e-9, kind="abs",
+                  scale=float(np.max(np.abs(xif[:3]))), note="/ max|r_f|"),
+            Check("integrated miss velocity [m/s]", "reference.integrate_th", 0.0,
+                  float(np.max(np.abs(final[3:] - xif[3:]))), 1e-9, kind="abs",
+                  scale=float(np.max(np.abs(xif[3:]))), note="/ max|v_f|")]
+
+
+def _cho2008_vs_reference(reference, plan, xi0, xif, thetas, thrust_c) -> List[Check]:
+    """Independent numpy/scipy implementation of the same closed form: double rounding only,
+    1e-10 relative (delta-v 1e-7: |T| has kinks, quadrature-limited)."""
+    case = CHO2008
+    ref = reference.plan(case["sma"], case["ecc"], case["mu"], case["theta0"], case["thetaf"], xi0, xif)
     ref_lam = np.asarray(ref.lambda0, dtype=float)
-    res.checks.append(Check("lambda~0 vs reference", "reference.plan", 0.0,
-                            float(np.max(np.abs(plan.lambda0 - ref_lam))), 1e-10, kind="abs",
-                            scale=float(np.max(np.abs(ref_lam))), note="max diff / max|lambda~0|"))
-    thetas = np.linspace(th0, thf, 401)
-    thrust_c = plan.thrust(thetas)
     thrust_ref = np.asarray(ref.thrust(thetas), dtype=float)
-    res.checks.append(Check("thrust vs reference", "reference.plan", 0.0,
-                            float(np.max(np.abs(thrust_c - thrust_ref))), 1e-10, kind="abs",
-                            scale=float(np.max(np.abs(thrust_ref))), note="max diff / max|T|"))
-    res.checks.append(Check("delta-v vs reference [m/s]", "reference.plan", float(ref.delta_v()),
-                            plan.delta_v, 1e-7, note="|T| has kinks: quadrature-limited"))
+    return [Check("J vs reference", "reference.plan", float(ref.cost), plan.cost, 1e-10),
+            Check("lambda~0 vs reference", "reference.plan", 0.0,
+                  float(np.max(np.abs(plan.lambda0 - ref_lam))), 1e-10, kind="abs",
+                  scale=float(np.max(np.abs(ref_lam))), note="max diff / max|lambda~0|"),
+            Check("thrust vs reference", "reference.plan", 0.0,
+                  float(np.max(np.abs(thrust_c - thrust_ref))), 1e-10, kind="abs",
+                  scale=float(np.max(np.abs(thrust_ref))), note="max diff / max|T|"),
+            Check("delta-v vs reference [m/s]", "reference.plan", float(ref.delta_v()),
+                  plan.delta_v, 1e-7, note="|T| has kinks: quadrature-limited")]
 
-    # 6. Independent numerical solution of the optimal-control BVP (scipy
-    #    solve_bvp on state + costate, residual tolerance 1e-9): collocation-
-    #    limited, 1e-7 of max|T| leaves two orders of magnitude for the error of
-    #    the interpolant between residual and solution.
-    bvp = reference.solve_ocp_bvp(case["sma"], case["ecc"], case["mu"], th0, thf, xi0, xif)
-    thrust_bvp = np.asarray(bvp.thrust(thetas), dtype=float)
-    res.checks.append(Check("thrust vs BVP", "reference.solve_ocp_bvp", 0.0,
-                            float(np.max(np.abs(thrust_c - thrust_bvp))), 1e-7, kind="abs",
-                            scale=float(np.max(np.abs(thrust_c))), note="max diff / max|T|"))
 
-    if plots_dir is not None:
-        from . import plots
+def _cho2008_vs_bvp(thrust_c, thrust_bvp) -> List[Check]:
+    """Independent numerical solution of the optimal-control BVP (scipy solve_bvp on state +
+    costate, residual tolerance 1e-9): collocation-limited, 1e-7 of max|T| leaves two orders of
+    magnitude for the error of the interpolant between residual and solution."""
+    return [Check("thrust vs BVP", "reference.solve_ocp_bvp", 0.0,
+                  float(np.max(np.abs(thrust_c - thrust_bvp))), 1e-7, kind="abs",
+                  scale=float(np.max(np.abs(thrust_c))), note="max diff / max|T|")]
 
-        theta_traj = np.linspace(th0, thf, 721)
-        rev = np.linspace(0.0, 2.0 * math.pi, 361)
-        reconf = plan.state(theta_traj)
-        ini = _propagate_uncontrolled(core, orbit, th0, xi0, th0 + rev)
-        fin = _propagate_uncontrolled(core, orbit, thf, xif, thf + rev)
-        res.plots.append(plots.plot_trajectory_3d(
-            os.path.join(plots_dir, "cho2008_fig1_trajectory.png"), reconf, ini, fin,
-            "Fig. 1: optimal reconfiguration, e = 0.1 (RSW)"))
-        res.plots.append(plots.plot_thrust(
-            os.path.join(plots_dir, "cho2008_fig2_thrust.png"), thetas, thrust_c,
-            "Fig. 2: thrust profiles (closed form)"))
-        res.plots.append(plots.plot_thrust_difference(
-            os.path.join(plots_dir, "cho2008_fig3_thrust_vs_bvp.png"), thetas, thrust_c - thrust_bvp,
-            "Fig. 3 (replacement): closed form minus numerical BVP"))
-    return res
+
+def _cho2008_plots(plots_dir, core, orbit, plan, xi0, xif, thetas, thrust_c, thrust_bvp) -> List[str]:
+    """Figures 1-3 of the paper (figure 3 replaced by closed form minus BVP); their paths."""
+    from . import plots
+
+    th0, thf = CHO2008["theta0"], CHO2008["thetaf"]
+    theta_traj = np.linspace(th0, thf, 721)
+    rev = np.linspace(0.0, 2.0 * math.pi, 361)
+    reconf = plan.state(theta_traj)
+    ini = _propagate_uncontrolled(core, orbit, th0, xi0, th0 + rev)
+    fin = _propagate_uncontrolled(core, orbit, thf, xif, thf + rev)
+    return [plots.plot_trajectory_3d(os.path.join(plots_dir, "cho2008_fig1_trajectory.png"), reconf, ini, fin,
+                                     "Fig. 1: optimal reconfiguration, e = 0.1 (RSW)"),
+            plots.plot_thrust(os.path.join(plots_dir, "cho2008_fig2_thrust.png"), thetas, thrust_c,
+                              "Fig. 2: thrust profiles (closed form)"),
+            plots.plot_thrust_difference(os.path.join(plots_dir, "cho2008_fig3_thrust_vs_bvp.png"), thetas,
+                                         thrust_c - thrust_bvp,
+                                         "Fig. 3 (replacement): closed form minus numerical BVP")]
 
 
 # Dumitriu, Lima & Udrea (2005), section 4: printed anomalies and closed-loop accuracy.
