@@ -99,6 +99,17 @@ def build_parser() -> argparse.ArgumentParser:
                      "(energy-optimal reconfiguration in elliptic orbits, RSW frame, SI units).")
     sub = parser.add_subparsers(dest="command", metavar="COMMAND", required=True)
 
+    _add_plan_parser(sub)
+    _add_validate_parser(sub)
+    _add_gc_parser(sub)
+    from ffcore.campaign import add_campaign_parser  # Monte Carlo campaigns on Dask (issue 6)
+    add_campaign_parser(sub)
+    _add_envelope_parser(sub)
+    return parser
+
+
+def _add_plan_parser(sub) -> None:
+    """``ffcore plan``: one closed-form reconfiguration."""
     p_plan = sub.add_parser(
         "plan", help="plan one energy-optimal reconfiguration",
         description="Closed-form energy-optimal reconfiguration (Cho, Park & Choi 2008) of one deputy "
@@ -133,6 +144,9 @@ def build_parser() -> argparse.ArgumentParser:
     p_plan.add_argument("--json", action="store_true", help="print one JSON object instead of a summary")
     p_plan.set_defaults(handler=_cmd_plan)
 
+
+def _add_validate_parser(sub) -> None:
+    """``ffcore validate``: the validation cases."""
     p_val = sub.add_parser(
         "validate", help="run the validation cases (paper values, independent checks)",
         description="Run the validation cases: the worked example of Cho, Park & Choi (2008) against the "
@@ -143,6 +157,9 @@ def build_parser() -> argparse.ArgumentParser:
     p_val.add_argument("--json", action="store_true", help="print one JSON object instead of a table")
     p_val.set_defaults(handler=_cmd_validate)
 
+
+def _add_gc_parser(sub) -> None:
+    """``ffcore gc``: the closed loop of a scenario."""
     p_gc = sub.add_parser(
         "gc", help="run the closed-loop guidance of a scenario against the truth simulation",
         description="Closed-loop guidance and control (Dumitriu, Lima & Udrea 2005): the C planner "
@@ -162,14 +179,13 @@ def build_parser() -> argparse.ArgumentParser:
     p_gc.add_argument("--no-progress", action="store_true", help="no progress bar on stderr")
     p_gc.set_defaults(handler=_cmd_gc)
 
-    from ffcore.campaign import add_campaign_parser  # Monte Carlo campaigns on Dask (issue 6)
-    add_campaign_parser(sub)
 
+def _add_envelope_parser(sub) -> None:
+    """``ffcore envelope``: the numerical envelope of the energy-optimal planner."""
     from ffcore import envelope  # numerical envelope of ff_eo_plan (issue 5, docs/envelope.md)
     p_env = sub.add_parser("envelope", help="numerical envelope of the energy-optimal planner "
                            "(docs/envelope.md)", description=envelope.DESCRIPTION)
     envelope.add_arguments(p_env).set_defaults(handler=_cmd_envelope)
-    return parser
 
 
 def _cmd_envelope(args: argparse.Namespace) -> int:
