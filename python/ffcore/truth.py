@@ -171,10 +171,10 @@ class _Thrust:
 
     The RSW axes at time tau after the chunk start are those at the start turned about w_hat by
     phi(tau) = theta(t0 + tau) - theta(t0), the chief's true-anomaly advance on its osculating
-    Keplerian orbit at the chunk start.  phi is tabulated at Chebyshev nodes by one vectorized
-    Kepler solve and fitted by a polynomial of degree _PHI_DEGREE in tau / h (chunks of at most
-    _MAX_THRUST_CHUNK s): fit error < 1e-12 rad even at perigee.  The orbit plane is taken as
-    fixed over a chunk (perturbations turn it by < 1e-10 rad in 120 s)."""
+    Keplerian orbit at the chunk start, a polynomial in tau / h: its Taylor series in closed
+    form (:func:`_phi_series`, chunks of at most _MAX_THRUST_CHUNK s), exact to round-off
+    even at perigee.  The orbit plane is taken as fixed over a chunk (perturbations turn it by
+    < 1e-10 rad in 120 s)."""
 
     def __init__(self):
         self.a_rsw = np.zeros(3)
@@ -182,7 +182,7 @@ class _Thrust:
         self.t_start = 0.0  # chunk start, seconds since this propagator's initial epoch
         self.h = 1.0  # chunk length [s]
         self.basis = np.eye(3)
-        self.coef = np.zeros(1)  # phi polynomial in s = tau / h, highest power first
+        self.coef = [0.0]  # phi polynomial in s = tau / h, highest power first
         self._chunk = None  # the above as Python floats, built by set_chunk
 
     def set_chunk(self, a_rsw, on, t_start, h, basis, coef) -> None:
@@ -228,36 +228,55 @@ class _Thrust:
 
 
 _MAX_THRUST_CHUNK = 120.0  # [s]
-_PHI_DEGREE = 10
+_PHI_TERM_TOL = 1e-17  # [rad]: the series stops after two consecutive terms below this
+_PHI_MAX_TERMS = 40
 
 
-def _phi_polynomial(chief_eci, h, mu):
-    """Coefficients (highest power first) of phi(s) = theta(t0 + s h) - theta(t0), s in [0, 1],
-    on the chief's osculating two-body orbit."""
-    el = _fr.eci_to_kepler(chief_eci, mu)
-    e = el["ecc"]
-    n = np.sqrt(mu / el["sma"] ** 3)
-    s = _PHI_NODES
-    M0 = float(_ref.true_to_mean(e, el["theta"]))
-    th = _ref.mean_to_true(e, M0 + n * h * s)
-    phi = th - th[0]
-    # np.polyfit(s, phi, _PHI_DEGREE) with its fixed design matrix built once (_PHI_LHS,
-    # _PHI_SCALE): the same lstsq call on the same matrices, so the same coefficients
-    c = np.linalg.lstsq(_PHI_LHS, phi, _PHI_RCOND)[0]
-    return (c.T / _PHI_SCALE).T
+def _phi_series(chief_eci, h, mu):
+    """Coefficients (highest power first) of the Taylor series of phi(s) = theta(t0 + s h) -
+    theta(t0), s in [0, 1], on the chief's osculating two-body orbit, to round-off.
 
-
-def _phi_design():
-    k = np.arange(_PHI_DEGREE + 1)
-    s = 0.5 * (1.0 - np.cos(np.pi * (k + 0.5) / (_PHI_DEGREE + 1)))  # Chebyshev nodes in [0, 1]
-    s = np.concatenate([[0.0], s, [1.0]])
-    lhs = np.vander(s, _PHI_DEGREE + 1)  # as np.polyfit builds it
-    scale = np.sqrt((lhs * lhs).sum(axis=0))
-    lhs /= scale
-    return s, lhs, scale, len(s) * np.finfo(float).eps
-
-
-_PHI_NODES, _PHI_LHS, _PHI_SCALE, _PHI_RCOND = _phi_design()
+    Closed form, no fit: with X = e cos E and Y = e sin E (E the eccentric anomaly) and s the
+    time in units of h, Kepler's equation gives E' = nu / D with D = 1 - X and nu = n h, so
+    X' = -Y E', Y' = X E' and theta' = sqrt(1 - e^2) nu / D^2.  Their power series follow
+    term by term from X(0) = 1 - r/a and Y(0) = r.v / sqrt(mu a) (Cauchy products; Q = 1/D);
+    the series of E in M converges within ~0.15 rad of M even at the GTO perigee, so for h <=
+    _MAX_THRUST_CHUNK the terms fall geometrically (4-20 terms) and it stops after two
+    consecutive terms below _PHI_TERM_TOL.  tests/python/test_truth.py checks it against
+    Kepler's equation solved at the evaluation points (reference.mean_to_true): < 1e-13 rad."""
+    rx, ry, rz, vx, vy, vz = np.asarray(chief_eci, dtype=float)[:6].tolist()
+    r = math.sqrt(rx * rx + ry * ry + rz * rz)
+    a = 1.0 / (2.0 / r - (vx * vx + vy * vy + vz * vz) / mu)
+    sq = math.sqrt(mu * a)
+    hn = math.sqrt((ry * vz - rz * vy) ** 2 + (rz * vx - rx * vz) ** 2 + (rx * vy - ry * vx) ** 2)
+    d0 = r / a
+    nu = math.sqrt(mu / (a * a * a)) * h
+    f = hn / sq * nu  # sqrt(1 - e^2) nu
+    X, Y = [1.0 - d0], [(rx * vx + ry * vy + rz * vz) / sq]  # series of e cos E, e sin E
+    jE = [0.0, nu / d0]  # j E_j, E_j the series of E
+    Q = [1.0 / d0]  # series of 1 / D
+    c = [0.0, f * Q[0] * Q[0]]  # c_k = theta_k h^k
+    small = 0
+    for m in range(1, _PHI_MAX_TERMS):
+        xm = ym = q = p = e_next = 0.0
+        for j in range(1, m + 1):
+            xm -= jE[j] * Y[m - j]
+            ym += jE[j] * X[m - j]
+        X.append(xm / m)
+        Y.append(ym / m)
+        for j in range(1, m + 1):
+            q += X[j] * Q[m - j]
+        Q.append(q * Q[0])
+        for j in range(m + 1):
+            p += Q[j] * Q[m - j]
+        c.append(f * p / (m + 1))
+        small = small + 1 if abs(c[-1]) <= _PHI_TERM_TOL else 0
+        if small == 2:
+            return c[::-1]
+        for j in range(1, m + 1):
+            e_next += X[j] * jE[m - j + 1]
+        jE.append(e_next / d0)
+    raise RuntimeError("phi series: no convergence in %d terms (h = %g s too long)" % (_PHI_MAX_TERMS, h))
 
 
 class TruthSim:
@@ -473,7 +492,7 @@ class TruthSim:
                 chief = self.chief_eci()
                 C = _fr.rsw_basis_eci(chief)
                 h = t_next - self._time
-                coef = _phi_polynomial(chief, h, brahe_gm_earth())
+                coef = _phi_series(chief, h, brahe_gm_earth())
                 for i, th in enumerate(self._thrust):
                     th.set_chunk(a_rsw[i].copy(), on[i], self._time - self._prop_t0[i + 1], h, C, coef)
             else:

@@ -110,7 +110,7 @@ def test_constant_thrust_gives_expected_delta_v(frame, t0):
     c_ref, d_ref = scipy_thrust_reference(X0, a_rsw, dt, t0)
     # tolerances: both integrators at ~1e-12 relative on 4.6e7 m -> ~1e-4 m in ECI; in the
     # relative state the chief's and deputy's errors largely cancel; the thrust-frame rotation
-    # is fitted to < 1e-12 rad (see truth._Thrust)
+    # is a closed-form series exact to round-off (see truth._phi_series)
     np.testing.assert_allclose(sim.deputies_eci()[0, :3], d_ref[:3], rtol=0, atol=2e-4)
     np.testing.assert_allclose(sim.deputies_eci()[0, 3:], d_ref[3:], rtol=0, atol=1e-7)
     np.testing.assert_allclose(sim.chief_eci(), c_ref, rtol=0, atol=2e-4)
@@ -273,11 +273,10 @@ def test_gto_scenario_all_perturbations_smoke():
     assert abs(sim.true_anomaly - sim.true_anomaly_nominal) < 2e-5
 
 
-def test_thrust_callback_and_phi_fit_bit_identical_to_array_form():
+def test_thrust_callback_bit_identical_to_array_form():
     """The thrust control input brahe calls at every force evaluation is written with Python
     floats for speed; expected value: its array form (_Thrust.reference_call, the original
-    code), EXACTLY, at random times of chunks with random commands and GTO frames. The phi fit
-    (cached design matrix) must equal numpy.polyfit on the same nodes exactly."""
+    code), EXACTLY, at random times of chunks with random commands and GTO frames."""
     rng = np.random.default_rng(8)
     th = T._Thrust()
     for k in range(200):
@@ -285,8 +284,7 @@ def test_thrust_callback_and_phi_fit_bit_identical_to_array_form():
         chief = F.kepler_to_eci(GTO["sma"], GTO["ecc"], np.radians(7.0), 0.0, np.radians(-90.0),
                                 float(REF.time_to_true(GTO["sma"], GTO["ecc"], MU, t)), MU)
         h = float(rng.choice([1e-3, 7.0, 10.0, 120.0]))
-        coef = T._phi_polynomial(chief, h, MU)
-        assert np.array_equal(coef, np.polyfit(T._PHI_NODES, _phi_nodes(chief, h), T._PHI_DEGREE))
+        coef = T._phi_series(chief, h, MU)
         a = rng.normal(size=3) * 10.0 ** rng.uniform(-9, -4)
         th.set_chunk(a, True, rng.uniform(0, 1e4), h, F.rsw_basis_eci(chief), coef)
         for tau in rng.uniform(0.0, h, 5):
@@ -296,12 +294,28 @@ def test_thrust_callback_and_phi_fit_bit_identical_to_array_form():
     assert np.array_equal(th(1.0, None, None), np.zeros(6)) and np.array_equal(th.reference_call(1.0, None, None), np.zeros(6))
 
 
-def _phi_nodes(chief, h):
-    el = F.eci_to_kepler(chief, MU)
-    n = np.sqrt(MU / el["sma"] ** 3)
-    M0 = float(REF.true_to_mean(el["ecc"], el["theta"]))
-    th = REF.mean_to_true(el["ecc"], M0 + n * h * T._PHI_NODES)
-    return th - th[0]
+@pytest.mark.parametrize("ecc,sma", [(GTO["ecc"], GTO["sma"]), (0.1, GTO["sma"]), (0.0, GTO["sma"]),
+                                     (0.95, 1.3e8)])
+def test_phi_series_matches_kepler_solve(ecc, sma):
+    """The frame-rotation angle phi(tau) of a thrust chunk (closed-form Taylor series of the
+    true anomaly, truth._phi_series); expected: the independent reference theta(M0 + n tau) -
+    theta(M0), Kepler's equation solved at each point (reference.mean_to_true), within 1e-13
+    rad at 21 points of chunks of 1 ms to 120 s anywhere on the orbit (perigee included; e = 0.95
+    with a 6500 km perigee as a harder case)."""
+    rng = np.random.default_rng(5)
+    s = np.linspace(0.0, 1.0, 21)
+    period = 2.0 * np.pi * np.sqrt(sma ** 3 / MU)
+    for _ in range(150):
+        t = rng.uniform(0.0, period)
+        chief = F.kepler_to_eci(sma, ecc, np.radians(7.0), 0.3, np.radians(-90.0),
+                                float(REF.time_to_true(sma, ecc, MU, t)), MU)
+        for h in (1e-3, 10.0, 120.0):
+            el = F.eci_to_kepler(chief, MU)
+            n = np.sqrt(MU / el["sma"] ** 3)
+            M0 = float(REF.true_to_mean(el["ecc"], el["theta"]))
+            th = REF.mean_to_true(el["ecc"], M0 + n * h * np.concatenate([[0.0], s]))
+            phi = np.polyval(T._phi_series(chief, h, MU), s)
+            np.testing.assert_allclose(phi, th[1:] - th[0], rtol=0, atol=1e-13)
 
 
 def test_relative_states_cache_follows_the_state():
