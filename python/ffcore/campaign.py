@@ -728,8 +728,9 @@ def run_campaign_cli(args) -> int:
     else:
         print(format_summary(summary))
         t = summary["timing"]
-        print("%d runs in %.1f s on %d workers: %.3f runs/s; output in %s"
-              % (t["runs_this_session"], t["wall_s"], t["workers"], t["runs_per_s"] or 0.0, args.out))
+        print("%d runs in %.1f s on %d workers: %.3f runs/s; resident memory per worker %s MB; output in %s"
+              % (t["runs_this_session"], t["wall_s"], t["workers"], t["runs_per_s"] or 0.0,
+                 ", ".join("%.0f" % m for m in t["worker_rss_mb"]) or "?", args.out))
     if summary["lost"]:
         sys.stderr.write("ffcore campaign: %d runs lost to worker failures (%s): run again with --resume\n"
                          % (len(summary["lost"]), ", ".join(str(x["run"]) for x in summary["lost"][:10])))

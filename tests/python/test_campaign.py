@@ -286,6 +286,72 @@ def test_same_table_with_1_and_2_workers(tmp_path, spec, table_1worker, cluster2
     _rows_equal([r for r in t2 if r["run"] in (0, 5, 11)], local)
 
 
+@pytest.fixture(scope="module")
+def cli_cluster(tmp_path_factory):
+    """A real multi-process cluster started from the command line, as on a cluster's nodes:
+    ``dask scheduler`` and two ``dask worker`` processes (one thread each), each a separate
+    process group with this checkout's ffcore on its PYTHONPATH. Yields the scheduler address;
+    stops the three processes (their groups) afterwards."""
+    from distributed import Client
+
+    dask = os.path.join(os.path.dirname(sys.executable), "dask")
+    if not os.path.exists(dask):
+        pytest.skip("no dask command next to %s" % sys.executable)
+    d = tmp_path_factory.mktemp("cli-cluster")
+    sched_file = str(d / "scheduler.json")
+    env = dict(os.environ, PYTHONPATH=os.path.dirname(os.path.dirname(os.path.abspath(cp.__file__))))
+    procs = []
+
+    def start(*args, log):
+        with open(d / log, "w") as f:
+            procs.append(subprocess.Popen([dask, *args], env=env, cwd=str(d), stdout=f, stderr=subprocess.STDOUT,
+                                          start_new_session=True))
+
+    try:
+        start("scheduler", "--host", "127.0.0.1", "--port", "0", "--no-dashboard", "--scheduler-file", sched_file,
+              log="scheduler.log")
+        for w in (1, 2):
+            start("worker", "--scheduler-file", sched_file, "--nthreads", "1", "--nworkers", "1", "--no-dashboard",
+                  "--name", "cli-worker-%d" % w, log="worker-%d.log" % w)
+        t0 = time.time()
+        while not os.path.exists(sched_file) and time.time() - t0 < 60:
+            time.sleep(0.2)
+        with Client(scheduler_file=sched_file, timeout="60s") as client:
+            client.wait_for_workers(2, timeout=120)
+            address = client.scheduler.address
+            pids = set(client.run(os.getpid).values())
+        assert len(pids) == 2 and os.getpid() not in pids
+        yield address
+    finally:
+        for p in procs[::-1]:
+            if p.poll() is None:
+                os.killpg(p.pid, signal.SIGTERM)
+        for p in procs:
+            try:
+                p.wait(timeout=30)
+            except subprocess.TimeoutExpired:
+                os.killpg(p.pid, signal.SIGKILL)
+                p.wait(timeout=30)
+
+
+def test_command_line_cluster_gives_the_local_table(tmp_path, table_1worker, cli_cluster):
+    """``ffcore campaign --scheduler tcp://...`` (the CLI, in its own process) against a scheduler
+    and two workers started with ``dask scheduler`` / ``dask worker``; expected: the same table,
+    bit for bit, as the 1-worker local cluster's first 8 runs, with both workers used."""
+    f = tmp_path / "cheap.json"
+    f.write_text(json.dumps(cheap_dict()))
+    out = tmp_path / "out"
+    p = subprocess.run([sys.executable, "-m", "ffcore", "campaign", "--scenario", str(f), "--runs", "8",
+                        "--seed", "7", "--dt", repr(DT), "--scheduler", cli_cluster, "--out", str(out),
+                        "--no-figures", "--no-progress", "--json"],
+                       capture_output=True, text=True, timeout=600)
+    assert p.returncode == 0, p.stderr
+    summary = json.loads(p.stdout.strip().splitlines()[-1])
+    assert summary["timing"]["workers"] == 2 and summary["runs_ok"] == 8 and not summary["lost"]
+    assert len(summary["timing"]["worker_rss_mb"]) == 2
+    _rows_equal(cp.read_table(out), [r for r in table_1worker if r["run"] < 8])
+
+
 def test_resume_skips_runs_and_refuses_another_campaign(tmp_path, spec, table_1worker, cluster2):
     s = cp.run_campaign(spec, 5, tmp_path, scheduler=cluster2.scheduler_address, figures=False)
     assert s["timing"]["runs_this_session"] == 5
