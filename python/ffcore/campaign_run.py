@@ -271,6 +271,17 @@ def _truth_class(base, d: Draw, disp: Dispersions, probe: dict):
             finally:
                 probe["truth_s"] += _time.perf_counter() - t0
 
+        def _settle(self):  # the "segments" stepping integrates here, when a state is asked for
+            t0 = _time.perf_counter()
+            try:
+                return super()._settle()
+            finally:
+                probe["truth_s"] += _time.perf_counter() - t0
+
+        def skip_measurement(self):
+            if np.any(self._cmp_nav_sig > 0.0):
+                self._cmp_nav_rng.normal(size=(self.n, 6))
+
         def measured_relative_states(self, frame=None):
             x = self.relative_states(frame)
             if np.any(self._cmp_nav_sig > 0.0):

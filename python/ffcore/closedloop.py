@@ -51,6 +51,13 @@ avoidance, every perturbation: dt = 10 s gives final errors of 1-2e-5 m and 0.6-
 1.6 s; dt = 60 s gives 1.4-1.6e-5 m and 0.8-1e-6 m/s in 0.35 s (the last replans, 70 s apart
 and 50 s before t2, absorb the sampling error; tests/python/test_closedloop.py).
 
+The loop asks the truth for states only at the replans (and for the history of every truth-step
+boundary at the end, ``TruthSim.boundary_states``); between replans the C guidance is handed its
+last measurement, which it does not read (it reads states only when it replans), and the skipped
+measurements' navigation noise is drawn all the same (``TruthSim.skip_measurement``). With the
+truth's ``stepping="segments"`` (``truth_overrides``) the truth then integrates only at the
+replans and every <= 240 s instead of at every truth step (docs/truth.md, "Stepping").
+
 Outputs (:class:`ClosedLoopResult`): histories at every truth-step boundary (time, true
 relative states in LVLH with d/dt velocities, applied commands, pair distances), final
 position/velocity errors of each spacecraft against its target, delta-v actually applied
@@ -221,6 +228,12 @@ class _CGuidance:
     @property
     def replans(self) -> int:
         return self.guidance.replans
+
+    def replan_due(self, t: float) -> bool:
+        """Whether :meth:`step` at t replans (ff_guidance_step_lvlhd_dt's rule), so reads the
+        states it is handed."""
+        g = self.guidance
+        return (not g.have_plan or t >= g.next_replan) and t <= g.t2 - g.min_replan_window
 
     @property
     def next_replan(self) -> float:
@@ -499,8 +512,8 @@ def _loop(setup: _Setup, progress: bool, callback: Optional[Callable[[float], No
     instants (module docstring), recording the samples, commands and replans."""
     sc, g, sim, dt = setup.sc, setup.guidance, setup.sim, setup.dt
     t1, t2 = sc.window.t1, sc.window.t2
-    times = [t1]
-    states = [sim.relative_states("lvlh")]
+    sim.record_boundary_states()
+    meas = None
     cmds: List[np.ndarray] = []
     replan_times: List[float] = []
     plan_info: List[dict] = []
@@ -513,11 +526,13 @@ def _loop(setup: _Setup, progress: bool, callback: Optional[Callable[[float], No
     clamped_time = np.zeros(sc.n_spacecraft)
     try:
         while t < t2 - eps:
-            meas = None
-            if g.needs_states_every_cycle or g.replan_due(t):
-                # no navigation error: the measurement is the truth at t, already sampled
+            if g.replan_due(t):
                 meas = core.lvlh_xyz_to_paper_order(sim.measured_relative_states("lvlh") if setup.noisy
-                                                    else states[-1])
+                                                    else sim.relative_states("lvlh"))
+            elif g.needs_states_every_cycle and setup.noisy:
+                sim.skip_measurement()  # the same noise draws as a measurement at every cycle
+            # a guidance handed states every cycle reads them only when it replans: between
+            # replans it gets the last measurement, so the truth is not asked for a state
             cmd, replanned = g.step(t, meas)
             if replanned:
                 replan_times.append(t)
@@ -535,14 +550,13 @@ def _loop(setup: _Setup, progress: bool, callback: Optional[Callable[[float], No
             at_limit = (cmd == 0.0) | (np.abs(acmd - u_lim) <= u_tol)
             clamped_time += h * at_limit.sum(axis=1) / 3.0
             t = t_next
-            times.append(t)
-            states.append(sim.relative_states("lvlh"))
             bar.update(h, "replans %d" % g.replans)
             if callback is not None:
                 callback(t)
     finally:
         bar.close()
-    return _History(times=times, states=states, commands=cmds, replan_times=replan_times, plan_info=plan_info,
+    times, states = sim.boundary_states("lvlh")
+    return _History(times=list(times), states=list(states), commands=cmds, replan_times=replan_times, plan_info=plan_info,
                     clamped_time=clamped_time, runtime_s=_time.perf_counter() - setup.t_wall)
 
 

@@ -91,6 +91,11 @@ class TruthOptions:
     because brahe re-evaluates the full rotation at every force evaluation.  Both spacecraft of
     a pair see the same field, so the relative-motion effect of the simplification is ~1e-3 of
     the differential J2 effect.
+
+    ``stepping``: "cycles" (default) integrates each :meth:`TruthSim.propagate` call when it is
+    made, with an integrator stop at its end; "segments" records the commands and integrates
+    when a state is asked for, in segments of up to 240 s, the command changes within them
+    carried exactly without stops (docs/truth.md, "Stepping"; ~3x cheaper at 10 s commands).
     """
 
     gravity_degree: int = 0
@@ -112,6 +117,7 @@ class TruthOptions:
     rel_tol: float = 1e-12
     abs_tol: float = 1e-9
     full_earth_rotation: bool = False
+    stepping: str = "cycles"
 
     def validate(self) -> None:
         """Raise ValueError on an inconsistent option."""
@@ -129,6 +135,8 @@ class TruthOptions:
             raise ValueError("navigation sigmas must be >= 0")
         if not (self.rel_tol > 0.0 and self.abs_tol > 0.0):
             raise ValueError("tolerances must be > 0")
+        if self.stepping not in ("cycles", "segments"):
+            raise ValueError("stepping must be 'cycles' or 'segments'")
 
 
 @dataclass(frozen=True)
@@ -228,6 +236,8 @@ class _Thrust:
 
 
 _MAX_THRUST_CHUNK = 120.0  # [s]
+_SEGMENT_MAX = 240.0  # longest segment of the "segments" stepping [s] ...
+_SEGMENT_TURN = 0.01  # ... and the most its chief's RSW frame turns [rad]
 _PHI_TERM_TOL = 1e-17  # [rad]: the series stops after two consecutive terms below this
 _PHI_MAX_TERMS = 40
 
@@ -279,6 +289,172 @@ def _phi_series(chief_eci, h, mu):
     raise RuntimeError("phi series: no convergence in %d terms (h = %g s too long)" % (_PHI_MAX_TERMS, h))
 
 
+# ------------------------------------------------------------------------------ segment stepping
+_SMOOTH_DEGREE = 3  # degree of the smooth thrust carried by brahe over a segment
+_GL_X, _GL_WX = np.polynomial.legendre.leggauss(8)
+_GL_S, _GL_W = 0.5 * (_GL_X + 1.0), 0.5 * _GL_WX  # Gauss-Legendre nodes and weights on [0, 1]
+
+
+class _SmoothThrust:
+    """Control input for one deputy over a segment of the "segments" stepping: a smooth
+    commanded acceleration p(s), three polynomials in s = tau / h (chief's RSW axes, held in the
+    ROTATING frame), turned into ECI like :class:`_Thrust` (basis at the segment start turned by
+    phi(s) about w_hat).  The exact piecewise-constant command differs from p by a small
+    residual that :meth:`TruthSim._integrate_segment` adds to the state linearly."""
+
+    def __init__(self):
+        self.on = False
+        self._seg = None
+
+    def set_segment(self, on, t_start, h, basis, coef_phi, poly) -> None:
+        """poly: (3, d+1) coefficients in s, highest power first."""
+        self.on = on
+        b = basis.tolist()
+        self._seg = (float(t_start), float(h), [float(c) for c in coef_phi], [list(map(float, p)) for p in poly],
+                     [b[0][0], b[1][0], b[2][0]], [b[0][1], b[1][1], b[2][1]], [b[0][2], b[1][2], b[2][2]])
+
+    def __call__(self, t, state, params):
+        if not self.on:
+            return np.zeros(6)
+        t_start, h, coef, (px, py, pz), r0, s0, w0 = self._seg
+        sv = (t - t_start) / h
+        phi = a0 = a1 = a2 = 0.0
+        for c in coef:
+            phi = phi * sv + c
+        for c in px:
+            a0 = a0 * sv + c
+        for c in py:
+            a1 = a1 * sv + c
+        for c in pz:
+            a2 = a2 * sv + c
+        c, s = math.cos(phi), math.sin(phi)
+        p = a0 * c - a1 * s
+        q = a0 * s + a1 * c
+        return np.array([0.0, 0.0, 0.0, p * r0[0] + q * s0[0] + a2 * w0[0], p * r0[1] + q * s0[1] + a2 * w0[1],
+                         p * r0[2] + q * s0[2] + a2 * w0[2]])
+
+
+def _fit_smooth(sa, sb, b):
+    """(3, d+1) polynomial coefficients in s (highest first) whose means over the pieces [sa_j,
+    sb_j] fit the piece commands b (J, 3) in least squares (degree d = min(J - 1,
+    _SMOOTH_DEGREE)); exactly the constant when every piece has the same command."""
+    if np.all(b == b[0]):
+        return b[0][:, None].copy()
+    d = min(len(sa) - 1, _SMOOTH_DEGREE)
+    m = np.arange(d + 1)
+    A = (sb[:, None] ** (m + 1) - sa[:, None] ** (m + 1)) / ((m + 1) * (sb - sa)[:, None])
+    c = np.linalg.lstsq(A, b, rcond=None)[0]  # (d+1, 3), lowest power first
+    return c[::-1].T.copy()
+
+
+def _rotate_rsw(basis, phi, v):
+    """ECI vectors of RSW-axis vectors v (..., 3) held in the rotating frame, the frame turned by
+    phi (...) about w_hat from ``basis`` (columns r, s, w)."""
+    c, s = np.cos(phi), np.sin(phi)
+    p = v[..., 0] * c - v[..., 1] * s
+    q = v[..., 0] * s + v[..., 1] * c
+    return p[..., None] * basis[:, 0] + q[..., None] * basis[:, 1] + v[..., 2:3] * basis[:, 2]
+
+
+def _kepler_states(state0, dts, mu):
+    """Two-body ECI states at times dts [s] after state0 (f and g functions in the
+    eccentric-anomaly difference; elliptic orbits): state0 (6,) and dts (K,) -> (K, 6), or
+    state0 (J, 6) and dts (J, M) -> (J, M, 6)."""
+    one = np.ndim(state0) == 1
+    x0 = np.atleast_2d(state0)
+    dt = np.asarray(dts, dtype=float).reshape(1, -1) if one else np.asarray(dts, dtype=float)
+    r0v, v0v = x0[:, :3], x0[:, 3:]
+    r0 = np.sqrt(np.einsum("ji,ji->j", r0v, r0v))[:, None]
+    a = 1.0 / (2.0 / r0 - np.einsum("ji,ji->j", v0v, v0v)[:, None] / mu)
+    n = np.sqrt(mu / a ** 3)
+    ec, es = 1.0 - r0 / a, np.einsum("ji,ji->j", r0v, v0v)[:, None] / np.sqrt(mu * a)  # e cos E0, e sin E0
+    M = n * dt
+    dE = M.copy()
+    for _ in range(50):
+        step = (dE - ec * np.sin(dE) + es * (1.0 - np.cos(dE)) - M) / (1.0 - ec * np.cos(dE) + es * np.sin(dE))
+        dE -= step
+        if np.all(np.abs(step) <= 1e-15 * (1.0 + np.abs(dE))):
+            break
+    cd, sd = np.cos(dE), np.sin(dE)
+    r = a * (1.0 - ec * cd + es * sd)
+    f = 1.0 - (a / r0) * (1.0 - cd)
+    g = dt - (dE - sd) / n
+    fd = -np.sqrt(mu * a) * sd / (r * r0)
+    gd = 1.0 - (a / r) * (1.0 - cd)
+    out = np.concatenate([f[..., None] * r0v[:, None, :] + g[..., None] * v0v[:, None, :],
+                          fd[..., None] * r0v[:, None, :] + gd[..., None] * v0v[:, None, :]], axis=-1)
+    return out[0] if one else out
+
+
+def _hermite(y0, y1, h, u):
+    """Cubic Hermite interpolation of a state [x, x'] (..., 6) known at u = 0 (y0) and u = 1 (y1),
+    h the interval [s]: values and derivatives at u (K,) -> (K, ..., 6)."""
+    u = np.asarray(u, dtype=float).reshape((-1,) + (1,) * np.ndim(y0))
+    x0, d0, x1, d1 = y0[..., :3], y0[..., 3:] * h, y1[..., :3], y1[..., 3:] * h
+    h00, h10, h01, h11 = 2 * u ** 3 - 3 * u ** 2 + 1, u ** 3 - 2 * u ** 2 + u, -2 * u ** 3 + 3 * u ** 2, u ** 3 - u ** 2
+    g00, g10, g01, g11 = 6 * u ** 2 - 6 * u, 3 * u ** 2 - 4 * u + 1, -6 * u ** 2 + 6 * u, 3 * u ** 2 - 2 * u
+    x = h00 * x0 + h10 * d0 + h01 * x1 + h11 * d1
+    v = (g00 * x0 + g10 * d0 + g01 * x1 + g11 * d1) / h
+    return np.concatenate([x, v], axis=-1)
+
+
+def _rel_rsw_many(chief, rho):
+    """Relative RSW states (K, N, 6) of ECI relative states rho (K, N, 6) = deputy - chief, from
+    the chief's ECI states (K, 6) (eci_to_rsw, vectorized over K)."""
+    r, v = chief[:, :3], chief[:, 3:]
+    rh = r / np.linalg.norm(r, axis=1)[:, None]
+    h = np.cross(r, v)
+    wh = h / np.linalg.norm(h, axis=1)[:, None]
+    sh = np.cross(wh, rh)
+    C = np.stack([rh, sh, wh], axis=2)  # (K, 3, 3), columns r, s, w
+    w = h / np.einsum("ki,ki->k", r, r)[:, None]
+    dr = rho[..., :3]
+    dv = rho[..., 3:] - np.cross(w[:, None, :], dr)
+    return np.concatenate([np.einsum("kni,kij->knj", dr, C), np.einsum("kni,kij->knj", dv, C)], axis=-1)
+
+
+class _ChiefArc:
+    """The chief's states inside a segment [s0, s1] of known end states c0, c1: its two-body
+    motion from s0 plus a cubic Hermite of the rest (the perturbations' displacement, < 0.05 m
+    over 120 s and smooth), so within ~1e-8 m and 1e-11 m/s of the integrated chief."""
+
+    def __init__(self, c0, c1, s0, s1, mu):
+        self.c0, self.c1, self.s0, self.s1, self.mu = c0, c1, s0, s1, mu
+
+    def at(self, times):
+        """(K, 6) ECI states at times (K,) in [s0, s1]."""
+        h = self.s1 - self.s0
+        kep = _kepler_states(self.c0, np.append(times - self.s0, h), self.mu)
+        return kep[:-1] + _hermite(np.zeros(6), self.c1 - kep[-1], h, (times - self.s0) / h)
+
+
+class _PieceNodes:
+    """Gauss-Legendre nodes of the pieces [ta_j, tb_j] of a segment and the exact commanded
+    ECI accelerations there (``a``, (N, M, 3)): command b_j held in the chief's rotating frame
+    from the piece's start, as the "cycles" stepping holds it (RSW axes of the chief at ta_j
+    turned by the osculating true-anomaly advance, :func:`_phi_series`). ``w`` time weights
+    (M,), ``tau`` times (M,). ``chief`` None: no thrust (a = 0)."""
+
+    def __init__(self, ta, tb, b, chief, mu):
+        L = tb - ta
+        self.tau = (ta[:, None] + L[:, None] * _GL_S).ravel()
+        self.w = (L[:, None] * _GL_W).ravel()
+        n = b.shape[1]
+        self.a = np.zeros((n, self.tau.size, 3))
+        if chief is None:
+            return
+        starts = chief.at(ta)
+        starts[0] = chief.c0
+        # the RSW axes at a node: r_hat of the piece's two-body orbit there, w_hat of its plane
+        kep = _kepler_states(starts, L[:, None] * _GL_S[None, :], mu)[..., :3]  # (J, k, 3)
+        rh = kep / np.linalg.norm(kep, axis=-1)[..., None]
+        h = np.cross(starts[:, :3], starts[:, 3:])
+        wh = h / np.linalg.norm(h, axis=-1)[:, None]
+        sh = np.cross(wh[:, None, :], rh)
+        a = (b[:, :, None, 0:1] * rh[:, None] + b[:, :, None, 1:2] * sh[:, None]
+             + b[:, :, None, 2:3] * wh[:, None, None, :])  # (J, N, k, 3)
+        self.a = a.transpose(1, 0, 2, 3).reshape(n, -1, 3)
+
 class TruthSim:
     """Step-by-step truth simulator of a chief and N deputies (see the module docstring).
 
@@ -324,6 +500,8 @@ class TruthSim:
                                                      float(ss), 0.0, bh.TimeSystem.UTC)
         self._cfg_prop = (bh.NumericalPropagationConfig.with_method(bh.IntegrationMethod.RKN1210)
                           .with_rel_tol(opts.rel_tol).with_abs_tol(opts.abs_tol))
+        if opts.stepping == "segments":  # a propagator restarted at a segment's end: first try a whole one
+            self._cfg_prop = self._cfg_prop.with_initial_step(_SEGMENT_MAX)
         self._force = self._force_config()
         cd = _per_sc(opts.cd, self.n, "cd")
         cr = _per_sc(opts.cr, self.n, "cr")
@@ -336,9 +514,14 @@ class TruthSim:
         chief = _fr.kepler_to_eci(self.sma, self.ecc, self.inc, self.raan, self.argp, th0, self.mu)
         rel_rsw = x0 if self.frame == "rsw" else _fr.lvlh_to_rsw(x0)
         deps = _fr.rsw_to_eci(chief, rel_rsw)
-        self._thrust = [_Thrust() for _ in range(self.n)]
-        self._prop_chief = self._make_prop(chief, self._params_chief, None)
-        self._props = [self._make_prop(deps[i], self._params[i], self._thrust[i]) for i in range(self.n)]
+        self._gm = brahe_gm_earth()
+        self._segments = opts.stepping == "segments"
+        self._thrust = [_SmoothThrust() if self._segments else _Thrust() for _ in range(self.n)]
+        self._t_int = self._time  # time the propagators have reached [s]
+        self._pending: list = []  # (t_start, t_end, a_rsw (N, 3)) propagated but not yet integrated
+        self._samples = None  # [(t, relative RSW states)] at propagate() boundaries, once recording
+        self._prop_chief = self._make_prop(chief, self._params_chief, None, self._time)
+        self._props = [self._make_prop(deps[i], self._params[i], self._thrust[i], self._time) for i in range(self.n)]
         self._prop_t0 = [self._time] * (self.n + 1)  # initial time of each propagator [s]
         # random streams: one per deputy for micrometeoroids, one for navigation
         ss_ = np.random.SeedSequence(int(seed))
@@ -349,7 +532,7 @@ class TruthSim:
         if opts.micrometeoroids and opts.micrometeoroid_rate > 0.0:
             for i in range(self.n):
                 self._next_hit[i] = self._time + self._rng_mm[i].exponential(1.0 / opts.micrometeoroid_rate)
-        self.micrometeoroid_log: list = []
+        self._mm_log: list = []
         self.delta_v_thrust = np.zeros(self.n)  # integral of |commanded accel| dt [m/s]
         self._chief_cache = None
         self._changes = 0  # counts state changes (propagation chunks, hits): relative_states' cache key
@@ -388,9 +571,9 @@ class TruthSim:
     def _epoch(self, t):
         return self._epoch_perigee + float(t)
 
-    def _make_prop(self, state_eci, params, control):
+    def _make_prop(self, state_eci, params, control, t):
         bh = _bh()
-        p = bh.NumericalOrbitPropagator(self._epoch(self._time), np.asarray(state_eci, dtype=float),
+        p = bh.NumericalOrbitPropagator(self._epoch(t), np.asarray(state_eci, dtype=float),
                                         self._cfg_prop, self._force, params, control_input=control)
         p.set_trajectory_mode(bh.TrajectoryMode.DISABLED)
         return p
@@ -403,11 +586,40 @@ class TruthSim:
 
     def chief_eci(self) -> np.ndarray:
         """Chief ECI (GCRF) state [m, m/s], inertial velocity."""
-        return np.asarray(self._prop_chief.current_state(), dtype=float)[:6].copy()
+        self._settle()
+        return self._chief_now()
 
     def deputies_eci(self) -> np.ndarray:
         """(N, 6) deputy ECI states [m, m/s]."""
+        self._settle()
+        return self._deputies_now()
+
+    def _chief_now(self) -> np.ndarray:
+        return np.asarray(self._prop_chief.current_state(), dtype=float)[:6].copy()
+
+    def _deputies_now(self) -> np.ndarray:
         return np.array([np.asarray(p.current_state(), dtype=float)[:6] for p in self._props])
+
+    @property
+    def micrometeoroid_log(self) -> list:
+        """The hits applied so far (:class:`MicrometeoroidHit`, in time order)."""
+        self._settle()
+        return self._mm_log
+
+    def record_boundary_states(self) -> None:
+        """Start recording the true relative states at every :meth:`propagate` boundary (from
+        now on, this instant included): :meth:`boundary_states` returns them."""
+        self._samples = [(self._time, self.relative_states("rsw"))]
+
+    def boundary_states(self, frame: Optional[str] = None):
+        """(times (K,), states (K, N, 6)) recorded since :meth:`record_boundary_states`: true
+        relative states in ``frame`` at that instant and at the end of every later
+        :meth:`propagate` call."""
+        frame = self._check_frame(frame or self.frame)
+        self._settle()
+        times = np.array([t for t, _ in self._samples])
+        rel = np.array([x for _, x in self._samples])
+        return times, (rel if frame == "rsw" else _fr.rsw_to_lvlh(rel))
 
     @property
     def true_anomaly(self) -> float:
@@ -433,8 +645,9 @@ class TruthSim:
         frame = self._check_frame(frame or self.frame)
         # the closed loop asks twice per cycle (measurement, then history): the RSW state is
         # kept until the next propagation or micrometeoroid hit changes a state
+        self._settle()
         if self._rel_cache is None or self._rel_cache[0] != self._changes:
-            self._rel_cache = (self._changes, _fr.eci_to_rsw(self.chief_eci(), self.deputies_eci()))
+            self._rel_cache = (self._changes, _fr.eci_to_rsw(self._chief_now(), self._deputies_now()))
         rel = self._rel_cache[1]
         return rel.copy() if frame == "rsw" else _fr.rsw_to_lvlh(rel)
 
@@ -449,6 +662,14 @@ class TruthSim:
             sig = np.array([o.position_sigma] * 3 + [o.velocity_sigma] * 3)
             x = x + self._rng_nav.normal(size=x.shape) * sig
         return x
+
+    def skip_measurement(self) -> None:
+        """Draw the navigation error of one :meth:`measured_relative_states` call and discard
+        it (no state is needed): a caller that skips a measurement keeps the noise sequence of
+        one that takes every one."""
+        o = self.options
+        if o.position_sigma > 0.0 or o.velocity_sigma > 0.0:
+            self._rng_nav.normal(size=(self.n, 6))
 
     # ---------------------------------------------------------------- propagation
     def propagate(self, dt: float, accel_cmds=None, frame: Optional[str] = None) -> None:
@@ -471,25 +692,31 @@ class TruthSim:
                 raise ValueError("accel_cmds must be finite")
         a_rsw = a if frame == "rsw" else a @ _fr.T_LVLH_FROM_RSW
         t_end = self._time + dt
-        while True:
-            i_hit = int(np.argmin(self._next_hit))
-            t_hit = self._next_hit[i_hit]
-            t_stop = t_hit if t_hit <= t_end else t_end
-            if t_stop > self._time:
-                self._advance(t_stop, a_rsw)
-            if t_hit <= t_end:
-                self._apply_hit(i_hit)
-            else:
-                break
+        if self._segments:
+            self._pending.append((self._time, t_end, a_rsw.copy()))
+            self._changes += 1
+        else:
+            while True:
+                i_hit = int(np.argmin(self._next_hit))
+                t_hit = self._next_hit[i_hit]
+                t_stop = t_hit if t_hit <= t_end else t_end
+                if t_stop > self._time:
+                    self._advance(t_stop, a_rsw)
+                if t_hit <= t_end:
+                    self._apply_hit(i_hit, self._time)
+                else:
+                    break
         self._time = t_end
         self.delta_v_thrust += np.linalg.norm(a, axis=1) * dt
+        if self._samples is not None and not self._segments:
+            self._samples.append((t_end, self.relative_states("rsw")))
 
     def _advance(self, t_stop, a_rsw):
         on = [bool(np.any(a_rsw[i] != 0.0)) for i in range(self.n)]
         while self._time < t_stop:
             t_next = min(t_stop, self._time + _MAX_THRUST_CHUNK) if any(on) else t_stop
             if any(on):
-                chief = self.chief_eci()
+                chief = self._chief_now()
                 C = _fr.rsw_basis_eci(chief)
                 h = t_next - self._time
                 coef = _phi_series(chief, h, brahe_gm_earth())
@@ -498,14 +725,18 @@ class TruthSim:
             else:
                 for th in self._thrust:
                     th.on = False
-            target = self._epoch(t_next)
-            self._prop_chief.propagate_to(target)
-            for p in self._props:
-                p.propagate_to(target)
+            self._propagate_all(t_next)
             self._time = t_next
-            self._changes += 1
 
-    def _apply_hit(self, i):
+    def _propagate_all(self, t) -> None:
+        """Every propagator to time t (one integrator stop)."""
+        target = self._epoch(t)
+        self._prop_chief.propagate_to(target)
+        for p in self._props:
+            p.propagate_to(target)
+        self._changes += 1
+
+    def _apply_hit(self, i, t):
         o = self.options
         rng = self._rng_mm[i]
         lo, hi = np.log(o.micrometeoroid_impulse_min), np.log(o.micrometeoroid_impulse_max)
@@ -515,11 +746,132 @@ class TruthSim:
         dv = u * p / self.masses[i]
         s = np.asarray(self._props[i].current_state(), dtype=float)[:6].copy()
         s[3:] += dv
-        self._props[i] = self._make_prop(s, self._params[i], self._thrust[i])
+        self._props[i] = self._make_prop(s, self._params[i], self._thrust[i], t)
         self._changes += 1
-        self._prop_t0[i + 1] = self._time
-        self.micrometeoroid_log.append(MicrometeoroidHit(self._time, i, p, tuple(dv)))
-        self._next_hit[i] = self._time + rng.exponential(1.0 / o.micrometeoroid_rate)
+        self._prop_t0[i + 1] = t
+        self._mm_log.append(MicrometeoroidHit(t, i, p, tuple(dv)))
+        self._next_hit[i] = t + rng.exponential(1.0 / o.micrometeoroid_rate)
+
+
+    # ------------------------------------------------------------ "segments" stepping
+    def _settle(self) -> None:
+        """Integrate what :meth:`propagate` recorded ("segments" stepping; nothing to do with
+        "cycles")."""
+        if self._pending:
+            pieces, self._pending = self._pending, []
+            self._flush(pieces)
+
+    def _flush(self, pieces) -> None:
+        """Integrate the recorded commands: segments of at most _SEGMENT_MAX s, cut at the
+        micrometeoroid hits; the relative states at the pieces' ends are recorded when asked."""
+        seg, s0 = [], self._t_int
+        s_max = s0 + self._segment_length()
+        last = pieces[-1][1]
+        for ta, tb, a in pieces:
+            t = ta
+            while t < tb:
+                t_hit = float(np.min(self._next_hit))
+                t_cut = min(tb, s_max, t_hit)
+                seg.append((t, t_cut, a, t_cut == tb))
+                t = t_cut
+                if t_cut == t_hit or t_cut == s_max or t_cut == last:
+                    samples = self._integrate_segment(s0, t_cut, seg)
+                    while float(np.min(self._next_hit)) <= t_cut:
+                        self._apply_hit(int(np.argmin(self._next_hit)), t_cut)
+                    if self._samples is not None:
+                        self._samples.extend(samples)
+                        if seg[-1][3]:
+                            self._samples.append((t_cut, _fr.eci_to_rsw(self._chief_now(), self._deputies_now())))
+                    seg, s0 = [], t_cut
+                    s_max = s0 + self._segment_length()
+
+    def _segment_length(self) -> float:
+        """Longest segment from now [s]: _SEGMENT_MAX, or less where the chief's frame would
+        turn by more than _SEGMENT_TURN (near perigee)."""
+        return min(_SEGMENT_MAX, _SEGMENT_TURN / _fr.theta_dot(self._chief_now()))
+
+    def _integrate_segment(self, s0, s1, seg) -> list:
+        """Integrate [s0, s1] (pieces ``seg`` of piecewise-constant rotating-frame commands):
+        brahe carries a smooth fit of the commands (:func:`_fit_smooth`, no stop at the
+        pieces' ends), the residual (exact command minus fit, small) is added to the deputies'
+        states at s1 through the linearized motion (gravity gradient included), and the
+        relative states at the interior pieces' ends are interpolated (docs/truth.md,
+        "Stepping"). Returns those interior samples [(t, relative RSW states)]."""
+        h = s1 - s0
+        c0, x0 = self._chief_now(), self._deputies_now()
+        ta = np.array([p[0] for p in seg])
+        tb = np.array([p[1] for p in seg])
+        b = np.array([p[2] for p in seg])  # (J, N, 3) RSW
+        on = np.any(b != 0.0, axis=(0, 2))
+        polys = [_fit_smooth((ta - s0) / h, (tb - s0) / h, b[:, i]) for i in range(self.n)]
+        frame = (_fr.rsw_basis_eci(c0), _phi_series(c0, h, self._gm)) if on.any() else None
+        for i, th in enumerate(self._thrust):
+            if on[i]:
+                th.set_segment(True, s0 - self._prop_t0[i + 1], h, frame[0], frame[1], polys[i])
+            else:
+                th.on = False
+        self._propagate_all(s1)
+        self._t_int = s1
+        c1, x1 = self._chief_now(), self._deputies_now()
+        interior = np.array([k for k in range(len(seg)) if seg[k][3] and tb[k] < s1], dtype=int)
+        if not on.any() and not interior.size:
+            return []
+        chief = _ChiefArc(c0, c1, s0, s1, self._gm)
+        nodes = _PieceNodes(ta, tb, b, chief if on.any() else None, self._gm)
+        if on.any():
+            x1 = self._add_residual(x0, x1, s0, s1, nodes, polys, frame, on)
+        if not interior.size:
+            return []
+        return self._interpolate(chief, x0, x1, nodes, tb[interior])
+
+    def _add_residual(self, x0, x1, s0, s1, nodes, polys, frame, on):
+        """Deputy states at s1 with the effect of (exact command - smooth fit) added:
+        dx(s1) = int Phi(s1, tau) [0; da(tau)] dtau, Phi of the linearized motion to second order
+        in the gravity gradient G (at the deputy's position at s0; G s^2 / 2 < 3e-5 over 120 s, the
+        neglected terms < 1e-9 of dx). Restarts the propagators of the corrected deputies."""
+        h = s1 - s0
+        s = (nodes.tau - s0) / h
+        deg = max(p.shape[1] for p in polys)
+        P = np.array([np.pad(p, ((0, 0), (deg - p.shape[1], 0))) for p in polys])  # (N, 3, deg), highest first
+        V = s[:, None] ** np.arange(deg - 1, -1, -1)[None, :]  # (M, deg)
+        p_rsw = np.einsum("nkd,md->nmk", P, V)
+        da = nodes.a - _rotate_rsw(frame[0], np.polyval(frame[1], s)[None, :], p_rsw)  # (N, M, 3)
+        r = x0[:, :3]
+        rn = np.linalg.norm(r, axis=1)
+        G = (self._gm / rn ** 3)[:, None, None] * (3.0 * np.einsum("ni,nj->nij", r, r) / (rn * rn)[:, None, None]
+                                                   - np.eye(3))
+        gda = np.einsum("nij,nmj->nmi", G, da)
+        w, sig = nodes.w, s1 - nodes.tau
+        dv = np.einsum("m,nmi->ni", w, da) + np.einsum("m,nmi->ni", w * sig * sig / 2.0, gda)
+        dr = np.einsum("m,nmi->ni", w * sig, da) + np.einsum("m,nmi->ni", w * sig ** 3 / 6.0, gda)
+        x1 = x1.copy()
+        for i in range(self.n):
+            if on[i]:
+                x1[i, :3] += dr[i]
+                x1[i, 3:] += dv[i]
+                self._props[i] = self._make_prop(x1[i], self._params[i], self._thrust[i], s1)
+                self._prop_t0[i + 1] = s1
+        return x1
+
+    def _interpolate(self, chief, x0, x1, nodes, times):
+        """Relative RSW states at interior times of a segment: the chief by :class:`_ChiefArc`;
+        each deputy's relative ECI state as the free response to its exact commands plus a
+        cubic Hermite of the rest (the relative gravity, smooth): below 1e-6 m and 1e-9 m/s
+        over 120 s (docs/truth.md)."""
+        c0, c1, s0, s1 = chief.c0, chief.c1, chief.s0, chief.s1
+        h = s1 - s0
+        free = self._free_response(nodes.a, nodes.w, nodes.tau, times, nodes.tau[None, :] < times[:, None])
+        free1 = self._free_response(nodes.a, nodes.w, nodes.tau, np.array([s1]), np.ones((1, len(nodes.tau)), bool))[0]
+        rho = _hermite(x0 - c0, x1 - c1 - free1, h, (times - s0) / h) + free
+        return [(float(t), r) for t, r in zip(times, _rel_rsw_many(chief.at(times), rho))]
+
+    @staticmethod
+    def _free_response(a_nodes, w, tau, times, mask):
+        """(K, N, 6) [int (t - tau) a dtau, int a dtau] over the masked nodes, at each time t."""
+        sig = (times[:, None] - tau[None, :]) * mask * w[None, :]  # (K, M)
+        wm = mask * w[None, :]
+        return np.concatenate([np.einsum("km,nmi->kni", sig, a_nodes), np.einsum("km,nmi->kni", wm, a_nodes)],
+                              axis=-1)
 
 
 def measure_speed(options: Optional[TruthOptions] = None, hours: float = 1.0, step: float = 10.0,

@@ -174,8 +174,10 @@ def test_each_dispersion_reaches_the_model(monkeypatch, cheap):
     noise = core.lvlh_paper_order_to_xyz(spy.steps[0][1]) - core.lvlh_paper_order_to_xyz(nom.steps[0][1])
     assert np.all(noise != 0.0)
     assert np.abs(noise[:, :3]).max() < 5 * 0.5 and np.abs(noise[:, 3:]).max() < 5 * 1e-4
-    # fresh noise at every measurement (no two cycles see the same states)
-    assert len({s[1].tobytes() for s in spy.steps}) == len(spy.steps)
+    # fresh noise at every measurement: no two replans see the same states (between replans the
+    # guidance is handed its last measurement, which it does not read)
+    at_replans = [s[1].tobytes() for s in spy.steps if s[3]]
+    assert len(set(at_replans)) == len(at_replans) > 10
 
     # thruster scale factor and misalignment: the truth applies M u_cmd, M = R diag(scale)
     spy, d, _ = _spy_run(monkeypatch, cheap, dataclasses.replace(none, thrust_scale_sigma=0.05,

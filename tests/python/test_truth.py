@@ -13,6 +13,8 @@ Where the expected values come from:
 """
 from __future__ import annotations
 
+import dataclasses
+
 import numpy as np
 import pytest
 from scipy import integrate, stats
@@ -332,3 +334,74 @@ def test_relative_states_cache_follows_the_state():
         assert np.array_equal(sim.relative_states("lvlh"), F.rsw_to_lvlh(fresh))
         sim.propagate(50.0, [[1e-5, 0.0, 0.0]])
     assert len(sim.micrometeoroid_log) > 0
+
+
+def _stepping_pair(t0, seed=4):
+    from ffcore import scenario
+
+    sc = scenario.gto()
+    out = []
+    for stepping in ("cycles", "segments", "cycles"):
+        o = dataclasses.replace(sc.truth_options(), stepping=stepping)
+        out.append(T.TruthSim(sc.orbit, sc.masses, sc.initial_states("lvlh"), t0=t0, frame="lvlh", options=o,
+                              seed=seed, mu=sc.mu))
+    return out
+
+
+def _guidance_like_commands(n=240):
+    """Commands as the guidance gives them: slowly varying, with a jitter of ~1e-3 of the
+    command from one 10 s cycle to the next."""
+    rng = np.random.default_rng(3)
+    base = rng.normal(size=(3, 3)) * 3e-5
+    return [base * (1 + 0.3 * np.sin(k / 30.0)) + rng.normal(size=(3, 3)) * 3e-8 for k in range(n)]
+
+
+@pytest.mark.parametrize("t0", [T1, 200.0])
+def test_segments_stepping_matches_cycles(t0):
+    """The "segments" stepping (brahe carries a smooth fit of the commands between stops, the
+    residual is added through the linearized motion, the states between stops interpolated;
+    docs/truth.md "Stepping") against the "cycles" stepping (one integrator stop at every
+    command change), 40 min of guidance-like 10 s and 3.5 s commands, every perturbation and
+    micrometeoroids on. Expected, near apogee (t0 = t1): the same final relative states within
+    1e-6 m and 1e-10 m/s (both are exact; what is left is round-off), the recorded states at
+    every propagate boundary within 2e-5 m and 2e-7 m/s (interpolated), the same hit log.
+    Through perigee (t0 = 200 s, the frame turns by ~1 rad) both differ from the exact rotating
+    frame by how often they re-anchor its two-body model (10 s and 3.5 s cycles; <= 0.01 rad
+    segments): against the "cycles" stepping with every command split in ten, the segments
+    must be the closer (measured 3.3e-5 vs 6.5e-5 m)."""
+    cyc, seg, fine = _stepping_pair(t0)
+    cyc.record_boundary_states()
+    seg.record_boundary_states()
+    for k, c in enumerate(_guidance_like_commands()):
+        h = 10.0 if k % 7 else 3.5
+        cyc.propagate(h, c)
+        seg.propagate(h, c)
+        if t0 < T1:
+            for _ in range(10):
+                fine.propagate(h / 10.0, c)
+    d = seg.relative_states("rsw") - cyc.relative_states("rsw")
+    assert seg.micrometeoroid_log == cyc.micrometeoroid_log and len(seg.micrometeoroid_log) > 0
+    if t0 >= T1:
+        assert np.abs(d[:, :3]).max() < 1e-6 and np.abs(d[:, 3:]).max() < 1e-10
+        (tc, hc), (ts, hs) = cyc.boundary_states("lvlh"), seg.boundary_states("lvlh")
+        assert np.array_equal(tc, ts) and hc.shape == hs.shape == (241, 3, 6)
+        assert np.abs(hs - hc)[..., :3].max() < 2e-5 and np.abs(hs - hc)[..., 3:].max() < 2e-7
+    else:
+        ref = fine.relative_states("rsw")
+        err_seg = np.abs(seg.relative_states("rsw") - ref)[:, :3].max()
+        err_cyc = np.abs(cyc.relative_states("rsw") - ref)[:, :3].max()
+        assert err_seg < err_cyc < 1e-4
+
+
+def test_segments_stepping_coast_and_constant_thrust_against_scipy():
+    """Constant thrust held in the rotating frame for 600 s from near apogee, recorded in 10 s
+    propagate calls, "segments" stepping; expected: the independent scipy DOP853 reference of
+    test_constant_thrust_gives_expected_delta_v to the same tolerances."""
+    a_rsw = np.array([1e-4, -2e-4, 5e-5])
+    sim = T.TruthSim(GTO, [150.0], X0[None, :], t0=T1, frame="rsw", options=T.TruthOptions(stepping="segments"))
+    for _ in range(60):
+        sim.propagate(10.0, a_rsw[None, :])
+    c_ref, d_ref = scipy_thrust_reference(X0, a_rsw, 600.0, T1)
+    rel_ref = F.eci_to_rsw(c_ref, d_ref)
+    np.testing.assert_allclose(sim.relative_states("rsw")[0, :3], rel_ref[:3], rtol=0, atol=1e-5)
+    np.testing.assert_allclose(sim.relative_states("rsw")[0, 3:], rel_ref[3:], rtol=0, atol=1e-8)
