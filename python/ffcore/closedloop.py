@@ -55,8 +55,9 @@ The loop asks the truth for states only at the replans (and for the history of e
 boundary at the end, ``TruthSim.boundary_states``); between replans the C guidance is handed its
 last measurement, which it does not read (it reads states only when it replans), and the skipped
 measurements' navigation noise is drawn all the same (``TruthSim.skip_measurement``). With the
-truth's ``stepping="segments"`` (``truth_overrides``) the truth then integrates only at the
-replans and every <= 240 s instead of at every truth step (docs/truth.md, "Stepping").
+truth's default ``stepping="segments"`` the truth then integrates only at the replans and every
+<= 240 s instead of at every truth step (docs/truth.md, "Stepping"; ``truth_overrides=
+{"stepping": "cycles"}`` gives the stop at every truth step).
 
 Outputs (:class:`ClosedLoopResult`): histories at every truth-step boundary (time, true
 relative states in LVLH with d/dt velocities, applied commands, pair distances), final

@@ -92,10 +92,10 @@ class TruthOptions:
     a pair see the same field, so the relative-motion effect of the simplification is ~1e-3 of
     the differential J2 effect.
 
-    ``stepping``: "cycles" (default) integrates each :meth:`TruthSim.propagate` call when it is
-    made, with an integrator stop at its end; "segments" records the commands and integrates
-    when a state is asked for, in segments of up to 240 s, the command changes within them
-    carried exactly without stops (docs/truth.md, "Stepping"; ~3x cheaper at 10 s commands).
+    ``stepping``: "segments" (default) records the commands of :meth:`TruthSim.propagate` and
+    integrates when a state is asked for, in segments of up to 240 s, the command changes within
+    them carried exactly without integrator stops (docs/truth.md, "Stepping"; ~3x cheaper at
+    10 s commands); "cycles" integrates each call when it is made, with a stop at its end.
     """
 
     gravity_degree: int = 0
@@ -117,7 +117,7 @@ class TruthOptions:
     rel_tol: float = 1e-12
     abs_tol: float = 1e-9
     full_earth_rotation: bool = False
-    stepping: str = "cycles"
+    stepping: str = "segments"
 
     def validate(self) -> None:
         """Raise ValueError on an inconsistent option."""

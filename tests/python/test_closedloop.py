@@ -87,19 +87,20 @@ def test_gto_schedule_and_bookkeeping(gto, gto_run):
 
 
 def test_gto_segments_stepping_matches_cycles(gto, gto_run):
-    """The truth's "segments" stepping (stops at the replans and every <= 240 s instead of at
-    every 10 s command; docs/truth.md "Stepping") in the gto closed loop (every perturbation,
+    """The truth's "segments" stepping (the default: stops at the replans and every <= 240 s
+    instead of at every 10 s command; docs/truth.md "Stepping") in the gto closed loop (every perturbation,
     micrometeoroids, avoidance off); expected: the same replan instants and sample times as the
     "cycles" run, final relative states within 1e-7 m and 1e-9 m/s of it (measured 8e-9 m,
     4e-10 m/s), commands within 1e-5 of the largest (measured 4e-7: the replans see states
     differing by round-off), the sampled history within 2e-5 m (interpolated between stops)."""
-    r = closedloop.run(gto, avoidance=False, truth_overrides=dict(stepping="segments"))
-    assert r.replan_times == gto_run.replan_times and np.array_equal(r.time, gto_run.time)
-    d = r.states[-1] - gto_run.states[-1]
+    r = gto_run  # the default stepping
+    ref = closedloop.run(gto, avoidance=False, truth_overrides=dict(stepping="cycles"))
+    assert r.replan_times == ref.replan_times and np.array_equal(r.time, ref.time)
+    d = r.states[-1] - ref.states[-1]
     assert np.abs(d[:, :3]).max() < 1e-7 and np.abs(d[:, 3:]).max() < 1e-9
-    assert np.abs(r.commands - gto_run.commands).max() < 1e-5 * np.abs(gto_run.commands).max()
-    assert np.abs(r.states - gto_run.states)[..., :3].max() < 2e-5
-    assert r.micrometeoroid_hits == gto_run.micrometeoroid_hits > 0
+    assert np.abs(r.commands - ref.commands).max() < 1e-5 * np.abs(ref.commands).max()
+    assert np.abs(r.states - ref.states)[..., :3].max() < 2e-5
+    assert r.micrometeoroid_hits == ref.micrometeoroid_hits > 0
 
 
 def test_gto_with_navigation_error(gto):
