@@ -892,6 +892,7 @@ def measure_speed(options: Optional[TruthOptions] = None, hours: float = 1.0, st
     nsteps = int(round(hours * 3600.0 / step))
     for _ in range(nsteps):
         sim.propagate(step, cmd)
+    sim.relative_states()  # the "segments" stepping integrates when a state is asked for
     wall = _time.perf_counter() - t_start
     per_hour = wall / (nsteps * step / 3600.0)
     return {"construct_s": t_start - t_build, "s_per_sim_hour": per_hour,
