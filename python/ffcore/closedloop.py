@@ -240,7 +240,7 @@ class _CGuidance:
         """Whether :meth:`step` at t replans (ff_guidance_step_lvlhd_dt's rule), so reads the
         states it is handed."""
         g = self.guidance
-        return (not g.have_plan or t >= g.next_replan) and t <= g.t2 - g.min_replan_window
+        return core.replan_due(g.have_plan, t, g.next_replan, g.t2, g.min_replan_window)
 
     @property
     def next_replan(self) -> float:
