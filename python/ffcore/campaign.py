@@ -469,94 +469,82 @@ def _check_output(out: Path, spec: CampaignSpec, resume: bool, csv: bool) -> Lis
     return existing
 
 
-def run_campaign(spec: CampaignSpec, runs: int, out_dir, workers: Optional[int] = None,
-                 scheduler: Optional[str] = None, resume: bool = False, csv: bool = False,
-                 progress: bool = False, figures: bool = True, replay_cmd: str = "",
-                 connect_timeout: float = 10.0, part_every: int = 20,
-                 on_result: Optional[Callable[[int, Any], None]] = None) -> dict:
-    """Run runs 0 .. runs-1 of ``spec`` (those not already in ``out_dir`` with ``resume``) on
-    dask and write the output folder (docs/campaign.md "Output"). Returns the summary dict
-    with ``"output"`` (paths), ``"timing"`` and ``"lost"`` (runs dask gave up on).
+class _Collector:
+    """The finished runs of one session: rows and timings, and the rows not yet saved, written
+    to ``parts/part-NNNNNN.parquet`` every ``every`` rows so that an interrupted campaign keeps
+    them (``--resume``)."""
 
-    Raises CampaignError (nothing written) for an output folder holding another campaign, or
-    an unreachable scheduler. ``on_result(done, client)`` is called after every finished run
-    (tests use it to kill a worker)."""
+    def __init__(self, parts: Path, every: int) -> None:
+        self.parts, self.every = parts, every
+        self.part_no = len(list(parts.glob("part-*.parquet")))
+        self.rows: List[dict] = []
+        self.pending: List[dict] = []
+        self.timings: List[dict] = []
+        self.lost: List[Tuple[int, str]] = []
+        self.seen: set = set()
+        self.n_err = 0
+
+    def add(self, k: int, res: dict) -> bool:
+        """Record run k's result; False for a run already recorded (dask retried it)."""
+        if k in self.seen:
+            return False
+        self.seen.add(k)
+        self.rows.extend(res["rows"])
+        self.pending.extend(res["rows"])
+        self.timings.append(res["timing"])
+        self.n_err += res["rows"][0]["status"] != "ok"
+        if len(self.pending) >= self.every:
+            self.flush()
+        return True
+
+    def flush(self) -> None:
+        if self.pending:
+            _write_table(self.pending, self.parts / ("part-%06d.parquet" % self.part_no), csv=False)
+            self.part_no += 1
+            self.pending = []
+
+
+def _run_futures(client, spec: CampaignSpec, todo: List[int], col: _Collector, bar,
+                 on_result: Optional[Callable[[int, Any], None]]) -> None:
+    """Submit runs ``todo`` to dask and collect them as they finish."""
     from distributed import as_completed
 
-    out = Path(out_dir)
-    existing = _check_output(out, spec, resume, csv)
-    done_runs = {int(r["run"]) for r in existing}
-    todo = [k for k in range(int(runs)) if k not in done_runs]
-    client, cluster = _connect(workers, scheduler, connect_timeout)
-    created = not out.exists()
-    t0 = _time.perf_counter()
-    new_rows: List[dict] = []
-    timings: List[dict] = []
-    lost: List[Tuple[int, str]] = []
-    try:
-        out.mkdir(parents=True, exist_ok=True)
-        parts = out / PARTS_DIR
-        parts.mkdir(exist_ok=True)
-        cfg = {"digest": spec.digest(), "config": spec.config()}
-        _atomic(out / CONFIG_JSON, lambda p: p.write_text(json.dumps(cfg, indent=1) + "\n"))
-        bar = _Bar(len(todo), progress)
-        pending: List[dict] = []
-        part_no = len(list(parts.glob("part-*.parquet")))
+    from ffcore import campaign as _this  # by module name, also when run as __main__
 
-        def flush():
-            nonlocal part_no, pending
-            if pending:
-                _write_table(pending, parts / ("part-%06d.parquet" % part_no), csv=False)
-                part_no += 1
-                pending = []
-
-        from ffcore import campaign as _this  # by module name, also when run as __main__
-
-        futures = [client.submit(_this.run_one, spec, k, key="ffcore-run-%d-%s" % (k, spec.digest()), pure=False)
-                   for k in todo]
-        fut_run = {f.key: k for f, k in zip(futures, todo)}
-        n_done = n_err = 0
-        seen = set()
-        for fut in as_completed(futures):
-            k = fut_run[fut.key]
-            try:
-                res = fut.result()
-            except Exception as exc:  # the infrastructure gave up (e.g. KilledWorker): not a run error
-                lost.append((k, "%s: %s" % (type(exc).__name__, exc)))
-                continue
-            finally:
-                fut.release()
-            if k in seen:
-                continue
-            seen.add(k)
-            new_rows.extend(res["rows"])
-            pending.extend(res["rows"])
-            timings.append(res["timing"])
-            n_done += 1
-            n_err += res["rows"][0]["status"] != "ok"
-            if len(pending) >= part_every * max(1, spec.scenario.n_spacecraft):
-                flush()
-            bar.update(n_done, n_err)
-            if on_result is not None:
-                on_result(n_done, client)
-        flush()
-        bar.close()
-        wall = _time.perf_counter() - t0
-        n_workers = len(client.scheduler_info().get("workers", {}))
+    futures = [client.submit(_this.run_one, spec, k, key="ffcore-run-%d-%s" % (k, spec.digest()), pure=False)
+               for k in todo]
+    fut_run = {f.key: k for f, k in zip(futures, todo)}
+    for fut in as_completed(futures):
+        k = fut_run[fut.key]
         try:
-            rss = client.run(_rss_mb)
-        except Exception:  # noqa: BLE001 -- a figure, not a result
-            rss = {}
-    except BaseException:
-        if created and not new_rows:  # nothing to keep: leave no half-made folder behind
-            import shutil
+            res = fut.result()
+        except Exception as exc:  # the infrastructure gave up (e.g. KilledWorker): not a run error
+            col.lost.append((k, "%s: %s" % (type(exc).__name__, exc)))
+            continue
+        finally:
+            fut.release()
+        if not col.add(k, res):
+            continue
+        bar.update(len(col.timings), col.n_err)
+        if on_result is not None:
+            on_result(len(col.timings), client)
+    col.flush()
+    bar.close()
 
-            shutil.rmtree(out, ignore_errors=True)
-        raise
-    finally:
-        client.close()
-        if cluster is not None:
-            cluster.close()
+
+def _worker_figures(client) -> Tuple[int, dict]:
+    """(number of workers, {worker: resident memory [MB]}) of the cluster."""
+    n_workers = len(client.scheduler_info().get("workers", {}))
+    try:
+        rss = client.run(_rss_mb)
+    except Exception:  # noqa: BLE001 -- a figure, not a result
+        rss = {}
+    return n_workers, rss
+
+
+def _final_table(out: Path, existing: List[dict], new_rows: List[dict], csv: bool) -> Tuple[List[dict], Path]:
+    """The whole table (earlier sessions' rows first, a run once), written as runs.parquet or
+    runs.csv (the other removed) with the session's part files deleted; (rows, path)."""
     all_rows = {(int(r["run"]), int(r["sc_index"])): r for r in existing}
     for r in new_rows:
         all_rows.setdefault((int(r["run"]), int(r["sc_index"])), r)
@@ -570,8 +558,12 @@ def run_campaign(spec: CampaignSpec, runs: int, out_dir, workers: Optional[int] 
         p.unlink()
     with contextlib.suppress(OSError):
         (out / PARTS_DIR).rmdir()
-    summary = summarize(rows, spec, replay_cmd=replay_cmd)
-    tsum = {"runs_this_session": len(timings), "wall_s": wall,
+    return rows, table
+
+
+def _timing_summary(timings: List[dict], wall: float, n_workers: int, rss: dict) -> dict:
+    """The summary's "timing" block: this session's throughput and where the runs' time went."""
+    return {"runs_this_session": len(timings), "wall_s": wall,
             "runs_per_s": (len(timings) / wall) if wall > 0 else None, "workers": n_workers,
             "run_wall_s_mean": float(np.mean([t["wall_s"] for t in timings])) if timings else None,
             "truth_s": float(sum(t["truth_s"] for t in timings)),
@@ -579,8 +571,51 @@ def run_campaign(spec: CampaignSpec, runs: int, out_dir, workers: Optional[int] 
             "run_wall_s_total": float(sum(t["wall_s"] for t in timings)),
             "run_cpu_s_mean": float(np.mean([t["cpu_s"] for t in timings])) if timings else None,
             "worker_rss_mb": sorted(float(v) for v in rss.values())}
-    summary["timing"] = tsum
-    summary["lost"] = [{"run": k, "error": e} for k, e in lost]
+
+
+def run_campaign(spec: CampaignSpec, runs: int, out_dir, workers: Optional[int] = None,
+                 scheduler: Optional[str] = None, resume: bool = False, csv: bool = False,
+                 progress: bool = False, figures: bool = True, replay_cmd: str = "",
+                 connect_timeout: float = 10.0, part_every: int = 20,
+                 on_result: Optional[Callable[[int, Any], None]] = None) -> dict:
+    """Run runs 0 .. runs-1 of ``spec`` (those not already in ``out_dir`` with ``resume``) on
+    dask and write the output folder (docs/campaign.md "Output"). Returns the summary dict
+    with ``"output"`` (paths), ``"timing"`` and ``"lost"`` (runs dask gave up on).
+
+    Raises CampaignError (nothing written) for an output folder holding another campaign, or
+    an unreachable scheduler. ``on_result(done, client)`` is called after every finished run
+    (tests use it to kill a worker)."""
+    out = Path(out_dir)
+    existing = _check_output(out, spec, resume, csv)
+    done_runs = {int(r["run"]) for r in existing}
+    todo = [k for k in range(int(runs)) if k not in done_runs]
+    client, cluster = _connect(workers, scheduler, connect_timeout)
+    created = not out.exists()
+    t0 = _time.perf_counter()
+    col: Optional[_Collector] = None
+    try:
+        out.mkdir(parents=True, exist_ok=True)
+        (out / PARTS_DIR).mkdir(exist_ok=True)
+        cfg = {"digest": spec.digest(), "config": spec.config()}
+        _atomic(out / CONFIG_JSON, lambda p: p.write_text(json.dumps(cfg, indent=1) + "\n"))
+        col = _Collector(out / PARTS_DIR, part_every * max(1, spec.scenario.n_spacecraft))
+        _run_futures(client, spec, todo, col, _Bar(len(todo), progress), on_result)
+        wall = _time.perf_counter() - t0
+        n_workers, rss = _worker_figures(client)
+    except BaseException:
+        if created and (col is None or not col.rows):  # nothing to keep: leave no half-made folder
+            import shutil
+
+            shutil.rmtree(out, ignore_errors=True)
+        raise
+    finally:
+        client.close()
+        if cluster is not None:
+            cluster.close()
+    rows, table = _final_table(out, existing, col.rows, csv)
+    summary = summarize(rows, spec, replay_cmd=replay_cmd)
+    summary["timing"] = _timing_summary(col.timings, wall, n_workers, rss)
+    summary["lost"] = [{"run": k, "error": e} for k, e in col.lost]
     paths = {"table": str(table)}
     if figures and rows:
         paths["figures"] = write_figures(rows, spec, out / "figures")
