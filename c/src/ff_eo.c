@@ -218,7 +218,8 @@ static void ff_eo_s_local_kernel(ff_real ecc, ff_real eta, ff_real e0_rad, ff_re
     ff_real uz5;
     ff_real w;
     int j;
-    int k;
+    int p;
+    int i;
 
     for (j = 0; j < 4; ++j) {
         m0[j] = mb[ip[j]];
@@ -228,29 +229,32 @@ static void ff_eo_s_local_kernel(ff_real ecc, ff_real eta, ff_real e0_rad, ff_re
     }
     ff_quad_begin(&qd, ecc, eta, e0_rad, e1_rad, em_rad, nodes);
     ff_quad_sum_init(&sum, FF_QUAD_MAX_VALUES, acc);
-    for (k = 0; (k < FF_QUAD_MAX_POINTS) && (k < qd.points); ++k) {
-        ff_quad_next(&qd, k, &sum, &nd);
-        ff_th_phi_a_rows(ecc, &nd, &a);
-        for (j = 0; j < 4; ++j) {
-            ux[j] = (a.a12 * m1[j]) + (a.a14 * m3[j]) + (a.a15 * m4[j]);
-            uy[j] = m0[j] + (a.a22 * m1[j]) + (a.a24 * m3[j]) + (a.a25 * m4[j]);
+    for (p = 0; (p < FF_MAX_QUAD_PANELS) && (p < qd.panels); ++p) {
+        for (i = 0; i < FF_GL_ORDER; ++i) {
+            ff_quad_node(&qd, p, i, &nd);
+            ff_th_phi_a_rows(ecc, &nd, &a);
+            for (j = 0; j < 4; ++j) {
+                ux[j] = (a.a12 * m1[j]) + (a.a14 * m3[j]) + (a.a15 * m4[j]);
+                uy[j] = m0[j] + (a.a22 * m1[j]) + (a.a24 * m3[j]) + (a.a25 * m4[j]);
+            }
+            uz2 = (nd.cos_th * m22) + (nd.sin_th * m52);
+            uz5 = (nd.cos_th * m25) + (nd.sin_th * m55);
+            w = nd.w_rho6;
+            ff_quad_add(&sum, 0, w * ((ux[0] * ux[0]) + (uy[0] * uy[0])));  /* S'11 */
+            ff_quad_add(&sum, 1, w * ((ux[0] * ux[1]) + (uy[0] * uy[1])));  /* S'12 */
+            ff_quad_add(&sum, 2, w * ((ux[0] * ux[2]) + (uy[0] * uy[2])));  /* S'14 */
+            ff_quad_add(&sum, 3, w * ((ux[0] * ux[3]) + (uy[0] * uy[3])));  /* S'15 */
+            ff_quad_add(&sum, 4, w * ((ux[1] * ux[1]) + (uy[1] * uy[1])));  /* S'22 */
+            ff_quad_add(&sum, 5, w * ((ux[1] * ux[2]) + (uy[1] * uy[2])));  /* S'24 */
+            ff_quad_add(&sum, 6, w * ((ux[1] * ux[3]) + (uy[1] * uy[3])));  /* S'25 */
+            ff_quad_add(&sum, 7, w * (uz2 * uz2));                          /* S'33 */
+            ff_quad_add(&sum, 8, w * (uz2 * uz5));                          /* S'36 */
+            ff_quad_add(&sum, 9, w * ((ux[2] * ux[2]) + (uy[2] * uy[2])));  /* S'44 */
+            ff_quad_add(&sum, 10, w * ((ux[2] * ux[3]) + (uy[2] * uy[3]))); /* S'45 */
+            ff_quad_add(&sum, 11, w * ((ux[3] * ux[3]) + (uy[3] * uy[3]))); /* S'55 */
+            ff_quad_add(&sum, 12, w * (uz5 * uz5));                         /* S'66 */
         }
-        uz2 = (nd.cos_th * m22) + (nd.sin_th * m52);
-        uz5 = (nd.cos_th * m25) + (nd.sin_th * m55);
-        w = nd.w_rho6;
-        ff_quad_add(&sum, 0, w * ((ux[0] * ux[0]) + (uy[0] * uy[0])));  /* S'11 */
-        ff_quad_add(&sum, 1, w * ((ux[0] * ux[1]) + (uy[0] * uy[1])));  /* S'12 */
-        ff_quad_add(&sum, 2, w * ((ux[0] * ux[2]) + (uy[0] * uy[2])));  /* S'14 */
-        ff_quad_add(&sum, 3, w * ((ux[0] * ux[3]) + (uy[0] * uy[3])));  /* S'15 */
-        ff_quad_add(&sum, 4, w * ((ux[1] * ux[1]) + (uy[1] * uy[1])));  /* S'22 */
-        ff_quad_add(&sum, 5, w * ((ux[1] * ux[2]) + (uy[1] * uy[2])));  /* S'24 */
-        ff_quad_add(&sum, 6, w * ((ux[1] * ux[3]) + (uy[1] * uy[3])));  /* S'25 */
-        ff_quad_add(&sum, 7, w * (uz2 * uz2));                          /* S'33 */
-        ff_quad_add(&sum, 8, w * (uz2 * uz5));                          /* S'36 */
-        ff_quad_add(&sum, 9, w * ((ux[2] * ux[2]) + (uy[2] * uy[2])));  /* S'44 */
-        ff_quad_add(&sum, 10, w * ((ux[2] * ux[3]) + (uy[2] * uy[3]))); /* S'45 */
-        ff_quad_add(&sum, 11, w * ((ux[3] * ux[3]) + (uy[3] * uy[3]))); /* S'55 */
-        ff_quad_add(&sum, 12, w * (uz5 * uz5));                         /* S'66 */
+        ff_quad_fold(&sum);
     }
     ff_quad_end_gramian(&qd, &sum, s);
 }
@@ -854,24 +858,28 @@ static void ff_eo_costate_integral(ff_real ecc, ff_real eta, ff_real e_lo, ff_re
     ff_real ux;
     ff_real uy;
     ff_real uz;
-    int k;
+    int p;
+    int i;
 
     if (e_hi > e_lo) {
         ff_quad_begin(&qd, ecc, eta, e_lo, e_hi, e_ref, nodes);
         ff_quad_sum_init(&sum, FF_STATE_DIM, acc);
-        for (k = 0; (k < FF_QUAD_MAX_POINTS) && (k < qd.points); ++k) {
-            ff_quad_next(&qd, k, &sum, &nd);
-            ff_th_phi_a_rows(ecc, &nd, &a);
-            /* u = Phi~_A lam (weighted), then Phi~_A^T u */
-            ux = nd.w_rho6 * ((a.a12 * lam[1]) + (a.a14 * lam[3]) + (a.a15 * lam[4]));
-            uy = nd.w_rho6 * (lam[0] + (a.a22 * lam[1]) + (a.a24 * lam[3]) + (a.a25 * lam[4]));
-            uz = nd.w_rho6 * ((nd.cos_th * lam[2]) + (nd.sin_th * lam[5]));
-            ff_quad_add(&sum, 0, uy);
-            ff_quad_add(&sum, 1, (a.a12 * ux) + (a.a22 * uy));
-            ff_quad_add(&sum, 2, nd.cos_th * uz);
-            ff_quad_add(&sum, 3, (a.a14 * ux) + (a.a24 * uy));
-            ff_quad_add(&sum, 4, (a.a15 * ux) + (a.a25 * uy));
-            ff_quad_add(&sum, 5, nd.sin_th * uz);
+        for (p = 0; (p < FF_MAX_QUAD_PANELS) && (p < qd.panels); ++p) {
+            for (i = 0; i < FF_GL_ORDER; ++i) {
+                ff_quad_node(&qd, p, i, &nd);
+                ff_th_phi_a_rows(ecc, &nd, &a);
+                /* u = Phi~_A lam (weighted), then Phi~_A^T u */
+                ux = nd.w_rho6 * ((a.a12 * lam[1]) + (a.a14 * lam[3]) + (a.a15 * lam[4]));
+                uy = nd.w_rho6 * (lam[0] + (a.a22 * lam[1]) + (a.a24 * lam[3]) + (a.a25 * lam[4]));
+                uz = nd.w_rho6 * ((nd.cos_th * lam[2]) + (nd.sin_th * lam[5]));
+                ff_quad_add(&sum, 0, uy);
+                ff_quad_add(&sum, 1, (a.a12 * ux) + (a.a22 * uy));
+                ff_quad_add(&sum, 2, nd.cos_th * uz);
+                ff_quad_add(&sum, 3, (a.a14 * ux) + (a.a24 * uy));
+                ff_quad_add(&sum, 4, (a.a15 * ux) + (a.a25 * uy));
+                ff_quad_add(&sum, 5, nd.sin_th * uz);
+            }
+            ff_quad_fold(&sum);
         }
         ff_quad_end_rho6(&qd, &sum, v);
     } else {
@@ -1033,20 +1041,24 @@ static ff_real ff_eo_delta_v_integral(const FfEoPlan *plan, int nodes)
     FfQuadSum sum;
     ff_real acc[FF_QUAD_SUM_LEN(1)];
     ff_real t[3];
-    ff_real dv = FF_R(0.0);
-    int k;
+    ff_real dv[1] = {FF_R(0.0)};
+    int p;
+    int i;
 
     ff_quad_begin(&qd, plan->orbit.ecc, eta, plan->ecc_anom0_rad, plan->ecc_anomf_rad,
                   plan->ecc_anomm_rad, nodes);
     ff_quad_sum_init(&sum, 1, acc);
-    for (k = 0; (k < FF_QUAD_MAX_POINTS) && (k < qd.points); ++k) {
-        ff_quad_next(&qd, k, &sum, &nd);
-        ff_eo_thrust_kernel(plan, nd.sin_th, nd.cos_th, nd.omega, t);
-        ff_quad_add(&sum, 0, nd.w_gl * FF_SQRT((t[0] * t[0]) + (t[1] * t[1]) + (t[2] * t[2])) *
-                                 ((gam2 / (nd.rho * nd.rho)) * (eta / nd.q)));
+    for (p = 0; (p < FF_MAX_QUAD_PANELS) && (p < qd.panels); ++p) {
+        for (i = 0; i < FF_GL_ORDER; ++i) {
+            ff_quad_node(&qd, p, i, &nd);
+            ff_eo_thrust_kernel(plan, nd.sin_th, nd.cos_th, nd.omega, t);
+            ff_quad_add(&sum, 0, nd.w_gl * FF_SQRT((t[0] * t[0]) + (t[1] * t[1]) + (t[2] * t[2])) *
+                                     ((gam2 / (nd.rho * nd.rho)) * (eta / nd.q)));
+        }
+        ff_quad_fold(&sum);
     }
-    ff_quad_end_de(&qd, &sum, &dv);
-    return dv;
+    ff_quad_end_de(&qd, &sum, dv);
+    return dv[0];
 }
 
 FfStatus ff_eo_delta_v(const FfEoPlan *plan, int nodes, ff_real *delta_v_m_s)

@@ -213,29 +213,33 @@ static void ff_th_s_kernel(ff_real ecc, ff_real eta, ff_real e0_rad, ff_real e1_
     ff_real w;
     ff_real sth;
     ff_real cth;
-    int k;
+    int p;
+    int i;
 
     ff_quad_begin(&qd, ecc, eta, e0_rad, e1_rad, e0_rad, nodes);
     ff_quad_sum_init(&sum, FF_QUAD_MAX_VALUES, acc);
-    for (k = 0; (k < FF_QUAD_MAX_POINTS) && (k < qd.points); ++k) {
-        ff_quad_next(&qd, k, &sum, &nd);
-        ff_th_phi_a_rows(ecc, &nd, &a);
-        w = nd.w_rho6;
-        sth = nd.sin_th;
-        cth = nd.cos_th;
-        ff_quad_add(&sum, 0, w);                                        /* S11 (integrand 1) */
-        ff_quad_add(&sum, 1, w * a.a22);                                /* S12 */
-        ff_quad_add(&sum, 2, w * a.a24);                                /* S14 */
-        ff_quad_add(&sum, 3, w * a.a25);                                /* S15 */
-        ff_quad_add(&sum, 4, w * ((a.a12 * a.a12) + (a.a22 * a.a22)));  /* S22 */
-        ff_quad_add(&sum, 5, w * ((a.a12 * a.a14) + (a.a22 * a.a24)));  /* S24 */
-        ff_quad_add(&sum, 6, w * ((a.a12 * a.a15) + (a.a22 * a.a25)));  /* S25 */
-        ff_quad_add(&sum, 7, w * (cth * cth));                          /* S33 */
-        ff_quad_add(&sum, 8, w * (cth * sth));                          /* S36 */
-        ff_quad_add(&sum, 9, w * ((a.a14 * a.a14) + (a.a24 * a.a24)));  /* S44 */
-        ff_quad_add(&sum, 10, w * ((a.a14 * a.a15) + (a.a24 * a.a25))); /* S45 */
-        ff_quad_add(&sum, 11, w * ((a.a15 * a.a15) + (a.a25 * a.a25))); /* S55 */
-        ff_quad_add(&sum, 12, w * (sth * sth));                         /* S66 */
+    for (p = 0; (p < FF_MAX_QUAD_PANELS) && (p < qd.panels); ++p) {
+        for (i = 0; i < FF_GL_ORDER; ++i) {
+            ff_quad_node(&qd, p, i, &nd);
+            ff_th_phi_a_rows(ecc, &nd, &a);
+            w = nd.w_rho6;
+            sth = nd.sin_th;
+            cth = nd.cos_th;
+            ff_quad_add(&sum, 0, w);                                        /* S11 (integrand 1) */
+            ff_quad_add(&sum, 1, w * a.a22);                                /* S12 */
+            ff_quad_add(&sum, 2, w * a.a24);                                /* S14 */
+            ff_quad_add(&sum, 3, w * a.a25);                                /* S15 */
+            ff_quad_add(&sum, 4, w * ((a.a12 * a.a12) + (a.a22 * a.a22)));  /* S22 */
+            ff_quad_add(&sum, 5, w * ((a.a12 * a.a14) + (a.a22 * a.a24)));  /* S24 */
+            ff_quad_add(&sum, 6, w * ((a.a12 * a.a15) + (a.a22 * a.a25)));  /* S25 */
+            ff_quad_add(&sum, 7, w * (cth * cth));                          /* S33 */
+            ff_quad_add(&sum, 8, w * (cth * sth));                          /* S36 */
+            ff_quad_add(&sum, 9, w * ((a.a14 * a.a14) + (a.a24 * a.a24)));  /* S44 */
+            ff_quad_add(&sum, 10, w * ((a.a14 * a.a15) + (a.a24 * a.a25))); /* S45 */
+            ff_quad_add(&sum, 11, w * ((a.a15 * a.a15) + (a.a25 * a.a25))); /* S55 */
+            ff_quad_add(&sum, 12, w * (sth * sth));                         /* S66 */
+        }
+        ff_quad_fold(&sum);
     }
     ff_quad_end_gramian(&qd, &sum, s);
 }
