@@ -1,7 +1,7 @@
 /**
  * @file ff_anomaly.h
  * @brief Private: unwrapped-angle reduction and the unchecked anomaly kernels shared by
- *        ff_orbit.c, ff_th.c and ff_eo.c (arguments checked by the public callers).
+ *        ff_orbit.c, ff_th.c and ff_eo*.c (arguments checked by the public callers).
  *
  * Unwrapping: an angle is split into a revolution index k and a principal part in
  * [-pi, pi) (ff_int_reduce()), the principal part is converted, and 2 pi k is added back, so

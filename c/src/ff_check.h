@@ -1,6 +1,6 @@
 /**
  * @file ff_check.h
- * @brief Private: the argument checks and output zeroing that ff_orbit.c, ff_th.c, ff_eo.c
+ * @brief Private: the argument checks and output zeroing that ff_orbit.c, ff_th.c, ff_eo*.c
  *        and ff_lvlh.c share, each rule written once. The order of the checks inside each
  *        helper is the order of the callers' documented @return lists.
  */

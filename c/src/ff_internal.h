@@ -1,6 +1,6 @@
 /**
  * @file ff_internal.h
- * @brief Private umbrella of the helpers ff_orbit.c, ff_th.c and ff_eo.c share, one header
+ * @brief Private umbrella of the helpers ff_orbit.c, ff_th.c and ff_eo*.c share, one header
  *        per topic (include the topical header where only one topic is needed):
  *        - ff_check.h     argument checks and output zeroing
  *        - ff_anomaly.h   angle reduction and the anomaly kernels

@@ -1,6 +1,6 @@
 /**
  * @file ff_mat6.h
- * @brief Private: the 6x6 row-major matrix products of ff_th.c and ff_eo.c (each a plain
+ * @brief Private: the 6x6 row-major matrix products of ff_th.c and ff_eo*.c (each a plain
  *        left-to-right dot product, so every caller rounds the same way).
  */
 #ifndef FFCORE_FF_MAT6_H

@@ -2,7 +2,7 @@
  * @file ff_quad.h
  * @brief Private: the composite Gauss-Legendre rule in the eccentric anomaly E that every
  *        integral of the library uses (S~ of ff_th.c; S', the costate integral of the planned
- *        state and the delta-v of ff_eo.c), written once: the node tables, the panel count,
+ *        state and the delta-v of ff_eo*.c), written once: the node tables, the panel count,
  *        the node of a panel and the compensated sum over panels.
  *
  * The rule (docs/quadrature.md): the span [E_lo, E_hi] is cut into qd.panels equal panels of

@@ -1,6 +1,6 @@
 /**
  * @file ff_th_kernel.h
- * @brief Private: the unchecked Tschauner-Hempel kernels of ff_th.c that ff_eo.c also uses
+ * @brief Private: the unchecked Tschauner-Hempel kernels of ff_th.c that ff_eo*.c also use
  *        (Cho, Park & Choi 2008; arguments checked by the public callers).
  */
 #ifndef FFCORE_FF_TH_KERNEL_H
