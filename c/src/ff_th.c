@@ -63,11 +63,10 @@ static ff_real ff_th_omega_kernel(ff_real ecc, ff_real eta, ff_real theta_rad,
 
 /**
  * Common start of the fundamental-family functions: out NULL (FF_ERR_NULL_POINTER), else out
- * (FF_MAT6_LEN reals) zeroed and (orbit, theta, theta0) checked; on FF_OK, sin and cos of
- * theta and Omega(theta; theta0).
+ * (FF_MAT6_LEN reals) zeroed and (orbit, theta, theta0) checked.
  */
 static FfStatus ff_th_start(const FfOrbit *orbit, ff_real theta_rad, ff_real theta0_rad,
-                            ff_real *out, ff_real *sin_th, ff_real *cos_th, ff_real *omega)
+                            ff_real *out)
 {
     FfStatus status = FF_OK;
     if (out == NULL) {
@@ -75,12 +74,6 @@ static FfStatus ff_th_start(const FfOrbit *orbit, ff_real theta_rad, ff_real the
     } else {
         ff_int_zero(out, FF_MAT6_LEN);
         status = ff_th_check_two_angles(orbit, theta_rad, theta0_rad);
-    }
-    if (status == FF_OK) {
-        *omega = ff_th_omega_kernel(orbit->ecc, orbit->eta, theta_rad, theta0_rad, sin_th,
-                                    cos_th);
-    } else {
-        /* out zeroed (when not NULL) */
     }
     return status;
 }
@@ -250,9 +243,10 @@ FfStatus ff_th_phi(const FfOrbit *orbit, ff_real theta_rad, ff_real theta0_rad,
     ff_real sth = FF_R(0.0);
     ff_real cth = FF_R(0.0);
     ff_real om = FF_R(0.0);
-    FfStatus status = ff_th_start(orbit, theta_rad, theta0_rad, phi, &sth, &cth, &om);
+    FfStatus status = ff_th_start(orbit, theta_rad, theta0_rad, phi);
 
     if (status == FF_OK) {
+        om = ff_th_omega_kernel(orbit->ecc, orbit->eta, theta_rad, theta0_rad, &sth, &cth);
         ff_th_phi_kernel(orbit->ecc, sth, cth, om, phi);
     } else {
         /* phi zeroed (when not NULL) */
@@ -266,9 +260,10 @@ FfStatus ff_th_psi(const FfOrbit *orbit, ff_real theta_rad, ff_real theta0_rad,
     ff_real sth = FF_R(0.0);
     ff_real cth = FF_R(0.0);
     ff_real om = FF_R(0.0);
-    FfStatus status = ff_th_start(orbit, theta_rad, theta0_rad, psi, &sth, &cth, &om);
+    FfStatus status = ff_th_start(orbit, theta_rad, theta0_rad, psi);
 
     if (status == FF_OK) {
+        om = ff_th_omega_kernel(orbit->ecc, orbit->eta, theta_rad, theta0_rad, &sth, &cth);
         ff_th_psi_kernel(orbit->ecc, sth, cth, om, psi);
     } else {
         /* psi zeroed (when not NULL) */
@@ -337,9 +332,10 @@ FfStatus ff_th_phi_inv(const FfOrbit *orbit, ff_real theta_rad, ff_real theta0_r
     ff_real sth = FF_R(0.0);
     ff_real cth = FF_R(0.0);
     ff_real om = FF_R(0.0);
-    FfStatus status = ff_th_start(orbit, theta_rad, theta0_rad, phi_inv, &sth, &cth, &om);
+    FfStatus status = ff_th_start(orbit, theta_rad, theta0_rad, phi_inv);
 
     if (status == FF_OK) {
+        om = ff_th_omega_kernel(orbit->ecc, orbit->eta, theta_rad, theta0_rad, &sth, &cth);
         ff_th_phi_inv_kernel(orbit->ecc, sth, cth, om, phi_inv);
     } else {
         /* phi_inv zeroed (when not NULL) */
@@ -355,9 +351,10 @@ FfStatus ff_th_stm(const FfOrbit *orbit, ff_real theta_rad, ff_real theta0_rad,
     ff_real sth = FF_R(0.0);
     ff_real cth = FF_R(0.0);
     ff_real om = FF_R(0.0);
-    FfStatus status = ff_th_start(orbit, theta_rad, theta0_rad, stm, &sth, &cth, &om);
+    FfStatus status = ff_th_start(orbit, theta_rad, theta0_rad, stm);
 
     if (status == FF_OK) {
+        om = ff_th_omega_kernel(orbit->ecc, orbit->eta, theta_rad, theta0_rad, &sth, &cth);
         /* Phi~(theta; theta0) Phi~^-1(theta0; theta0), Omega(theta0) = 0 */
         ff_th_phi_kernel(orbit->ecc, sth, cth, om, phi);
         ff_th_phi_inv_kernel(orbit->ecc, FF_SIN(theta0_rad), FF_COS(theta0_rad), FF_R(0.0),
