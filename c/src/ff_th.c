@@ -242,7 +242,7 @@ FfStatus ff_th_phi(const FfOrbit *orbit, ff_real theta_rad, ff_real theta0_rad,
 {
     ff_real sth = FF_R(0.0);
     ff_real cth = FF_R(0.0);
-    ff_real om = FF_R(0.0);
+    ff_real om;
     FfStatus status = ff_th_start(orbit, theta_rad, theta0_rad, phi);
 
     if (status == FF_OK) {
@@ -259,7 +259,7 @@ FfStatus ff_th_psi(const FfOrbit *orbit, ff_real theta_rad, ff_real theta0_rad,
 {
     ff_real sth = FF_R(0.0);
     ff_real cth = FF_R(0.0);
-    ff_real om = FF_R(0.0);
+    ff_real om;
     FfStatus status = ff_th_start(orbit, theta_rad, theta0_rad, psi);
 
     if (status == FF_OK) {
@@ -331,7 +331,7 @@ FfStatus ff_th_phi_inv(const FfOrbit *orbit, ff_real theta_rad, ff_real theta0_r
 {
     ff_real sth = FF_R(0.0);
     ff_real cth = FF_R(0.0);
-    ff_real om = FF_R(0.0);
+    ff_real om;
     FfStatus status = ff_th_start(orbit, theta_rad, theta0_rad, phi_inv);
 
     if (status == FF_OK) {
@@ -350,7 +350,7 @@ FfStatus ff_th_stm(const FfOrbit *orbit, ff_real theta_rad, ff_real theta0_rad,
     ff_real phi0_inv[FF_MAT6_LEN];
     ff_real sth = FF_R(0.0);
     ff_real cth = FF_R(0.0);
-    ff_real om = FF_R(0.0);
+    ff_real om;
     FfStatus status = ff_th_start(orbit, theta_rad, theta0_rad, stm);
 
     if (status == FF_OK) {
