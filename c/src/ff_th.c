@@ -63,11 +63,10 @@ static ff_real ff_th_omega_kernel(ff_real ecc, ff_real eta, ff_real theta_rad,
 
 /**
  * Common start of the fundamental-family functions: out NULL (FF_ERR_NULL_POINTER), else out
- * (FF_MAT6_LEN reals) zeroed and (orbit, theta, theta0) checked; on FF_OK, sin and cos of
- * theta and Omega(theta; theta0).
+ * (FF_MAT6_LEN reals) zeroed and (orbit, theta, theta0) checked.
  */
 static FfStatus ff_th_start(const FfOrbit *orbit, ff_real theta_rad, ff_real theta0_rad,
-                            ff_real *out, ff_real *sin_th, ff_real *cos_th, ff_real *omega)
+                            ff_real *out)
 {
     FfStatus status = FF_OK;
     if (out == NULL) {
@@ -75,12 +74,6 @@ static FfStatus ff_th_start(const FfOrbit *orbit, ff_real theta_rad, ff_real the
     } else {
         ff_int_zero(out, FF_MAT6_LEN);
         status = ff_th_check_two_angles(orbit, theta_rad, theta0_rad);
-    }
-    if (status == FF_OK) {
-        *omega = ff_th_omega_kernel(orbit->ecc, orbit->eta, theta_rad, theta0_rad, sin_th,
-                                    cos_th);
-    } else {
-        /* out zeroed (when not NULL) */
     }
     return status;
 }
@@ -213,29 +206,33 @@ static void ff_th_s_kernel(ff_real ecc, ff_real eta, ff_real e0_rad, ff_real e1_
     ff_real w;
     ff_real sth;
     ff_real cth;
-    int k;
+    int p;
+    int i;
 
     ff_quad_begin(&qd, ecc, eta, e0_rad, e1_rad, e0_rad, nodes);
     ff_quad_sum_init(&sum, FF_QUAD_MAX_VALUES, acc);
-    for (k = 0; (k < FF_QUAD_MAX_POINTS) && (k < qd.points); ++k) {
-        ff_quad_next(&qd, k, &sum, &nd);
-        ff_th_phi_a_rows(ecc, &nd, &a);
-        w = nd.w_rho6;
-        sth = nd.sin_th;
-        cth = nd.cos_th;
-        ff_quad_add(&sum, 0, w);                                        /* S11 (integrand 1) */
-        ff_quad_add(&sum, 1, w * a.a22);                                /* S12 */
-        ff_quad_add(&sum, 2, w * a.a24);                                /* S14 */
-        ff_quad_add(&sum, 3, w * a.a25);                                /* S15 */
-        ff_quad_add(&sum, 4, w * ((a.a12 * a.a12) + (a.a22 * a.a22)));  /* S22 */
-        ff_quad_add(&sum, 5, w * ((a.a12 * a.a14) + (a.a22 * a.a24)));  /* S24 */
-        ff_quad_add(&sum, 6, w * ((a.a12 * a.a15) + (a.a22 * a.a25)));  /* S25 */
-        ff_quad_add(&sum, 7, w * (cth * cth));                          /* S33 */
-        ff_quad_add(&sum, 8, w * (cth * sth));                          /* S36 */
-        ff_quad_add(&sum, 9, w * ((a.a14 * a.a14) + (a.a24 * a.a24)));  /* S44 */
-        ff_quad_add(&sum, 10, w * ((a.a14 * a.a15) + (a.a24 * a.a25))); /* S45 */
-        ff_quad_add(&sum, 11, w * ((a.a15 * a.a15) + (a.a25 * a.a25))); /* S55 */
-        ff_quad_add(&sum, 12, w * (sth * sth));                         /* S66 */
+    for (p = 0; (p < FF_MAX_QUAD_PANELS) && (p < qd.panels); ++p) {
+        for (i = 0; i < FF_GL_ORDER; ++i) {
+            ff_quad_node(&qd, p, i, &nd);
+            ff_th_phi_a_rows(ecc, &nd, &a);
+            w = nd.w_rho6;
+            sth = nd.sin_th;
+            cth = nd.cos_th;
+            ff_quad_add(&sum, 0, w);                                        /* S11 (integrand 1) */
+            ff_quad_add(&sum, 1, w * a.a22);                                /* S12 */
+            ff_quad_add(&sum, 2, w * a.a24);                                /* S14 */
+            ff_quad_add(&sum, 3, w * a.a25);                                /* S15 */
+            ff_quad_add(&sum, 4, w * ((a.a12 * a.a12) + (a.a22 * a.a22)));  /* S22 */
+            ff_quad_add(&sum, 5, w * ((a.a12 * a.a14) + (a.a22 * a.a24)));  /* S24 */
+            ff_quad_add(&sum, 6, w * ((a.a12 * a.a15) + (a.a22 * a.a25)));  /* S25 */
+            ff_quad_add(&sum, 7, w * (cth * cth));                          /* S33 */
+            ff_quad_add(&sum, 8, w * (cth * sth));                          /* S36 */
+            ff_quad_add(&sum, 9, w * ((a.a14 * a.a14) + (a.a24 * a.a24)));  /* S44 */
+            ff_quad_add(&sum, 10, w * ((a.a14 * a.a15) + (a.a24 * a.a25))); /* S45 */
+            ff_quad_add(&sum, 11, w * ((a.a15 * a.a15) + (a.a25 * a.a25))); /* S55 */
+            ff_quad_add(&sum, 12, w * (sth * sth));                         /* S66 */
+        }
+        ff_quad_fold(&sum);
     }
     ff_quad_end_gramian(&qd, &sum, s);
 }
@@ -245,10 +242,11 @@ FfStatus ff_th_phi(const FfOrbit *orbit, ff_real theta_rad, ff_real theta0_rad,
 {
     ff_real sth = FF_R(0.0);
     ff_real cth = FF_R(0.0);
-    ff_real om = FF_R(0.0);
-    FfStatus status = ff_th_start(orbit, theta_rad, theta0_rad, phi, &sth, &cth, &om);
+    ff_real om;
+    FfStatus status = ff_th_start(orbit, theta_rad, theta0_rad, phi);
 
     if (status == FF_OK) {
+        om = ff_th_omega_kernel(orbit->ecc, orbit->eta, theta_rad, theta0_rad, &sth, &cth);
         ff_th_phi_kernel(orbit->ecc, sth, cth, om, phi);
     } else {
         /* phi zeroed (when not NULL) */
@@ -261,10 +259,11 @@ FfStatus ff_th_psi(const FfOrbit *orbit, ff_real theta_rad, ff_real theta0_rad,
 {
     ff_real sth = FF_R(0.0);
     ff_real cth = FF_R(0.0);
-    ff_real om = FF_R(0.0);
-    FfStatus status = ff_th_start(orbit, theta_rad, theta0_rad, psi, &sth, &cth, &om);
+    ff_real om;
+    FfStatus status = ff_th_start(orbit, theta_rad, theta0_rad, psi);
 
     if (status == FF_OK) {
+        om = ff_th_omega_kernel(orbit->ecc, orbit->eta, theta_rad, theta0_rad, &sth, &cth);
         ff_th_psi_kernel(orbit->ecc, sth, cth, om, psi);
     } else {
         /* psi zeroed (when not NULL) */
@@ -332,10 +331,11 @@ FfStatus ff_th_phi_inv(const FfOrbit *orbit, ff_real theta_rad, ff_real theta0_r
 {
     ff_real sth = FF_R(0.0);
     ff_real cth = FF_R(0.0);
-    ff_real om = FF_R(0.0);
-    FfStatus status = ff_th_start(orbit, theta_rad, theta0_rad, phi_inv, &sth, &cth, &om);
+    ff_real om;
+    FfStatus status = ff_th_start(orbit, theta_rad, theta0_rad, phi_inv);
 
     if (status == FF_OK) {
+        om = ff_th_omega_kernel(orbit->ecc, orbit->eta, theta_rad, theta0_rad, &sth, &cth);
         ff_th_phi_inv_kernel(orbit->ecc, sth, cth, om, phi_inv);
     } else {
         /* phi_inv zeroed (when not NULL) */
@@ -350,10 +350,11 @@ FfStatus ff_th_stm(const FfOrbit *orbit, ff_real theta_rad, ff_real theta0_rad,
     ff_real phi0_inv[FF_MAT6_LEN];
     ff_real sth = FF_R(0.0);
     ff_real cth = FF_R(0.0);
-    ff_real om = FF_R(0.0);
-    FfStatus status = ff_th_start(orbit, theta_rad, theta0_rad, stm, &sth, &cth, &om);
+    ff_real om;
+    FfStatus status = ff_th_start(orbit, theta_rad, theta0_rad, stm);
 
     if (status == FF_OK) {
+        om = ff_th_omega_kernel(orbit->ecc, orbit->eta, theta_rad, theta0_rad, &sth, &cth);
         /* Phi~(theta; theta0) Phi~^-1(theta0; theta0), Omega(theta0) = 0 */
         ff_th_phi_kernel(orbit->ecc, sth, cth, om, phi);
         ff_th_phi_inv_kernel(orbit->ecc, FF_SIN(theta0_rad), FF_COS(theta0_rad), FF_R(0.0),
