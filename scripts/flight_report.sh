@@ -66,6 +66,10 @@ extra_allowed_of() {
   case "$1" in
     cortex-m4f) # fpv4-sp-d16 has no double-precision unit: libgcc's AEABI soft-double
       echo '__aeabi_(dadd|dsub|drsub|dmul|ddiv|dcmp(eq|lt|le|ge|gt|un)|cdcmp(le|eq)|cdrcmple|d2iz|d2uiz|i2d|ui2d|f2d|d2f)' ;;
+    arm-linux-gnueabihf) # Debian's armhf gcc builds position-independent code: reading the
+      # Gauss-Legendre tables of ff_quad.c from another unit goes through the GOT, whose anchor
+      # the linker defines (not a library)
+      echo '_GLOBAL_OFFSET_TABLE_' ;;
     *) echo '' ;;
   esac
 }
